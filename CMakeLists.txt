@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(gnplab VERSION 0.1.0 DESCRIPTION "Genetic Network Programming with Fuzzy-RL nodes for robot soccer" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GNPLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GNPLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GNPLAB_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(GNPLAB_WERROR "Treat compiler warnings as errors" OFF)
+
+# build/gnplab, build/gnplab_tests, ... : every executable lands at the top of the build tree.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_library(gnplab_warnings INTERFACE)
+target_compile_options(gnplab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(GNPLAB_WERROR)
+  target_compile_options(gnplab_warnings INTERFACE -Werror)
+endif()
+if(GNPLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GnplabDependencies)
+
+# One library per layer of DESIGN.md; includes are written from the repository root
+# ("sim/world.hpp"), so the folder of every concept is visible at its use.
+add_subdirectory(sim)
+add_subdirectory(controllers)
+add_subdirectory(evolution)
+add_subdirectory(render)
+add_subdirectory(tools)
+
+if(GNPLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,62 @@
+# Every dependency comes from a Debian 12 package; none is vendored or downloaded.
+# A missing one stops configure with the package to install (tools/setup.sh installs all).
+
+function(gnplab_missing what package)
+  message(FATAL_ERROR
+    "gnplab: ${what} was not found.\n"
+    "Install the Debian package '${package}':  apt-get install ${package}\n"
+    "(or run tools/setup.sh, which installs every dependency).")
+endfunction()
+
+find_package(box2d 2.4 CONFIG QUIET)
+if(NOT TARGET box2d::box2d)
+  gnplab_missing("Box2D 2.4 (C++ API)" libbox2d-dev)
+endif()
+
+find_package(Eigen3 3.3 CONFIG QUIET)
+if(NOT TARGET Eigen3::Eigen)
+  gnplab_missing("Eigen 3" libeigen3-dev)
+endif()
+
+find_package(yaml-cpp CONFIG QUIET)
+if(NOT TARGET yaml-cpp)
+  gnplab_missing("yaml-cpp" libyaml-cpp-dev)
+endif()
+
+find_package(PNG QUIET)
+if(NOT TARGET PNG::PNG)
+  gnplab_missing("libpng" libpng-dev)
+endif()
+
+find_package(PkgConfig QUIET)
+if(NOT PKG_CONFIG_FOUND)
+  gnplab_missing("pkg-config" pkg-config)
+endif()
+pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+if(NOT OSMESA_FOUND)
+  gnplab_missing("OSMesa (off-screen Mesa)" libosmesa6-dev)
+endif()
+
+find_path(STB_INCLUDE_DIR stb/stb_easy_font.h PATHS /usr/include)
+if(NOT STB_INCLUDE_DIR)
+  gnplab_missing("stb (stb_easy_font.h)" libstb-dev)
+endif()
+
+find_package(OpenMP QUIET)
+if(NOT OpenMP_CXX_FOUND)
+  gnplab_missing("OpenMP" libgomp1)
+endif()
+
+if(GNPLAB_BUILD_TESTS)
+  find_package(GTest CONFIG QUIET)
+  if(NOT TARGET GTest::gtest_main)
+    gnplab_missing("GoogleTest" libgtest-dev)
+  endif()
+endif()
+
+if(GNPLAB_BUILD_BENCHMARKS)
+  find_package(benchmark CONFIG QUIET)
+  if(NOT TARGET benchmark::benchmark)
+    gnplab_missing("Google Benchmark" libbenchmark-dev)
+  endif()
+endif()

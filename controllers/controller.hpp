@@ -1,0 +1,41 @@
+#pragma once
+/// The controller socket: everything that turns an Observation into a WheelCommand.
+/// A GNP processing node holds a Controller, so any controller (a trained Fuzzy-RL, a future
+/// algorithm) plugs into a graph unchanged.
+#include <cstdint>
+#include <memory>
+#include <string_view>
+
+#include "sim/observation.hpp"
+#include "sim/wheel_command.hpp"
+
+namespace gnplab {
+
+/// One step of experience for online learners (Gymnasium's distinction: a terminated
+/// episode does not bootstrap, a truncated one does).
+struct Transition {
+  const Observation& before;
+  const WheelCommand& command;
+  double reward = 0.0;
+  const Observation& after;
+  bool terminated = false;  ///< the task ended (no bootstrap from `after`)
+  bool truncated = false;   ///< the time limit ended the episode (bootstrap from `after`)
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+
+  /// Start an episode; all randomness of the controller derives from `seed`.
+  virtual void reset(std::uint64_t seed) = 0;
+  /// The command for this step.
+  virtual WheelCommand act(const Observation& observation) = 0;
+  /// Online learning from the step just taken; the default learns nothing.
+  virtual void learn(const Transition& /*transition*/) {}
+  /// An independent copy (learned state included), so each thread owns its own.
+  virtual std::unique_ptr<Controller> clone() const = 0;
+  /// The controller's type name as written in scenarios.
+  virtual std::string_view name() const = 0;
+};
+
+}  // namespace gnplab

@@ -1,0 +1,12 @@
+# sim: the world and nothing above it (DESIGN.md). The only layer that includes Box2D.
+add_library(gnplab_sim
+  box2d_world.cpp
+  kinematic_world.cpp
+  metrics.cpp
+  sensors.cpp
+  trace.cpp
+  world.cpp
+  world_factory.cpp
+)
+target_include_directories(gnplab_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gnplab_sim PUBLIC Eigen3::Eigen PRIVATE box2d::box2d gnplab_warnings)

@@ -1,0 +1,14 @@
+#pragma once
+/// Numbers as text: the shortest form that reads back to the same double.
+#include <charconv>
+#include <string>
+
+namespace gnplab {
+
+/// Append the shortest round-trip text of `v` to `out`.
+inline void appendNumber(std::string& out, double v) {
+  char buf[32];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+}  // namespace gnplab

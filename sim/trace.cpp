@@ -1,0 +1,69 @@
+#include "sim/trace.hpp"
+
+#include "sim/number_text.hpp"
+
+#include <charconv>
+#include <istream>
+#include <stdexcept>
+
+namespace gnplab {
+
+namespace {
+
+constexpr std::string_view kColumns[] = {"step", "robot_x", "robot_y", "heading_deg", "speed",
+                                         "left_wheel", "right_wheel", "ball_x", "ball_y"};
+
+}  // namespace
+
+std::string traceToCsv(const Trace& trace) {
+  std::string out;
+  out.reserve(64 * (trace.rows.size() + 1));
+  out += kTraceCsvHeader;
+  out += '\n';
+  for (const TraceRow& r : trace.rows) {
+    out += std::to_string(r.step);
+    for (double v : {r.robotX, r.robotY, r.headingDeg, r.speed, r.leftWheel, r.rightWheel, r.ballX, r.ballY}) {
+      out += ',';
+      appendNumber(out, v);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+Trace parseTraceCsv(std::istream& in, std::string_view sourceName) {
+  const auto fail = [&](long line, const std::string& what) {
+    throw std::runtime_error(std::string(sourceName) + ":" + std::to_string(line) + ": " + what);
+  };
+  Trace trace;
+  std::string line;
+  long lineNo = 0;
+  if (!std::getline(in, line)) fail(1, "empty file, expected the trace header '" + std::string(kTraceCsvHeader) + "'");
+  ++lineNo;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != kTraceCsvHeader) fail(lineNo, "expected the trace header '" + std::string(kTraceCsvHeader) + "'");
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    double values[9];
+    const char* p = line.data();
+    const char* end = line.data() + line.size();
+    for (int col = 0; col < 9; ++col) {
+      const char* fieldEnd = p;
+      while (fieldEnd < end && *fieldEnd != ',') ++fieldEnd;
+      const auto res = std::from_chars(p, fieldEnd, values[col]);
+      if (res.ec != std::errc{} || res.ptr != fieldEnd) {
+        fail(lineNo, "column '" + std::string(kColumns[col]) + "': expected a number, got '" + std::string(p, fieldEnd) + "'");
+      }
+      if (col < 8 && fieldEnd == end) fail(lineNo, "expected 9 columns, found " + std::to_string(col + 1));
+      p = fieldEnd + 1;
+    }
+    if (p <= end) fail(lineNo, "expected 9 columns, found more");
+    trace.rows.push_back({static_cast<long>(values[0]), values[1], values[2], values[3], values[4], values[5], values[6],
+                          values[7], values[8]});
+  }
+  return trace;
+}
+
+}  // namespace gnplab

@@ -1,0 +1,33 @@
+#pragma once
+/// The World interface every physics backend implements. Everything above sim/
+/// (controllers, rewards, evolution, rendering) sees worlds only through it.
+#include <string_view>
+
+#include "sim/field.hpp"
+#include "sim/wheel_command.hpp"
+#include "sim/world_state.hpp"
+
+namespace gnplab {
+
+class World {
+ public:
+  virtual ~World() = default;
+
+  /// Put robot and ball at a start state; counters go to zero.
+  virtual void reset(const StartState& start) = 0;
+  /// Advance one time step with the given wheel speeds (cm/step). Speeds beyond
+  /// Field::maxWheelSpeed are saturated; a NaN or infinite speed throws std::invalid_argument
+  /// and leaves the state untouched.
+  virtual void step(const WheelCommand& command) = 0;
+  /// The state after the last reset or step.
+  virtual const WorldState& state() const = 0;
+  /// The pitch this world simulates.
+  virtual const Field& field() const = 0;
+  /// "kinematic" or "box2d".
+  virtual std::string_view backendName() const = 0;
+};
+
+/// Saturate wheel speeds to ±limit; throws std::invalid_argument on NaN or infinity.
+WheelCommand saturateWheels(const WheelCommand& command, double limit);
+
+}  // namespace gnplab

@@ -1,0 +1,40 @@
+#pragma once
+/// The state of a world: robot, ball and counters. Units: cm, degrees, cm per step.
+#include <Eigen/Core>
+
+namespace gnplab {
+
+/// The bi-wheel robot.
+struct RobotState {
+  Eigen::Vector2d position{110.0, 90.0};  ///< centre, cm
+  double headingDeg = 90.0;               ///< degrees CCW from +x, in [0, 360)
+  double speed = 0.0;                     ///< forward speed along the heading, cm/step
+  double leftWheel = 0.0;                 ///< left wheel ground speed, cm/step
+  double rightWheel = 0.0;                ///< right wheel ground speed, cm/step
+};
+
+/// The ball.
+struct BallState {
+  Eigen::Vector2d position{25.0, 90.0};  ///< centre, cm
+  Eigen::Vector2d velocity{0.0, 0.0};    ///< cm/step
+};
+
+/// Everything a world exposes after a step.
+struct WorldState {
+  RobotState robot;
+  BallState ball;
+  long step = 0;             ///< steps taken since reset
+  long wallCollisions = 0;   ///< robot-wall contacts begun since reset (a counted event, SPEC §1)
+  bool touchingWall = false; ///< the robot is in contact with a wall now
+};
+
+/// Where an episode starts (SPEC §3.4, Appendix B give such states).
+struct StartState {
+  Eigen::Vector2d robotPosition{110.0, 90.0};  ///< cm
+  double robotHeadingDeg = 90.0;               ///< degrees
+  double robotSpeed = 0.0;                     ///< initial forward speed, cm/step
+  Eigen::Vector2d ballPosition{25.0, 90.0};    ///< cm
+  Eigen::Vector2d ballVelocity{0.0, 0.0};      ///< cm/step
+};
+
+}  // namespace gnplab

@@ -1,0 +1,149 @@
+// End-to-end tests of the gnplab command: exit codes, outputs, and that invalid input writes nothing.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "sim/trace.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result runGnplab(const std::string& args) {
+  const std::string cmd = std::string(GNPLAB_EXE) + " " + args + " 2>&1";
+  Result r;
+  std::FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("gnplab_cli_" + std::to_string(::getpid()) + "_" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  }
+  fs::path dir;
+};
+
+const std::string kScenarios = GNPLAB_SOURCE_DIR "/scenarios/";
+
+}  // namespace
+
+TEST_F(Cli, HelpDescribesEveryCommandAndOption) {
+  const Result main = runGnplab("--help");
+  EXPECT_EQ(main.status, 0);
+  for (const char* word : {"run", "validate", "exit status"}) EXPECT_NE(main.output.find(word), std::string::npos);
+  const Result run = runGnplab("run --help");
+  EXPECT_EQ(run.status, 0);
+  for (const char* word : {"--out", "--seed", "--backend", "--steps", "summary.json", "trace.csv"}) {
+    EXPECT_NE(run.output.find(word), std::string::npos) << word;
+  }
+  EXPECT_EQ(runGnplab("").status, 2);
+  EXPECT_EQ(runGnplab("frobnicate").status, 2);
+}
+
+TEST_F(Cli, DefaultScenarioClosesOnTheBallOnBothBackends) {
+  for (const char* backend : {"kinematic", "box2d"}) {
+    const fs::path out = dir / backend;
+    const Result r = runGnplab("run " + kScenarios + "default.yaml --out " + out.string() + " --backend " + backend);
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::string summary = readFile(out / "summary.json");
+    for (const char* key : {"\"scenario\": \"default\"", "\"backend\": \"", "\"seed\": 1", "\"steps\": 600", "\"wall_time_s\"",
+                            "\"mean_abs_ball_angle_deg\"", "\"desired_speed_fraction\"", "\"wall_close_steps\"",
+                            "\"wall_collisions\"", "\"final_ball_distance_cm\"", "\"windows\""}) {
+      EXPECT_NE(summary.find(key), std::string::npos) << key << " in " << summary;
+    }
+    EXPECT_NE(summary.find(std::string("\"backend\": \"") + backend + "\""), std::string::npos);
+    std::ifstream csv(out / "trace.csv");
+    const gnplab::Trace trace = gnplab::parseTraceCsv(csv, "trace.csv");
+    ASSERT_EQ(trace.rows.size(), 601u);
+    const auto distance = [](const gnplab::TraceRow& row) { return std::hypot(row.ballX - row.robotX, row.ballY - row.robotY); };
+    EXPECT_GT(distance(trace.rows.front()), 80.0);
+    EXPECT_LT(distance(trace.rows.back()), 20.0) << backend;
+  }
+}
+
+TEST_F(Cli, SeedAndStepsOverridesAreRecorded) {
+  const Result r = runGnplab("run " + kScenarios + "default.yaml --out " + (dir / "o").string() + " --seed 42 --steps 10 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output, "");
+  const std::string summary = readFile(dir / "o" / "summary.json");
+  EXPECT_NE(summary.find("\"seed\": 42"), std::string::npos);
+  EXPECT_NE(summary.find("\"steps\": 10"), std::string::npos);
+}
+
+TEST_F(Cli, InvalidScenarioExitsTwoAndWritesNothing) {
+  const fs::path bad = write("bad.yaml", "version: 1\nrun:\n  stesp: 10\n");
+  const fs::path out = dir / "out";
+  const Result r = runGnplab("run " + bad.string() + " --out " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("bad.yaml:3:3: error: run.stesp: unknown key"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, FailedRunLeavesEarlierResultsIntact) {
+  const fs::path out = dir / "out";
+  ASSERT_EQ(runGnplab("run " + kScenarios + "default.yaml --out " + out.string() + " --quiet").status, 0);
+  const std::string before = readFile(out / "summary.json");
+  const fs::path bad = write("bad.yaml", "version: 1\nstart: {robot: {x: -5}}\n");
+  EXPECT_EQ(runGnplab("run " + bad.string() + " --out " + out.string()).status, 2);
+  EXPECT_EQ(readFile(out / "summary.json"), before);
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << "left a temporary file";
+  }
+}
+
+TEST_F(Cli, BadOptionsAreUsageErrors) {
+  const std::string s = kScenarios + "default.yaml";
+  EXPECT_EQ(runGnplab("run " + s).status, 2);  // no --out
+  EXPECT_EQ(runGnplab("run " + s + " --out x --backend ode").status, 2);
+  EXPECT_EQ(runGnplab("run " + s + " --out x --seed -3").status, 2);
+  EXPECT_EQ(runGnplab("run " + s + " --out x --wat").status, 2);
+  EXPECT_NE(runGnplab("run " + s + " --out x --backend ode").output.find("--backend: expected kinematic or box2d"),
+            std::string::npos);
+}
+
+TEST_F(Cli, ValidateChecksEveryShippedScenario) {
+  for (const auto& entry : fs::directory_iterator(kScenarios)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Result r = runGnplab("validate " + entry.path().string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("ok: "), std::string::npos);
+  }
+  const fs::path bad = write("bad.yaml", "version: 1\nfield: {width_cm: wide}\n");
+  const Result r = runGnplab("validate " + bad.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("bad.yaml:2:19: error: field.width_cm: expected a number"), std::string::npos) << r.output;
+  EXPECT_EQ(runGnplab("validate /no/such/file.yaml").status, 2);
+}

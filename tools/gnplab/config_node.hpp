@@ -1,0 +1,68 @@
+#pragma once
+/// Reading YAML configuration with errors a user can act on: every problem names
+/// file:line:column, the key path and what was expected; unknown keys are errors.
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace gnplab {
+
+/// A configuration problem; what() is the complete message, "file:line:column: key: problem".
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A mapping in a YAML document. Every key read is remembered as known; finish() rejects
+/// the rest. Absent optional keys take the caller's default.
+class ConfigNode {
+ public:
+  /// Parse a file; throws ConfigError if it cannot be read or is not YAML, or is not a mapping.
+  static ConfigNode loadFile(const std::string& path);
+  /// Parse text (tests, embedded documents) under a display name.
+  static ConfigNode loadString(const std::string& text, const std::string& displayName);
+
+  /// True if the key is present (the key becomes known).
+  bool has(std::string_view key) const;
+  /// A nested mapping; an absent key gives an empty mapping.
+  ConfigNode map(std::string_view key) const;
+  /// A number within [min, max].
+  double number(std::string_view key, double fallback, double min, double max) const;
+  /// An integer within [min, max].
+  long long integer(std::string_view key, long long fallback, long long min, long long max) const;
+  /// true or false.
+  bool flag(std::string_view key, bool fallback) const;
+  /// A string.
+  std::string text(std::string_view key, const std::string& fallback) const;
+  /// One of the allowed strings.
+  std::string choice(std::string_view key, const std::string& fallback, std::initializer_list<std::string_view> allowed) const;
+  /// A key that must be present: throws naming it if it is absent.
+  void require(std::string_view key) const;
+
+  /// Throws for the first key that nothing read, listing the keys this mapping accepts.
+  void finish() const;
+
+  /// Throw a ConfigError located at a key (at this mapping when the key is absent).
+  [[noreturn]] void fail(std::string_view key, const std::string& problem) const;
+  /// "file:line:column" of a key's value, or of this mapping when absent.
+  std::string location(std::string_view key) const;
+  /// The dotted path of a key in this mapping.
+  std::string pathOf(std::string_view key) const;
+
+ private:
+  ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path);
+  YAML::Node value(std::string_view key) const;
+  YAML::Node scalar(std::string_view key, const char* expected) const;
+
+  YAML::Node m_node;
+  std::shared_ptr<const std::string> m_file;
+  std::string m_path;
+  mutable std::set<std::string, std::less<>> m_known;
+};
+
+}  // namespace gnplab

@@ -1,0 +1,55 @@
+#pragma once
+/// A scenario: one experiment described in YAML (format version 1). Every number the
+/// thesis leaves open has its default here and in the README's table of keys.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "controllers/chase_controller.hpp"
+#include "controllers/constant_controller.hpp"
+#include "sim/metrics.hpp"
+#include "sim/world_factory.hpp"
+
+namespace gnplab {
+
+inline constexpr int kScenarioFormatVersion = 1;
+
+enum class ControllerType { Constant, Chase };
+
+/// Which controller drives the robot, and the parameters of each kind.
+struct ControllerSpec {
+  ControllerType type = ControllerType::Chase;
+  ConstantParams constant;
+  ChaseParams chase;
+};
+
+/// What a run writes into its output folder.
+struct OutputSpec {
+  bool summaryJson = true;  ///< summary.json
+  bool traceCsv = true;     ///< trace.csv
+};
+
+struct Scenario {
+  std::string sourcePath;   ///< the file it was read from
+  std::string name;         ///< defaults to the file's stem
+  std::string description;
+  WorldConfig world;
+  StartState start;
+  ControllerSpec controller;
+  long steps = 1000;
+  std::uint64_t seed = 1;
+  MetricsOptions metrics;
+  OutputSpec output;
+};
+
+/// Read and validate a scenario file; throws ConfigError (file:line:column, key, expectation).
+Scenario loadScenario(const std::string& path);
+/// The same from text, under a display name (tests).
+Scenario parseScenario(const std::string& text, const std::string& displayName);
+
+/// A fresh controller as the scenario describes it.
+std::unique_ptr<Controller> makeController(const Scenario& scenario);
+/// "constant" or "chase".
+std::string_view controllerTypeName(ControllerType type);
+
+}  // namespace gnplab
