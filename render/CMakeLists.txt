@@ -1,3 +1,11 @@
-# render: OSMesa off-screen pictures of traces and plots (DESIGN.md).
-add_library(gnplab_render INTERFACE)
-target_link_libraries(gnplab_render INTERFACE gnplab_sim)
+# render: OSMesa off-screen pictures of traces and plots, PNG via libpng (DESIGN.md).
+# It reads a Trace or a series; it never touches a world.
+add_library(gnplab_render
+  canvas.cpp
+  offscreen_context.cpp
+  plot.cpp
+  png.cpp
+  trace_image.cpp
+)
+target_link_libraries(gnplab_render PUBLIC gnplab_sim PRIVATE PkgConfig::OSMESA PNG::PNG gnplab_warnings)
+target_include_directories(gnplab_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})

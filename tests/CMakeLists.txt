@@ -7,6 +7,9 @@ add_executable(gnplab_tests
   sim/wheel_command_test.cpp
   sim/world_conformance_test.cpp
   controllers/chase_controller_test.cpp
+  render/plot_test.cpp
+  render/png_test.cpp
+  render/trace_image_test.cpp
   tools/cli_test.cpp
   tools/json_writer_test.cpp
   tools/scenario_test.cpp

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "render/png.hpp"
 #include "sim/trace.hpp"
 
 namespace fs = std::filesystem;
@@ -31,6 +32,12 @@ Result runGnplab(const std::string& args) {
   const int raw = pclose(p);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+gnplab::Image readPng(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return gnplab::decodePng(bytes);
 }
 
 std::string readFile(const fs::path& p) {
@@ -146,4 +153,63 @@ TEST_F(Cli, ValidateChecksEveryShippedScenario) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("bad.yaml:2:19: error: field.width_cm: expected a number"), std::string::npos) << r.output;
   EXPECT_EQ(runGnplab("validate /no/such/file.yaml").status, 2);
+}
+
+TEST_F(Cli, RunDrawsTheTraceAndTheWindowPlot) {
+  const fs::path out = dir / "o";
+  const Result r = runGnplab("run " + kScenarios + "default.yaml --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const gnplab::Image trace = readPng(out / "trace.png");
+  EXPECT_GT(trace.width, 880);  // the pitch at 4 px/cm plus margins
+  EXPECT_GT(trace.height, 720);
+  const gnplab::Image plot = readPng(out / "windows_ball_angle.png");
+  EXPECT_EQ(plot.width, 800);
+  EXPECT_EQ(plot.height, 480);
+  const std::string csv = readFile(out / "windows_ball_angle.csv");
+  EXPECT_EQ(csv.rfind("series,x,y\n", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 12);  // 600 steps in windows of 50
+}
+
+TEST_F(Cli, PicturesCanBeTurnedOff) {
+  const fs::path s = write("s.yaml", "version: 1\nrun: {steps: 20}\nmetrics: {window_steps: 5}\noutput: {trace_png: false, window_plot: false}\n");
+  ASSERT_EQ(runGnplab("run " + s.string() + " --out " + (dir / "o").string() + " --quiet").status, 0);
+  EXPECT_TRUE(fs::exists(dir / "o" / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir / "o" / "trace.png"));
+  EXPECT_FALSE(fs::exists(dir / "o" / "windows_ball_angle.png"));
+}
+
+TEST_F(Cli, WhenPicturesFailTheNumbersAreStillWritten) {
+  // 100 px/cm makes a 22 000 px wide image, beyond the off-screen renderer's limit.
+  const fs::path s = write("s.yaml", "version: 1\nrun: {steps: 20}\nrender: {px_per_cm: 100}\n");
+  const Result r = runGnplab("run " + s.string() + " --out " + (dir / "o").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("cannot draw the pictures"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("16384"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "o" / "summary.json"));
+  EXPECT_TRUE(fs::exists(dir / "o" / "trace.csv"));
+  EXPECT_FALSE(fs::exists(dir / "o" / "trace.png"));
+}
+
+TEST_F(Cli, RenderRedrawsSavedTracesIntoOneImage) {
+  for (const char* backend : {"kinematic", "box2d"}) {
+    ASSERT_EQ(runGnplab("run " + kScenarios + "default.yaml --quiet --steps 100 --backend " + backend + " --out " +
+                        (dir / backend).string()).status, 0);
+  }
+  const fs::path single = dir / "single.png";
+  const Result one = runGnplab("render " + (dir / "kinematic" / "trace.csv").string() + " --out " + single.string());
+  ASSERT_EQ(one.status, 0) << one.output;
+  EXPECT_EQ(readPng(single).width, readPng(dir / "kinematic" / "trace.png").width);
+  const fs::path both = dir / "both.png";
+  const Result two = runGnplab("render " + (dir / "kinematic" / "trace.csv").string() + " " +
+                               (dir / "box2d" / "trace.csv").string() + " --out " + both.string() +
+                               " --caption 'kinematic vs box2d' --px-per-cm 2");
+  ASSERT_EQ(two.status, 0) << two.output;
+  const gnplab::Image image = readPng(both);
+  EXPECT_LT(image.width, 600);  // 440 px of pitch at 2 px/cm plus margins
+  EXPECT_EQ(runGnplab("render --out x.png").status, 2);
+  EXPECT_EQ(runGnplab("render /no/such.csv --out x.png").status, 2);
+  const fs::path badCsv = write("bad.csv", "step,x\n");
+  const Result bad = runGnplab("render " + badCsv.string() + " --out " + (dir / "x.png").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("bad.csv:1: expected the trace header"), std::string::npos) << bad.output;
 }

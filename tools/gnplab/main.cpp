@@ -1,6 +1,7 @@
 /// gnplab: the command line. Loads and validates scenarios, runs them, writes outputs.
 #include <charconv>
 #include <cstdio>
+#include <fstream>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -9,7 +10,10 @@
 #include <string_view>
 #include <vector>
 
+#include "render/render_error.hpp"
+#include "render/trace_image.hpp"
 #include "tools/gnplab/config_node.hpp"
+#include "tools/gnplab/pictures.hpp"
 #include "tools/gnplab/run_scenario.hpp"
 #include "tools/gnplab/scenario.hpp"
 
@@ -28,6 +32,7 @@ usage: gnplab <command> [options]
 commands:
   run SCENARIO.yaml --out DIR     run a scenario and write its numbers and pictures into DIR
   validate SCENARIO.yaml...       check scenario files without running them
+  render TRACE.csv... --out PNG   redraw saved traces (several: one image, a legend)
   help [COMMAND]                  show help (also: gnplab COMMAND --help)
 
 exit status: 0 success, 1 the run failed, 2 bad command line or invalid input.
@@ -40,7 +45,12 @@ Runs the scenario's episode and writes into DIR (created if needed; every file i
 under a temporary name and renamed, so earlier results are never left half-overwritten):
   summary.json   scenario, backend, seed, steps, wall time and the metrics of the run
   trace.csv      one row per step: robot pose, speed, wheel commands, ball position
+  trace.png      the trace on the pitch (robot white, ball red), unless output.trace_png is false
   windows.csv    per-window metrics, when metrics.window_steps > 0
+  windows_ball_angle.png/.csv   plot of mean |angle from ball| per window, and its data
+
+Pictures are drawn headless (OSMesa). If they cannot be drawn, the numeric outputs are
+still written, the error is reported and the exit status is 1.
 
 options:
   --out DIR                 output folder (required)
@@ -58,9 +68,56 @@ valid file and a located error (file:line:column: key: problem) for the first pr
 an invalid one. Exit status 2 if any file is invalid.
 )";
 
+constexpr const char* kRenderHelp = R"(usage: gnplab render TRACE.csv [TRACE.csv...] --out FILE.png [options]
+
+Redraws traces written by gnplab run. Several traces go into one image, each in its own
+colour with a legend (e.g. the kinematic and Box2D runs of one scenario).
+
+options:
+  --out FILE.png        the image to write (required)
+  --label NAME          legend name of the next trace, once per trace (default: the
+                        trace's folder name for trace.csv, else the file name)
+  --caption TEXT        a line under the pitch
+  --px-per-cm N         scale (default 4: the pitch is 880 x 720 px)
+  --scenario S.yaml     take the pitch size and render settings from a scenario
+  -h, --help            show this help
+)";
+
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// Walks a command's arguments: options, their values, positional arguments.
+class ArgReader {
+ public:
+  explicit ArgReader(const std::vector<std::string>& args) : m_args(args) {}
+  /// The next argument, or nullptr at the end.
+  const std::string* next() { return m_i < m_args.size() ? &m_args[m_i++] : nullptr; }
+  /// The value of the option just read.
+  const std::string& value() {
+    if (m_i >= m_args.size()) throw UsageError(m_args[m_i - 1] + ": expects a value");
+    return m_args[m_i++];
+  }
+
+ private:
+  const std::vector<std::string>& m_args;
+  std::size_t m_i = 0;
+};
+
+bool isHelp(const std::string& a) { return a == "-h" || a == "--help"; }
+bool isOption(const std::string& a) { return !a.empty() && a[0] == '-'; }
+[[noreturn]] void unknownOption(const std::string& a, const char* command) {
+  throw UsageError("unknown option '" + a + "' (see gnplab " + command + " --help)");
+}
+
+double parseNumber(std::string_view option, std::string_view text) {
+  double value = 0.0;
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (res.ec != std::errc{} || res.ptr != text.data() + text.size()) {
+    throw UsageError(std::string(option) + ": expected a number, got '" + std::string(text) + "'");
+  }
+  return value;
+}
 
 template <class T>
 T parseInteger(std::string_view option, std::string_view text) {
@@ -77,30 +134,27 @@ int cmdRun(const std::vector<std::string>& args) {
   std::optional<std::filesystem::path> out;
   RunOverrides overrides;
   bool quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const auto next = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + ": expects a value");
-      return args[++i];
-    };
-    if (a == "-h" || a == "--help") {
+  ArgReader reader(args);
+  while (const std::string* arg = reader.next()) {
+    const std::string& a = *arg;
+    if (isHelp(a)) {
       std::cout << kRunHelp;
       return kExitOk;
     } else if (a == "--out") {
-      out = next();
+      out = reader.value();
     } else if (a == "--seed") {
-      overrides.seed = parseInteger<std::uint64_t>(a, next());
+      overrides.seed = parseInteger<std::uint64_t>(a, reader.value());
     } else if (a == "--steps") {
-      overrides.steps = parseInteger<long>(a, next());
+      overrides.steps = parseInteger<long>(a, reader.value());
       if (*overrides.steps < 1) throw UsageError("--steps: expected at least 1");
     } else if (a == "--backend") {
-      const std::string& name = next();
+      const std::string& name = reader.value();
       overrides.backend = parseBackend(name);
       if (!overrides.backend) throw UsageError("--backend: expected kinematic or box2d, got '" + name + "'");
     } else if (a == "--quiet") {
       quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw UsageError("unknown option '" + a + "' (see gnplab run --help)");
+    } else if (isOption(a)) {
+      unknownOption(a, "run");
     } else if (!scenarioPath) {
       scenarioPath = a;
     } else {
@@ -118,7 +172,16 @@ int cmdRun(const std::vector<std::string>& args) {
               << scenario.seed << ")\n";
   }
   const RunResult result = runScenario(scenario);
-  const auto written = writeRunOutputs(scenario, result, *out);
+  auto written = writeRunOutputs(scenario, result, *out);
+  int status = kExitOk;
+  try {
+    const auto pictures = writeRunPictures(scenario, result, *out);
+    written.insert(written.end(), pictures.begin(), pictures.end());
+  } catch (const RenderError& e) {
+    std::cerr << "gnplab: error: cannot draw the pictures: " << e.what() << "\n"
+              << "gnplab: the numeric outputs were written to " << out->string() << '\n';
+    status = kExitFailure;
+  }
   if (!quiet) {
     const SpanMetrics& m = result.total;
     std::fprintf(stderr,
@@ -129,6 +192,74 @@ int cmdRun(const std::vector<std::string>& args) {
                  m.wallCollisions);
     for (const auto& path : written) std::cout << path.string() << '\n';
   }
+  return status;
+}
+
+int cmdRender(const std::vector<std::string>& args) {
+  std::vector<std::string> traces;
+  std::vector<std::string> labels;
+  std::optional<std::filesystem::path> out;
+  std::optional<std::string> scenarioPath;
+  std::optional<double> pxPerCm;
+  std::string caption;
+  ArgReader reader(args);
+  while (const std::string* arg = reader.next()) {
+    const std::string& a = *arg;
+    if (isHelp(a)) {
+      std::cout << kRenderHelp;
+      return kExitOk;
+    } else if (a == "--out") {
+      out = reader.value();
+    } else if (a == "--label") {
+      labels.push_back(reader.value());
+    } else if (a == "--caption") {
+      caption = reader.value();
+    } else if (a == "--scenario") {
+      scenarioPath = reader.value();
+    } else if (a == "--px-per-cm") {
+      pxPerCm = parseNumber(a, reader.value());
+      if (!(*pxPerCm >= 0.5 && *pxPerCm <= 100.0)) throw UsageError("--px-per-cm: expected a number in [0.5, 100]");
+    } else if (isOption(a)) {
+      unknownOption(a, "render");
+    } else {
+      traces.push_back(a);
+    }
+  }
+  if (traces.empty()) throw UsageError("render: missing TRACE.csv (see gnplab render --help)");
+  if (!out) throw UsageError("render: missing --out FILE.png (see gnplab render --help)");
+  if (labels.size() > traces.size()) throw UsageError("render: more --label options than traces");
+
+  Field field;
+  TraceImageOptions options;
+  if (scenarioPath) {
+    const Scenario scenario = loadScenario(*scenarioPath);
+    field = scenario.world.field;
+    options = scenario.render.trace;
+  }
+  if (pxPerCm) options.pxPerCm = *pxPerCm;
+  options.caption = caption;
+
+  std::vector<Trace> loaded;
+  loaded.reserve(traces.size());
+  for (const std::string& path : traces) {
+    std::ifstream in(path);
+    if (!in) throw UsageError(path + ": cannot open file");
+    try {
+      loaded.push_back(parseTraceCsv(in, path));
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
+  }
+  std::vector<TraceLayer> layers;
+  for (std::size_t i = 0; i < traces.size(); ++i) {
+    const std::filesystem::path p(traces[i]);
+    const std::string fallback = p.stem() == "trace" && p.has_parent_path() ? p.parent_path().filename().string()
+                                                                            : p.stem().string();
+    layers.push_back({&loaded[i], i < labels.size() ? labels[i] : fallback});
+  }
+  OffscreenContext context;
+  writePng(*out, renderTraceImage(context, field, layers, options));
+  std::cout << out->string() << '\n';
   return kExitOk;
 }
 
@@ -136,7 +267,7 @@ int cmdValidate(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError("validate: missing SCENARIO.yaml (see gnplab validate --help)");
   int status = kExitOk;
   for (const std::string& a : args) {
-    if (a == "-h" || a == "--help") {
+    if (isHelp(a)) {
       std::cout << kValidateHelp;
       return kExitOk;
     }
@@ -154,7 +285,7 @@ int cmdValidate(const std::vector<std::string>& args) {
 }
 
 int dispatch(const std::vector<std::string>& argv) {
-  if (argv.empty() || argv[0] == "-h" || argv[0] == "--help") {
+  if (argv.empty() || isHelp(argv[0])) {
     std::cout << kMainHelp;
     return argv.empty() ? kExitUsage : kExitOk;
   }
@@ -162,9 +293,13 @@ int dispatch(const std::vector<std::string>& argv) {
   const std::vector<std::string> rest(argv.begin() + 1, argv.end());
   if (command == "run") return cmdRun(rest);
   if (command == "validate") return cmdValidate(rest);
+  if (command == "render") return cmdRender(rest);
   if (command == "help") {
     const std::string topic = rest.empty() ? "" : rest[0];
-    std::cout << (topic == "run" ? kRunHelp : topic == "validate" ? kValidateHelp : kMainHelp);
+    std::cout << (topic == "run"        ? kRunHelp
+                  : topic == "validate" ? kValidateHelp
+                  : topic == "render"   ? kRenderHelp
+                                        : kMainHelp);
     return kExitOk;
   }
   throw UsageError("unknown command '" + command + "' (see gnplab --help)");

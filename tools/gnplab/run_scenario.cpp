@@ -85,13 +85,14 @@ std::string summaryJson(const Scenario& scenario, const RunResult& result) {
 std::string windowsCsv(const std::vector<SpanMetrics>& windows) {
   std::string out = "start_step,steps,mean_abs_ball_angle_deg,desired_speed_fraction,wall_close_steps,wall_collisions,final_ball_distance_cm\n";
   for (const SpanMetrics& w : windows) {
-    out += std::to_string(w.startStep) + "," + std::to_string(w.steps) + ",";
-    appendNumber(out, w.meanAbsBallAngleDeg);
-    out += ',';
-    appendNumber(out, w.desiredSpeedFraction);
-    out += "," + std::to_string(w.wallCloseSteps) + "," + std::to_string(w.wallCollisions) + ",";
-    appendNumber(out, w.finalBallDistanceCm);
-    out += '\n';
+    const double values[] = {static_cast<double>(w.startStep), static_cast<double>(w.steps), w.meanAbsBallAngleDeg,
+                             w.desiredSpeedFraction, static_cast<double>(w.wallCloseSteps),
+                             static_cast<double>(w.wallCollisions), w.finalBallDistanceCm};
+    for (double v : values) {
+      appendNumber(out, v);
+      out += ',';
+    }
+    out.back() = '\n';
   }
   return out;
 }

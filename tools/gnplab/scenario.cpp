@@ -115,8 +115,25 @@ OutputSpec readOutput(const ConfigNode& n) {
   OutputSpec o;
   o.summaryJson = n.flag("summary_json", o.summaryJson);
   o.traceCsv = n.flag("trace_csv", o.traceCsv);
+  o.tracePng = n.flag("trace_png", o.tracePng);
+  o.windowPlot = n.flag("window_plot", o.windowPlot);
   n.finish();
   return o;
+}
+
+RenderSpec readRender(const ConfigNode& n) {
+  RenderSpec r;
+  TraceImageOptions& t = r.trace;
+  t.pxPerCm = n.number("px_per_cm", t.pxPerCm, 0.5, 100.0);
+  t.dotRadiusPx = n.number("dot_radius_px", t.dotRadiusPx, 0.25, 50.0);
+  t.dotEvery = static_cast<int>(n.integer("dot_every", t.dotEvery, 1, 1'000'000));
+  t.grid = n.flag("grid", t.grid);
+  t.startMarkers = n.flag("start_markers", t.startMarkers);
+  t.finalPose = n.flag("final_pose", t.finalPose);
+  r.plot.widthPx = static_cast<int>(n.integer("plot_width_px", r.plot.widthPx, 200, OffscreenContext::kMaxSide));
+  r.plot.heightPx = static_cast<int>(n.integer("plot_height_px", r.plot.heightPx, 150, OffscreenContext::kMaxSide));
+  n.finish();
+  return r;
 }
 
 Scenario readScenario(const ConfigNode& root, const std::string& source) {
@@ -139,6 +156,7 @@ Scenario readScenario(const ConfigNode& root, const std::string& source) {
   run.finish();
   s.metrics = readMetrics(root.map("metrics"));
   s.output = readOutput(root.map("output"));
+  s.render = readRender(root.map("render"));
   root.finish();
   return s;
 }

@@ -7,6 +7,8 @@
 
 #include "controllers/chase_controller.hpp"
 #include "controllers/constant_controller.hpp"
+#include "render/plot.hpp"
+#include "render/trace_image.hpp"
 #include "sim/metrics.hpp"
 #include "sim/world_factory.hpp"
 
@@ -27,6 +29,14 @@ struct ControllerSpec {
 struct OutputSpec {
   bool summaryJson = true;  ///< summary.json
   bool traceCsv = true;     ///< trace.csv
+  bool tracePng = true;     ///< trace.png
+  bool windowPlot = true;   ///< windows_ball_angle.png and .csv, when windows are on
+};
+
+/// How pictures are drawn.
+struct RenderSpec {
+  TraceImageOptions trace;  ///< trace.png (the caption is filled in by the run)
+  PlotOptions plot;         ///< every plot's size
 };
 
 struct Scenario {
@@ -40,6 +50,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   MetricsOptions metrics;
   OutputSpec output;
+  RenderSpec render;
 };
 
 /// Read and validate a scenario file; throws ConfigError (file:line:column, key, expectation).

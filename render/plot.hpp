@@ -1,0 +1,79 @@
+#pragma once
+/// Line plots: title, axis labels, numbered ticks, several series with a legend, optional
+/// point markers and vertical event markers (e.g. the generations where hill climbing ran).
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/color.hpp"
+#include "render/image.hpp"
+#include "render/offscreen_context.hpp"
+
+namespace gnplab {
+
+struct PlotSeries {
+  std::string name;
+  std::vector<double> x;
+  std::vector<double> y;
+  bool points = false;         ///< draw a dot at every point as well as the line
+  std::optional<Rgba> color;   ///< default: the series palette in order
+};
+
+/// A vertical line at an x value, labelled at the top.
+struct PlotMarker {
+  double x = 0.0;
+  std::string label;
+};
+
+struct LinePlot {
+  std::string title;
+  std::string xLabel;
+  std::string yLabel;
+  std::vector<PlotSeries> series;
+  std::vector<PlotMarker> markers;
+  std::optional<double> xMin, xMax, yMin, yMax;  ///< fixed axis ends; default: from the data
+};
+
+struct PlotOptions {
+  int widthPx = 800;
+  int heightPx = 480;
+};
+
+/// A numbered axis: from lo to hi with ticks every step.
+struct PlotAxis {
+  double lo = 0.0, hi = 1.0, step = 0.2;
+};
+
+/// "Nice" ticks (1, 2 or 5 × 10^k) covering [lo, hi].
+PlotAxis niceAxis(double lo, double hi, int targetTicks = 6);
+/// The text of a tick value with as many decimals as the step needs.
+std::string tickLabel(double value, double step);
+
+/// Where things land in a plot image. Pixel coordinates: origin top-left, y down.
+class PlotLayout {
+ public:
+  PlotLayout(const LinePlot& plot, const PlotOptions& options);
+  Eigen::Vector2d toPixel(double x, double y) const;
+  const PlotAxis& xAxis() const { return m_x; }
+  const PlotAxis& yAxis() const { return m_y; }
+  double left() const { return m_left; }
+  double right() const { return m_right; }
+  double top() const { return m_top; }
+  double bottom() const { return m_bottom; }
+
+ private:
+  PlotAxis m_x, m_y;
+  double m_left, m_right, m_top, m_bottom;
+};
+
+/// The colour series i is drawn in.
+Rgba seriesColor(const LinePlot& plot, std::size_t i);
+
+/// Draw the plot. Throws RenderError.
+Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotOptions& options = {});
+
+/// The data behind a plot as CSV: series,x,y (one row per point), then marker rows.
+std::string plotCsv(const LinePlot& plot);
+
+}  // namespace gnplab

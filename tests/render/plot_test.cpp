@@ -1,0 +1,66 @@
+#include "render/plot.hpp"
+
+#include <gtest/gtest.h>
+
+namespace gnplab {
+
+TEST(PlotAxis, NiceTicks) {
+  PlotAxis a = niceAxis(0.0, 600.0);
+  EXPECT_EQ(a.lo, 0.0);
+  EXPECT_EQ(a.hi, 600.0);
+  EXPECT_EQ(a.step, 200.0);
+  a = niceAxis(0.3, 13.28);
+  EXPECT_EQ(a.lo, 0.0);
+  EXPECT_EQ(a.hi, 15.0);
+  EXPECT_EQ(a.step, 5.0);
+  a = niceAxis(-0.013, 0.042);  // raw step 0.011 → 0.02
+  EXPECT_NEAR(a.step, 0.02, 1e-15);
+  EXPECT_NEAR(a.lo, -0.02, 1e-15);
+  EXPECT_NEAR(a.hi, 0.06, 1e-15);
+  a = niceAxis(5.0, 5.0);  // a flat series still gets an axis
+  EXPECT_LT(a.lo, 5.0);
+  EXPECT_GT(a.hi, 5.0);
+  EXPECT_EQ(tickLabel(0.30000000000000004, 0.1), "0.3");
+  EXPECT_EQ(tickLabel(200.0, 200.0), "200");
+  EXPECT_EQ(tickLabel(-1e-17, 0.01), "0.00");
+}
+
+TEST(Plot, SeriesPassThroughTheirPointsWithMarkersAndLegend) {
+  LinePlot plot;
+  plot.title = "fitness";
+  plot.xLabel = "generation";
+  plot.yLabel = "fitness";
+  plot.series.push_back({"best", {0, 10, 20, 30}, {100, 250, 260, 300}, true, std::nullopt});
+  plot.series.push_back({"mean", {0, 10, 20, 30}, {50, 80, 120, 130}, false, std::nullopt});
+  plot.markers.push_back({10.0, "HC"});
+  OffscreenContext context;
+  const PlotOptions options;
+  const Image image = renderPlot(context, plot, options);
+  ASSERT_EQ(image.width, 800);
+  ASSERT_EQ(image.height, 480);
+  const PlotLayout layout(plot, options);
+  const auto at = [&](Eigen::Vector2d p) { return image.at(static_cast<int>(p.x()), static_cast<int>(p.y())); };
+  // The inner points of both series (the end points sit on the frame), and mid-segment.
+  for (std::size_t k = 1; k < 3; ++k) {
+    EXPECT_EQ(at(layout.toPixel(plot.series[0].x[k], plot.series[0].y[k])), seriesColor(plot, 0)) << k;
+    EXPECT_EQ(at(layout.toPixel(plot.series[1].x[k], plot.series[1].y[k])), seriesColor(plot, 1)) << k;
+  }
+  EXPECT_EQ(at(layout.toPixel(25.0, 280.0)), seriesColor(plot, 0));
+  EXPECT_NE(seriesColor(plot, 0), seriesColor(plot, 1));
+  // The background of the plot area, and the marker's dashed line at x = 10.
+  EXPECT_EQ(at(layout.toPixel(15.0, 200.0) + Eigen::Vector2d(3, 3)), colors::kWhite);
+  const Eigen::Vector2d marker = layout.toPixel(10.0, 0.0);
+  EXPECT_EQ(image.at(static_cast<int>(marker.x()), static_cast<int>(layout.top() + 2)), colors::kMarker);
+  // Axis ticks cover the data.
+  EXPECT_LE(layout.yAxis().lo, 50.0);
+  EXPECT_GE(layout.yAxis().hi, 300.0);
+}
+
+TEST(Plot, CsvHoldsTheDataBehindThePlot) {
+  LinePlot plot;
+  plot.series.push_back({"a,b", {1, 2}, {0.5, 0.25}, false, std::nullopt});
+  plot.markers.push_back({1.5, "hill climbing"});
+  EXPECT_EQ(plotCsv(plot), "series,x,y\n\"a,b\",1,0.5\n\"a,b\",2,0.25\nmarker:hill climbing,1.5,\n");
+}
+
+}  // namespace gnplab
