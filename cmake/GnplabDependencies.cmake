@@ -52,6 +52,11 @@ if(GNPLAB_BUILD_TESTS)
   if(NOT TARGET GTest::gtest_main)
     gnplab_missing("GoogleTest" libgtest-dev)
   endif()
+  # fuzzylite is the test oracle of the fuzzy engine (FLL round trip); never linked into gnplab.
+  pkg_check_modules(FUZZYLITE QUIET IMPORTED_TARGET fuzzylite)
+  if(NOT FUZZYLITE_FOUND)
+    gnplab_missing("fuzzylite (test oracle)" libfuzzylite-dev)
+  endif()
 endif()
 
 if(GNPLAB_BUILD_BENCHMARKS)

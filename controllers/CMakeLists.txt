@@ -1,5 +1,10 @@
 # controllers: everything that turns an Observation into a WheelCommand (DESIGN.md).
 add_library(gnplab_controllers
   chase_controller.cpp
+  fuzzy/fll_export.cpp
+  fuzzy/fuzzy_system.cpp
+  fuzzy/linguistic_variable.cpp
+  fuzzy/membership.cpp
+  fuzzy_controller.cpp
 )
 target_link_libraries(gnplab_controllers PUBLIC gnplab_sim PRIVATE gnplab_warnings)

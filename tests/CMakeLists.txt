@@ -7,14 +7,29 @@ add_executable(gnplab_tests
   sim/wheel_command_test.cpp
   sim/world_conformance_test.cpp
   controllers/chase_controller_test.cpp
+  controllers/fuzzy/fll_export_test.cpp
+  controllers/fuzzy/fuzzy_system_test.cpp
+  controllers/fuzzy/membership_test.cpp
+  controllers/fuzzy_pursuit_test.cpp
   render/plot_test.cpp
   render/png_test.cpp
   render/trace_image_test.cpp
   tools/cli_test.cpp
+  tools/fuzzy_config_test.cpp
   tools/json_writer_test.cpp
   tools/scenario_test.cpp
 )
-target_link_libraries(gnplab_tests PRIVATE gnplab_tools GTest::gtest_main gnplab_warnings)
+target_link_libraries(gnplab_tests PRIVATE gnplab_tools GTest::gtest_main PkgConfig::FUZZYLITE gnplab_warnings)
 target_compile_definitions(gnplab_tests PRIVATE GNPLAB_EXE="$<TARGET_FILE:gnplab>" GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gnplab_tests gnplab)
-gtest_discover_tests(gnplab_tests DISCOVERY_TIMEOUT 60)
+set(GNPLAB_TEST_ENV "")
+if(GNPLAB_SANITIZE)
+  set(GNPLAB_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endif()
+gtest_discover_tests(gnplab_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GNPLAB_TEST_ENV}")
+
+if(GNPLAB_BUILD_BENCHMARKS)
+  add_executable(gnplab_bench bench/gnplab_bench.cpp)
+  target_link_libraries(gnplab_bench PRIVATE gnplab_tools benchmark::benchmark PkgConfig::FUZZYLITE gnplab_warnings)
+  target_compile_definitions(gnplab_bench PRIVATE GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -2,6 +2,7 @@
 add_library(gnplab_tools
   gnplab/atomic_file.cpp
   gnplab/config_node.cpp
+  gnplab/fuzzy_config.cpp
   gnplab/pictures.cpp
   gnplab/run_scenario.cpp
   gnplab/scenario.cpp

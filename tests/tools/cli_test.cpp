@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include <fl/Headers.h>
+
 #include "render/png.hpp"
 #include "sim/trace.hpp"
 
@@ -212,4 +214,17 @@ TEST_F(Cli, RenderRedrawsSavedTracesIntoOneImage) {
   const Result bad = runGnplab("render " + badCsv.string() + " --out " + (dir / "x.png").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("bad.csv:1: expected the trace header"), std::string::npos) << bad.output;
+}
+
+TEST_F(Cli, ExportFllWritesFilesFuzzyliteLoads) {
+  const Result r = runGnplab("export-fll " + kScenarios + "fig3_6_fuzzy_pursuit.yaml --out " + (dir / "fll").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* name : {"steering.fll", "speed.fll"}) {
+    std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromFile((dir / "fll" / name).string()));
+    std::string status;
+    EXPECT_TRUE(engine->isReady(&status)) << name << ": " << status;
+    EXPECT_EQ(engine->numberOfInputVariables(), 2u);
+    EXPECT_EQ(engine->getRuleBlock(0)->numberOfRules(), 28u);
+  }
+  EXPECT_EQ(runGnplab("export-fll " + kScenarios + "default.yaml --out " + (dir / "x").string()).status, 2);
 }

@@ -135,7 +135,59 @@ std::string ConfigNode::choice(std::string_view key, const std::string& fallback
   fail(key, "expected one of " + list + ", got '" + x + "'");
 }
 
+std::vector<ConfigNode> ConfigNode::sequence(std::string_view key) const {
+  const YAML::Node v = value(key);
+  if (!v.IsDefined()) return {};
+  if (!v.IsSequence()) fail(key, "expected a list");
+  return ConfigNode(v, m_file, pathOf(key)).items();
+}
+
+std::vector<ConfigNode> ConfigNode::items() const {
+  if (!m_node.IsSequence()) failHere("expected a list");
+  std::vector<ConfigNode> out;
+  const YAML::Node& node = m_node;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    out.push_back(ConfigNode(node[i], m_file, m_path + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+ConfigNode ConfigNode::child(std::string_view key) const { return ConfigNode(value(key), m_file, pathOf(key)); }
+
+std::vector<std::pair<std::string, ConfigNode>> ConfigNode::entries() const {
+  std::vector<std::pair<std::string, ConfigNode>> out;
+  if (!m_node.IsMap()) return out;
+  for (const auto& kv : m_node) {
+    const std::string key = kv.first.Scalar();
+    m_known.insert(key);
+    out.emplace_back(key, ConfigNode(kv.second, m_file, pathOf(key)));
+  }
+  return out;
+}
+
+void ConfigNode::failHere(const std::string& problem) const {
+  throw ConfigError(formatMark(*m_file, m_node.Mark()) + ": error: " + (m_path.empty() ? "document" : m_path) + ": " +
+                    problem);
+}
+
+double ConfigNode::asNumber(double min, double max) const {
+  double x = 0.0;
+  if (!m_node.IsScalar() || !YAML::convert<double>::decode(m_node, x)) {
+    failHere("expected a number" + (m_node.IsScalar() ? ", got '" + m_node.Scalar() + "'" : std::string()));
+  }
+  if (!(x >= min && x <= max)) {
+    failHere("expected a number in [" + formatNumber(min) + ", " + formatNumber(max) + "], got " + m_node.Scalar());
+  }
+  return x;
+}
+
+std::string ConfigNode::asText() const {
+  if (!m_node.IsScalar()) failHere("expected a string");
+  return m_node.Scalar();
+}
+
 void ConfigNode::finish() const {
+  if (!m_node.IsMap()) return;
   for (const auto& kv : m_node) {
     const std::string key = kv.first.Scalar();
     if (m_known.count(key) != 0) continue;

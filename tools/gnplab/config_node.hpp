@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace gnplab {
 
@@ -43,6 +45,28 @@ class ConfigNode {
   std::string choice(std::string_view key, const std::string& fallback, std::initializer_list<std::string_view> allowed) const;
   /// A key that must be present: throws naming it if it is absent.
   void require(std::string_view key) const;
+
+  /// The items of a sequence (an absent key gives none); item i is a node at "key[i]".
+  std::vector<ConfigNode> sequence(std::string_view key) const;
+  /// The items of this node, which must be a sequence; item i is at "path[i]".
+  std::vector<ConfigNode> items() const;
+  /// A node for the value of a key whatever its type (check with isMap() and friends).
+  ConfigNode child(std::string_view key) const;
+  /// Every key of this mapping with its value (all become known): for free-form mappings.
+  std::vector<std::pair<std::string, ConfigNode>> entries() const;
+
+  bool isMap() const { return m_node.IsMap(); }
+  bool isSequence() const { return m_node.IsSequence(); }
+  bool isScalar() const { return m_node.IsScalar(); }
+  bool isDefined() const { return m_node.IsDefined(); }
+  /// This node as a number within [min, max].
+  double asNumber(double min, double max) const;
+  /// This node as a string.
+  std::string asText() const;
+  /// The path of this node ("controller.steering.inputs[0]").
+  const std::string& path() const { return m_path; }
+  /// Throw a ConfigError located at this node.
+  [[noreturn]] void failHere(const std::string& problem) const;
 
   /// Throws for the first key that nothing read, listing the keys this mapping accepts.
   void finish() const;

@@ -10,8 +10,10 @@
 #include <string_view>
 #include <vector>
 
+#include "controllers/fuzzy/fll_export.hpp"
 #include "render/render_error.hpp"
 #include "render/trace_image.hpp"
+#include "tools/gnplab/atomic_file.hpp"
 #include "tools/gnplab/config_node.hpp"
 #include "tools/gnplab/pictures.hpp"
 #include "tools/gnplab/run_scenario.hpp"
@@ -33,6 +35,7 @@ commands:
   run SCENARIO.yaml --out DIR     run a scenario and write its numbers and pictures into DIR
   validate SCENARIO.yaml...       check scenario files without running them
   render TRACE.csv... --out PNG   redraw saved traces (several: one image, a legend)
+  export-fll SCENARIO.yaml --out DIR   write the scenario's fuzzy systems as fuzzylite FLL
   help [COMMAND]                  show help (also: gnplab COMMAND --help)
 
 exit status: 0 success, 1 the run failed, 2 bad command line or invalid input.
@@ -81,6 +84,13 @@ options:
   --px-per-cm N         scale (default 4: the pitch is 880 x 720 px)
   --scenario S.yaml     take the pitch size and render settings from a scenario
   -h, --help            show this help
+)";
+
+constexpr const char* kExportFllHelp = R"(usage: gnplab export-fll SCENARIO.yaml --out DIR
+
+Writes every fuzzy system of the scenario's controller as DIR/NAME.fll (steering.fll,
+speed.fll) in fuzzylite's FLL format: a Takagi-Sugeno engine with Constant outputs and the
+WeightedAverage defuzzifier, which computes the same centre of mass as gnplab.
 )";
 
 struct UsageError : std::runtime_error {
@@ -284,6 +294,42 @@ int cmdValidate(const std::vector<std::string>& args) {
   return status;
 }
 
+int cmdExportFll(const std::vector<std::string>& args) {
+  std::optional<std::string> scenarioPath;
+  std::optional<std::filesystem::path> out;
+  ArgReader reader(args);
+  while (const std::string* arg = reader.next()) {
+    const std::string& a = *arg;
+    if (isHelp(a)) {
+      std::cout << kExportFllHelp;
+      return kExitOk;
+    } else if (a == "--out") {
+      out = reader.value();
+    } else if (isOption(a)) {
+      unknownOption(a, "export-fll");
+    } else if (!scenarioPath) {
+      scenarioPath = a;
+    } else {
+      throw UsageError("unexpected argument '" + a + "': export-fll takes one scenario");
+    }
+  }
+  if (!scenarioPath || !out) throw UsageError("export-fll: expected SCENARIO.yaml --out DIR (see gnplab export-fll --help)");
+  const Scenario scenario = loadScenario(*scenarioPath);
+  std::vector<const FuzzySystem*> systems;
+  if (scenario.controller.type == ControllerType::Fuzzy) {
+    systems.push_back(&scenario.controller.fuzzy.steering->system);
+    if (scenario.controller.fuzzy.speed) systems.push_back(&scenario.controller.fuzzy.speed->system);
+  }
+  if (systems.empty()) throw UsageError(*scenarioPath + ": the controller has no fuzzy systems");
+  std::filesystem::create_directories(*out);
+  for (const FuzzySystem* system : systems) {
+    const std::filesystem::path path = *out / (fllIdentifier(system->name()) + ".fll");
+    writeFileAtomically(path, toFll(*system));
+    std::cout << path.string() << '\n';
+  }
+  return kExitOk;
+}
+
 int dispatch(const std::vector<std::string>& argv) {
   if (argv.empty() || isHelp(argv[0])) {
     std::cout << kMainHelp;
@@ -294,11 +340,13 @@ int dispatch(const std::vector<std::string>& argv) {
   if (command == "run") return cmdRun(rest);
   if (command == "validate") return cmdValidate(rest);
   if (command == "render") return cmdRender(rest);
+  if (command == "export-fll") return cmdExportFll(rest);
   if (command == "help") {
     const std::string topic = rest.empty() ? "" : rest[0];
     std::cout << (topic == "run"        ? kRunHelp
                   : topic == "validate" ? kValidateHelp
                   : topic == "render"   ? kRenderHelp
+                  : topic == "export-fll" ? kExportFllHelp
                                         : kMainHelp);
     return kExitOk;
   }

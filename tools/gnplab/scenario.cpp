@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "tools/gnplab/config_node.hpp"
+#include "tools/gnplab/fuzzy_config.hpp"
 
 namespace gnplab {
 
@@ -84,10 +85,27 @@ StartState readStart(const ConfigNode& n, const Field& f) {
   return s;
 }
 
+WiredFuzzySystem readWiredFuzzySystem(const ConfigNode& parent, std::string_view key) {
+  parent.require(key);
+  const ConfigNode n = parent.map(key);
+  FuzzySystem system = readFuzzySystem(n, std::string(key));
+  try {
+    return WiredFuzzySystem(std::move(system));
+  } catch (const std::invalid_argument& e) {
+    n.fail("inputs", e.what());
+  }
+}
+
 ControllerSpec readController(const ConfigNode& n, const Field& f) {
   ControllerSpec c;
-  const std::string type = n.choice("type", "chase", {"constant", "chase"});
-  if (type == "constant") {
+  const std::string type = n.choice("type", "chase", {"constant", "chase", "fuzzy"});
+  c.fuzzy.wheelSeparationCm = f.wheelSeparationCm;
+  if (type == "fuzzy") {
+    c.type = ControllerType::Fuzzy;
+    c.fuzzy.steering = readWiredFuzzySystem(n, "steering");
+    if (n.has("speed")) c.fuzzy.speed = readWiredFuzzySystem(n, "speed");
+    c.fuzzy.constantSpeed = n.number("constant_speed", c.fuzzy.constantSpeed, -f.maxWheelSpeed, f.maxWheelSpeed);
+  } else if (type == "constant") {
     c.type = ControllerType::Constant;
     c.constant.leftWheel = n.number("left_wheel", c.constant.leftWheel, -kHuge, kHuge);
     c.constant.rightWheel = n.number("right_wheel", c.constant.rightWheel, -kHuge, kHuge);
@@ -170,13 +188,19 @@ Scenario parseScenario(const std::string& text, const std::string& displayName) 
 }
 
 std::string_view controllerTypeName(ControllerType type) {
-  return type == ControllerType::Constant ? "constant" : "chase";
+  switch (type) {
+    case ControllerType::Constant: return "constant";
+    case ControllerType::Chase: return "chase";
+    case ControllerType::Fuzzy: return "fuzzy";
+  }
+  return "?";
 }
 
 std::unique_ptr<Controller> makeController(const Scenario& scenario) {
   switch (scenario.controller.type) {
     case ControllerType::Constant: return std::make_unique<ConstantController>(scenario.controller.constant);
     case ControllerType::Chase: return std::make_unique<ChaseController>(scenario.controller.chase);
+    case ControllerType::Fuzzy: return std::make_unique<FuzzyController>(scenario.controller.fuzzy);
   }
   return nullptr;
 }

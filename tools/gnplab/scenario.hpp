@@ -7,6 +7,7 @@
 
 #include "controllers/chase_controller.hpp"
 #include "controllers/constant_controller.hpp"
+#include "controllers/fuzzy_controller.hpp"
 #include "render/plot.hpp"
 #include "render/trace_image.hpp"
 #include "sim/metrics.hpp"
@@ -16,13 +17,14 @@ namespace gnplab {
 
 inline constexpr int kScenarioFormatVersion = 1;
 
-enum class ControllerType { Constant, Chase };
+enum class ControllerType { Constant, Chase, Fuzzy };
 
 /// Which controller drives the robot, and the parameters of each kind.
 struct ControllerSpec {
   ControllerType type = ControllerType::Chase;
   ConstantParams constant;
   ChaseParams chase;
+  FuzzyControllerParams fuzzy;
 };
 
 /// What a run writes into its output folder.
@@ -60,7 +62,7 @@ Scenario parseScenario(const std::string& text, const std::string& displayName);
 
 /// A fresh controller as the scenario describes it.
 std::unique_ptr<Controller> makeController(const Scenario& scenario);
-/// "constant" or "chase".
+/// "constant", "chase" or "fuzzy".
 std::string_view controllerTypeName(ControllerType type);
 
 }  // namespace gnplab

@@ -1,0 +1,85 @@
+// gnplab's speed figures (Google Benchmark): fuzzy inference against the fuzzylite oracle,
+// and world steps of both backends with Algorithm 1 in the loop.
+//   build/gnplab_bench                       all benchmarks
+//   build/gnplab_bench --benchmark_filter=Fuzzy
+#include <benchmark/benchmark.h>
+#include <fl/Headers.h>
+
+#include <memory>
+
+#include "controllers/fuzzy/fll_export.hpp"
+#include "sim/episode.hpp"
+#include "sim/random.hpp"
+#include "tools/gnplab/scenario.hpp"
+
+namespace {
+
+using namespace gnplab;
+
+const Scenario& fig36() {
+  static const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/fig3_6_fuzzy_pursuit.yaml");
+  return s;
+}
+
+/// Inputs spread over the whole angle and distance ranges.
+std::vector<std::array<double, 2>> inputs() {
+  std::vector<std::array<double, 2>> x(4096);
+  Rng rng(1);
+  for (auto& v : x) v = {rng.uniform(-180, 180), rng.uniform(0, 300)};
+  return x;
+}
+
+void BM_FuzzySteering28Rules(benchmark::State& state) {
+  const FuzzySystem& s = fig36().controller.fuzzy.steering->system;
+  const auto x = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.evaluate(std::span<const double>(x[i & 4095].data(), 2)));
+    ++i;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.SetLabel("evaluations/s = items_per_second");
+}
+BENCHMARK(BM_FuzzySteering28Rules);
+
+void BM_FuzzyliteSteering28Rules(benchmark::State& state) {
+  std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(toFll(fig36().controller.fuzzy.steering->system)));
+  fl::InputVariable* angle = engine->getInputVariable(0);
+  fl::InputVariable* distance = engine->getInputVariable(1);
+  fl::OutputVariable* out = engine->getOutputVariable(0);
+  const auto x = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    angle->setValue(x[i & 4095][0]);
+    distance->setValue(x[i & 4095][1]);
+    engine->process();
+    benchmark::DoNotOptimize(out->getValue());
+    ++i;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_FuzzyliteSteering28Rules);
+
+void episodeSteps(benchmark::State& state, Backend backend) {
+  Scenario s = fig36();
+  s.world.backend = backend;
+  const auto world = makeWorld(s.world);
+  FuzzyController controller(s.controller.fuzzy);
+  constexpr long kSteps = 1000;
+  for (auto _ : state) {
+    world->reset(s.start);
+    double sum = 0.0;
+    runEpisode(*world, controller, kSteps, [&](const StepView& v) { sum += v.after.ballDistanceCm; });
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kSteps);
+  state.SetLabel("steps/s = items_per_second (sense, fuzzy act, step)");
+}
+void BM_KinematicSteps(benchmark::State& state) { episodeSteps(state, Backend::Kinematic); }
+void BM_Box2DSteps(benchmark::State& state) { episodeSteps(state, Backend::Box2D); }
+BENCHMARK(BM_KinematicSteps);
+BENCHMARK(BM_Box2DSteps);
+
+}  // namespace
+
+BENCHMARK_MAIN();
