@@ -6,5 +6,9 @@ add_library(gnplab_controllers
   fuzzy/linguistic_variable.cpp
   fuzzy/membership.cpp
   fuzzy_controller.cpp
+  fuzzy_rl_controller.cpp
+  rl/eligibility_traces.cpp
+  rl/policy.cpp
+  rl/td_learner.cpp
 )
 target_link_libraries(gnplab_controllers PUBLIC gnplab_sim PRIVATE gnplab_warnings)

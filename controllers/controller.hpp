@@ -7,20 +7,10 @@
 #include <string_view>
 
 #include "sim/observation.hpp"
+#include "sim/transition.hpp"
 #include "sim/wheel_command.hpp"
 
 namespace gnplab {
-
-/// One step of experience for online learners (Gymnasium's distinction: a terminated
-/// episode does not bootstrap, a truncated one does).
-struct Transition {
-  const Observation& before;
-  const WheelCommand& command;
-  double reward = 0.0;
-  const Observation& after;
-  bool terminated = false;  ///< the task ended (no bootstrap from `after`)
-  bool truncated = false;   ///< the time limit ended the episode (bootstrap from `after`)
-};
 
 class Controller {
  public:

@@ -6,27 +6,34 @@
 
 namespace gnplab {
 
-MetricsAccumulator::MetricsAccumulator(const MetricsOptions& options, long expectedSteps) : m_options(options) {
+MetricsAccumulator::MetricsAccumulator(const MetricsOptions& options, long expectedSteps)
+    : m_options(options), m_lateFrom(options.lateFromStep > 0 ? options.lateFromStep : expectedSteps / 2 + 1) {
   if (options.windowSteps > 0) m_windows.reserve(static_cast<std::size_t>(expectedSteps / options.windowSteps + 1));
 }
 
 void MetricsAccumulator::add(const Observation& after, const WorldState& state) {
-  m_collisions = state.wallCollisions;
-  m_lastDistance = after.ballDistanceCm;
   const bool desired = isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, m_options.speedTolerance);
   const bool nearWall = after.wallDistanceCm < m_options.wallCloseCm;
-  for (Sums* s : {&m_all, &m_window}) {
-    if (s->steps == 0) s->firstStep = state.step;
+  Sums* spans[3] = {&m_all, &m_window, state.step >= m_lateFrom ? &m_late : nullptr};
+  for (Sums* s : spans) {
+    if (s == nullptr) continue;
+    if (s->steps == 0) {
+      s->firstStep = state.step;
+      s->collisionsAtStart = m_collisions;  // the count before this step
+    }
     ++s->steps;
     s->absAngle += std::abs(after.ballAngleDeg);
     s->desiredSpeed += desired;
     s->wallClose += nearWall;
   }
+  m_collisions = state.wallCollisions;
+  m_lastDistance = after.ballDistanceCm;
   close(m_all, m_total);
+  if (m_late.steps > 0) close(m_late, m_lateMetrics);
   if (m_options.windowSteps > 0 && m_window.steps == m_options.windowSteps) {
     m_windows.emplace_back();
     close(m_window, m_windows.back());
-    m_window = Sums{.collisionsAtStart = m_collisions};
+    m_window = Sums{};
   }
 }
 
@@ -34,7 +41,7 @@ void MetricsAccumulator::finish() {
   if (m_options.windowSteps > 0 && m_window.steps > 0) {
     m_windows.emplace_back();
     close(m_window, m_windows.back());
-    m_window = Sums{.collisionsAtStart = m_collisions};
+    m_window = Sums{};
   }
 }
 

@@ -11,6 +11,7 @@ struct MetricsOptions {
   double wallCloseCm = 15.0;    ///< a step is "close to a wall" below this distance, cm (SPEC §5)
   double speedTolerance = 0.25; ///< |speed − table speed| counted as desired, cm/step [ours]: half the table's spacing
   long windowSteps = 0;         ///< window length for per-window metrics, steps; 0 = no windows
+  long lateFromStep = 0;        ///< first step of the "late" span (after learning); 0 = the second half
 };
 
 /// Metrics over a span of steps, each sampled on the observation after the step.
@@ -35,6 +36,9 @@ class MetricsAccumulator {
   void finish();
 
   const SpanMetrics& total() const { return m_total; }
+  /// The steps from lateFromStep on: what a learner holds after learning.
+  const SpanMetrics& late() const { return m_lateMetrics; }
+  long lateFromStep() const { return m_lateFrom; }
   const std::vector<SpanMetrics>& windows() const { return m_windows; }
 
  private:
@@ -51,6 +55,9 @@ class MetricsAccumulator {
   MetricsOptions m_options;
   Sums m_all;
   Sums m_window;
+  Sums m_late;
+  long m_lateFrom;
+  SpanMetrics m_lateMetrics;
   long m_collisions = 0;
   double m_lastDistance = 0.0;
   SpanMetrics m_total;

@@ -2,6 +2,7 @@ include(GoogleTest)
 add_executable(gnplab_tests
   sim/angles_test.cpp
   sim/metrics_test.cpp
+  sim/reward_test.cpp
   sim/sensors_test.cpp
   sim/trace_test.cpp
   sim/wheel_command_test.cpp
@@ -11,12 +12,15 @@ add_executable(gnplab_tests
   controllers/fuzzy/fuzzy_system_test.cpp
   controllers/fuzzy/membership_test.cpp
   controllers/fuzzy_pursuit_test.cpp
+  controllers/fuzzy_rl_test.cpp
+  controllers/rl/td_learner_test.cpp
   render/plot_test.cpp
   render/png_test.cpp
   render/trace_image_test.cpp
   tools/cli_test.cpp
   tools/fuzzy_config_test.cpp
   tools/json_writer_test.cpp
+  tools/q_table_file_test.cpp
   tools/scenario_test.cpp
 )
 target_link_libraries(gnplab_tests PRIVATE gnplab_tools GTest::gtest_main PkgConfig::FUZZYLITE gnplab_warnings)

@@ -4,10 +4,12 @@ add_library(gnplab_tools
   gnplab/config_node.cpp
   gnplab/fuzzy_config.cpp
   gnplab/pictures.cpp
+  gnplab/q_table_file.cpp
   gnplab/run_scenario.cpp
   gnplab/scenario.cpp
+  gnplab/sweep.cpp
 )
-target_link_libraries(gnplab_tools PUBLIC gnplab_evolution gnplab_render gnplab_controllers gnplab_sim yaml-cpp
+target_link_libraries(gnplab_tools PUBLIC gnplab_evolution gnplab_render gnplab_controllers gnplab_sim yaml-cpp OpenMP::OpenMP_CXX
                                    PRIVATE gnplab_warnings)
 
 add_executable(gnplab gnplab/main.cpp)

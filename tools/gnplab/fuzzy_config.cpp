@@ -17,7 +17,7 @@ MembershipShape readShape(const ConfigNode& n) {
   return MembershipShape::Triangle;
 }
 
-LinguisticVariable readVariable(const ConfigNode& n) {
+LinguisticVariable readVariableNode(const ConfigNode& n) {
   if (!n.isMap()) n.failHere("expected a mapping with name, range and terms");
   n.require("name");
   const std::string name = n.text("name", "");
@@ -154,10 +154,12 @@ FuzzyRule parseRule(const ConfigNode& item, const std::vector<LinguisticVariable
 
 }  // namespace
 
+LinguisticVariable readLinguisticVariable(const ConfigNode& node) { return readVariableNode(node); }
+
 FuzzySystem readFuzzySystem(const ConfigNode& node, const std::string& name) {
   const FuzzyAnd andMethod = node.choice("and", "min", {"min", "product"}) == "product" ? FuzzyAnd::Product : FuzzyAnd::Minimum;
   std::vector<LinguisticVariable> inputs;
-  for (const ConfigNode& v : node.sequence("inputs")) inputs.push_back(readVariable(v));
+  for (const ConfigNode& v : node.sequence("inputs")) inputs.push_back(readVariableNode(v));
   if (inputs.empty() || inputs.size() > FuzzySystem::kMaxInputs) node.fail("inputs", "expected a list of 1 to 3 input variables");
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {

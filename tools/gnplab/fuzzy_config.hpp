@@ -26,4 +26,7 @@ namespace gnplab {
 ///     - if ball_angle_deg is NL and ball_distance_cm is NEAR then turn_deg is Zero with 0.5
 FuzzySystem readFuzzySystem(const ConfigNode& node, const std::string& name);
 
+/// One linguistic variable: {name, range: [min, max], terms: [{name, shape, points}]}.
+LinguisticVariable readLinguisticVariable(const ConfigNode& node);
+
 }  // namespace gnplab

@@ -18,6 +18,7 @@
 #include "tools/gnplab/pictures.hpp"
 #include "tools/gnplab/run_scenario.hpp"
 #include "tools/gnplab/scenario.hpp"
+#include "tools/gnplab/sweep.hpp"
 
 namespace {
 
@@ -35,6 +36,7 @@ commands:
   run SCENARIO.yaml --out DIR     run a scenario and write its numbers and pictures into DIR
   validate SCENARIO.yaml...       check scenario files without running them
   render TRACE.csv... --out PNG   redraw saved traces (several: one image, a legend)
+  sweep SCENARIO.yaml... --out DIR     many seeds (and backends) in parallel: mean and spread
   export-fll SCENARIO.yaml --out DIR   write the scenario's fuzzy systems as fuzzylite FLL
   help [COMMAND]                  show help (also: gnplab COMMAND --help)
 
@@ -91,6 +93,26 @@ constexpr const char* kExportFllHelp = R"(usage: gnplab export-fll SCENARIO.yaml
 Writes every fuzzy system of the scenario's controller as DIR/NAME.fll (steering.fll,
 speed.fll) in fuzzylite's FLL format: a Takagi-Sugeno engine with Constant outputs and the
 WeightedAverage defuzzifier, which computes the same centre of mass as gnplab.
+)";
+
+constexpr const char* kSweepHelp = R"(usage: gnplab sweep SCENARIO.yaml [SCENARIO.yaml...] --out DIR [options]
+
+Runs every scenario for several seeds (and backends) in parallel and writes into DIR:
+  sweep.csv      one row per run: scenario, backend, seed and its metrics
+  sweep.json     per scenario and backend: mean and sample standard deviation of each metric
+                 (late_mean_abs_ball_angle_deg: from metrics.late_from_step on)
+  windows_ball_angle.png/.csv   the per-window mean |angle from ball|, averaged over seeds
+Results are the same whatever the thread count: every run is a pure function of its
+scenario, backend and seed.
+
+options:
+  --out DIR                 output folder (required)
+  --seeds N                 seeds per scenario and backend (default 10)
+  --first-seed S            the first seed (default 1)
+  --backend kinematic|box2d|both   backends to run (default: each scenario's own)
+  --steps N                 override run.steps
+  --threads N               worker threads (default: all cores)
+  --quiet                   print nothing but errors
 )";
 
 struct UsageError : std::runtime_error {
@@ -294,6 +316,65 @@ int cmdValidate(const std::vector<std::string>& args) {
   return status;
 }
 
+int cmdSweep(const std::vector<std::string>& args) {
+  SweepOptions options;
+  std::optional<std::filesystem::path> out;
+  ArgReader reader(args);
+  while (const std::string* arg = reader.next()) {
+    const std::string& a = *arg;
+    if (isHelp(a)) {
+      std::cout << kSweepHelp;
+      return kExitOk;
+    } else if (a == "--out") {
+      out = reader.value();
+    } else if (a == "--seeds") {
+      options.seeds = parseInteger<int>(a, reader.value());
+      if (options.seeds < 1) throw UsageError("--seeds: expected at least 1");
+    } else if (a == "--first-seed") {
+      options.firstSeed = parseInteger<std::uint64_t>(a, reader.value());
+    } else if (a == "--steps") {
+      options.steps = parseInteger<long>(a, reader.value());
+      if (*options.steps < 1) throw UsageError("--steps: expected at least 1");
+    } else if (a == "--threads") {
+      options.threads = parseInteger<int>(a, reader.value());
+      if (options.threads < 1) throw UsageError("--threads: expected at least 1");
+    } else if (a == "--backend") {
+      const std::string& name = reader.value();
+      if (name == "both") {
+        options.backends = {Backend::Kinematic, Backend::Box2D};
+      } else if (const auto b = parseBackend(name)) {
+        options.backends = {*b};
+      } else {
+        throw UsageError("--backend: expected kinematic, box2d or both, got '" + name + "'");
+      }
+    } else if (a == "--quiet") {
+      options.quiet = true;
+    } else if (isOption(a)) {
+      unknownOption(a, "sweep");
+    } else {
+      options.scenarioPaths.push_back(a);
+    }
+  }
+  if (options.scenarioPaths.empty()) throw UsageError("sweep: missing SCENARIO.yaml (see gnplab sweep --help)");
+  if (!out) throw UsageError("sweep: missing --out DIR (see gnplab sweep --help)");
+  const SweepResult result = runSweep(options);
+  auto written = writeSweepOutputs(result, *out);
+  int status = kExitOk;
+  try {
+    const auto pictures = writeSweepPictures(result, *out);
+    written.insert(written.end(), pictures.begin(), pictures.end());
+  } catch (const RenderError& e) {
+    std::cerr << "gnplab: error: cannot draw the pictures: " << e.what() << "\n"
+              << "gnplab: the numeric outputs were written to " << out->string() << '\n';
+    status = kExitFailure;
+  }
+  if (!options.quiet) {
+    std::cout << sweepTable(result);
+    for (const auto& path : written) std::cout << path.string() << '\n';
+  }
+  return status;
+}
+
 int cmdExportFll(const std::vector<std::string>& args) {
   std::optional<std::string> scenarioPath;
   std::optional<std::filesystem::path> out;
@@ -341,12 +422,14 @@ int dispatch(const std::vector<std::string>& argv) {
   if (command == "validate") return cmdValidate(rest);
   if (command == "render") return cmdRender(rest);
   if (command == "export-fll") return cmdExportFll(rest);
+  if (command == "sweep") return cmdSweep(rest);
   if (command == "help") {
     const std::string topic = rest.empty() ? "" : rest[0];
     std::cout << (topic == "run"        ? kRunHelp
                   : topic == "validate" ? kValidateHelp
                   : topic == "render"   ? kRenderHelp
                   : topic == "export-fll" ? kExportFllHelp
+                  : topic == "sweep"      ? kSweepHelp
                                         : kMainHelp);
     return kExitOk;
   }

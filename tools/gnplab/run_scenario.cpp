@@ -6,6 +6,7 @@
 #include "sim/number_text.hpp"
 #include "tools/gnplab/atomic_file.hpp"
 #include "tools/gnplab/json_writer.hpp"
+#include "tools/gnplab/q_table_file.hpp"
 
 namespace gnplab {
 
@@ -26,7 +27,7 @@ RunResult runScenario(const Scenario& scenario) {
   trace.start(world->state());
 
   const auto t0 = std::chrono::steady_clock::now();
-  runEpisode(*world, *controller, scenario.steps, [&](const StepView& v) {
+  runEpisode(*world, *controller, scenario.steps, scenario.reward, [&](const StepView& v) {
     trace.record(v.state, v.command);
     metrics.add(v.after, v.state);
   });
@@ -36,6 +37,10 @@ RunResult runScenario(const Scenario& scenario) {
   RunResult result;
   result.trace = trace.take();
   result.total = metrics.total();
+  result.late = metrics.late();
+  if (const auto* rl = dynamic_cast<const FuzzyRlController*>(controller.get()); rl != nullptr && rl->params().learn) {
+    result.qTableYaml = qTableYaml(*rl);
+  }
   result.windows = metrics.windows();
   result.wallTimeS = std::chrono::duration<double>(t1 - t0).count();
   return result;
@@ -61,12 +66,16 @@ std::string summaryJson(const Scenario& scenario, const RunResult& result) {
       .field("scenario_file", scenario.sourcePath)
       .field("backend", backendName(scenario.world.backend))
       .field("controller", controllerTypeName(scenario.controller.type))
+      .field("reward", rewardName(scenario.reward.kind))
       .field("seed", scenario.seed)
       .field("steps", scenario.steps)
       .field("wall_time_s", result.wallTimeS)
       .field("steps_per_second", result.wallTimeS > 0 ? static_cast<double>(scenario.steps) / result.wallTimeS : 0.0);
   json.key("metrics").beginObject();
   writeSpan(json, result.total);
+  json.endObject();
+  json.key("late_metrics").beginObject().field("from_step", result.late.startStep).field("steps", result.late.steps);
+  writeSpan(json, result.late);
   json.endObject();
   if (scenario.metrics.windowSteps > 0) {
     json.field("window_steps", scenario.metrics.windowSteps);
@@ -109,6 +118,7 @@ std::vector<std::filesystem::path> writeRunOutputs(const Scenario& scenario, con
   };
   if (scenario.output.traceCsv) write("trace.csv", traceToCsv(result.trace));
   if (scenario.metrics.windowSteps > 0) write("windows.csv", windowsCsv(result.windows));
+  if (!result.qTableYaml.empty()) write("q_table.yaml", result.qTableYaml);
   if (scenario.output.summaryJson) write("summary.json", summaryJson(scenario, result));
   return written;
 }

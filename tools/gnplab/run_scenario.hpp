@@ -23,7 +23,9 @@ void applyOverrides(Scenario& scenario, const RunOverrides& overrides);
 struct RunResult {
   Trace trace;
   SpanMetrics total;
+  SpanMetrics late;                 ///< from metrics.late_from_step on
   std::vector<SpanMetrics> windows;
+  std::string qTableYaml;           ///< the learned table, when the controller learns
   double wallTimeS = 0.0;  ///< time of the episode itself, s
 };
 

@@ -5,6 +5,7 @@
 
 #include "tools/gnplab/config_node.hpp"
 #include "tools/gnplab/fuzzy_config.hpp"
+#include "tools/gnplab/q_table_file.hpp"
 
 namespace gnplab {
 
@@ -96,11 +97,60 @@ WiredFuzzySystem readWiredFuzzySystem(const ConfigNode& parent, std::string_view
   }
 }
 
-ControllerSpec readController(const ConfigNode& n, const Field& f) {
+TdAlgorithm parseAlgorithm(const std::string& name) {
+  if (name == "sarsa") return TdAlgorithm::Sarsa;
+  if (name == "q_learning") return TdAlgorithm::QLearning;
+  if (name == "watkins_q_lambda") return TdAlgorithm::WatkinsQLambda;
+  return TdAlgorithm::SarsaLambda;
+}
+
+void readFuzzyRl(const ConfigNode& n, const Field& f, const std::string& source, ControllerSpec& c) {
+  FuzzyRlParams& p = c.fuzzyRl;
+  p.wheelSeparationCm = f.wheelSeparationCm;
+  p.mode = n.choice("mode", "fuzzy_rl", {"fuzzy_rl", "fuzzified_input"}) == "fuzzified_input" ? FuzzyRlMode::FuzzifiedInput
+                                                                                                : FuzzyRlMode::FuzzyRl;
+  n.require("state");
+  const ConfigNode stateNode = n.map("state");
+  p.state = readLinguisticVariable(stateNode);
+  const auto observed = parseObservationSource(p.state->name());
+  if (!observed) stateNode.fail("name", "'" + p.state->name() + "' is not an observation quantity (see README)");
+  p.source = *observed;
+  if (n.has("actions_deg")) {
+    p.actionsDeg.clear();
+    for (const ConfigNode& a : n.sequence("actions_deg")) p.actionsDeg.push_back(a.asNumber(-180, 180));
+    if (p.actionsDeg.empty()) n.fail("actions_deg", "expected at least one action");
+  }
+  p.speed = n.number("speed", p.speed, -f.maxWheelSpeed, f.maxWheelSpeed);
+  p.td.algorithm = parseAlgorithm(n.choice("algorithm", "sarsa_lambda", {"sarsa", "sarsa_lambda", "q_learning", "watkins_q_lambda"}));
+  p.td.alpha = n.number("alpha", p.td.alpha, 0.0, 1.0);
+  p.td.gamma = n.number("gamma", p.td.gamma, 0.0, 1.0);
+  p.td.lambda = n.number("lambda", p.td.lambda, 0.0, 1.0);
+  p.td.traces = n.choice("traces", "accumulating", {"accumulating", "replacing"}) == "replacing" ? TraceKind::Replacing
+                                                                                               : TraceKind::Accumulating;
+  const std::string policy = n.choice("policy", "epsilon_greedy", {"greedy", "epsilon_greedy", "softmax"});
+  p.policy.kind = policy == "greedy" ? PolicyKind::Greedy : policy == "softmax" ? PolicyKind::Softmax : PolicyKind::EpsilonGreedy;
+  p.policy.epsilon = n.number("epsilon", p.policy.epsilon, 0.0, 1.0);
+  p.policy.temperature = n.number("temperature", p.policy.temperature, 1e-6, 1e6);
+  p.learn = n.flag("learn", p.learn);
+  if (n.has("q_table")) {
+    const std::filesystem::path file = n.text("q_table", "");
+    c.qTablePath = (file.is_absolute() ? file : std::filesystem::path(source).parent_path() / file).string();
+    try {
+      p.initialTable = readQTable(c.qTablePath, p);
+    } catch (const ConfigError& e) {
+      n.fail("q_table", std::string("cannot use the trained table: ") + e.what());
+    }
+  }
+}
+
+ControllerSpec readController(const ConfigNode& n, const Field& f, const std::string& source) {
   ControllerSpec c;
-  const std::string type = n.choice("type", "chase", {"constant", "chase", "fuzzy"});
+  const std::string type = n.choice("type", "chase", {"constant", "chase", "fuzzy", "fuzzy_rl"});
   c.fuzzy.wheelSeparationCm = f.wheelSeparationCm;
-  if (type == "fuzzy") {
+  if (type == "fuzzy_rl") {
+    c.type = ControllerType::FuzzyRl;
+    readFuzzyRl(n, f, source, c);
+  } else if (type == "fuzzy") {
     c.type = ControllerType::Fuzzy;
     c.fuzzy.steering = readWiredFuzzySystem(n, "steering");
     if (n.has("speed")) c.fuzzy.speed = readWiredFuzzySystem(n, "speed");
@@ -125,6 +175,7 @@ MetricsOptions readMetrics(const ConfigNode& n) {
   m.wallCloseCm = n.number("wall_close_cm", m.wallCloseCm, 0.0, kHuge);
   m.speedTolerance = n.number("speed_tolerance", m.speedTolerance, 0.0, kHuge);
   m.windowSteps = n.integer("window_steps", m.windowSteps, 0, std::numeric_limits<long>::max());
+  m.lateFromStep = n.integer("late_from_step", m.lateFromStep, 0, std::numeric_limits<long>::max());
   n.finish();
   return m;
 }
@@ -167,7 +218,10 @@ Scenario readScenario(const ConfigNode& root, const std::string& source) {
   s.description = root.text("description", "");
   s.world = readWorld(root.map("world"), root.map("field"));
   s.start = readStart(root.map("start"), s.world.field);
-  s.controller = readController(root.map("controller"), s.world.field);
+  s.controller = readController(root.map("controller"), s.world.field, source);
+  const ConfigNode task = root.map("task");
+  s.reward.kind = *parseReward(task.choice("reward", "none", {"none", "ball_pursuit"}));
+  task.finish();
   const ConfigNode run = root.map("run");
   s.steps = run.integer("steps", s.steps, 1, 100'000'000);
   s.seed = static_cast<std::uint64_t>(run.integer("seed", static_cast<long long>(s.seed), 0, std::numeric_limits<long long>::max()));
@@ -192,6 +246,7 @@ std::string_view controllerTypeName(ControllerType type) {
     case ControllerType::Constant: return "constant";
     case ControllerType::Chase: return "chase";
     case ControllerType::Fuzzy: return "fuzzy";
+    case ControllerType::FuzzyRl: return "fuzzy_rl";
   }
   return "?";
 }
@@ -201,6 +256,7 @@ std::unique_ptr<Controller> makeController(const Scenario& scenario) {
     case ControllerType::Constant: return std::make_unique<ConstantController>(scenario.controller.constant);
     case ControllerType::Chase: return std::make_unique<ChaseController>(scenario.controller.chase);
     case ControllerType::Fuzzy: return std::make_unique<FuzzyController>(scenario.controller.fuzzy);
+    case ControllerType::FuzzyRl: return std::make_unique<FuzzyRlController>(scenario.controller.fuzzyRl);
   }
   return nullptr;
 }

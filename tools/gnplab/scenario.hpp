@@ -8,16 +8,18 @@
 #include "controllers/chase_controller.hpp"
 #include "controllers/constant_controller.hpp"
 #include "controllers/fuzzy_controller.hpp"
+#include "controllers/fuzzy_rl_controller.hpp"
 #include "render/plot.hpp"
 #include "render/trace_image.hpp"
 #include "sim/metrics.hpp"
+#include "sim/reward.hpp"
 #include "sim/world_factory.hpp"
 
 namespace gnplab {
 
 inline constexpr int kScenarioFormatVersion = 1;
 
-enum class ControllerType { Constant, Chase, Fuzzy };
+enum class ControllerType { Constant, Chase, Fuzzy, FuzzyRl };
 
 /// Which controller drives the robot, and the parameters of each kind.
 struct ControllerSpec {
@@ -25,6 +27,8 @@ struct ControllerSpec {
   ConstantParams constant;
   ChaseParams chase;
   FuzzyControllerParams fuzzy;
+  FuzzyRlParams fuzzyRl;
+  std::string qTablePath;  ///< the trained table fuzzyRl started from ("" = none)
 };
 
 /// What a run writes into its output folder.
@@ -48,6 +52,7 @@ struct Scenario {
   WorldConfig world;
   StartState start;
   ControllerSpec controller;
+  RewardFunction reward;    ///< task.reward: what online learners learn from
   long steps = 1000;
   std::uint64_t seed = 1;
   MetricsOptions metrics;
@@ -62,7 +67,7 @@ Scenario parseScenario(const std::string& text, const std::string& displayName);
 
 /// A fresh controller as the scenario describes it.
 std::unique_ptr<Controller> makeController(const Scenario& scenario);
-/// "constant", "chase" or "fuzzy".
+/// "constant", "chase", "fuzzy" or "fuzzy_rl".
 std::string_view controllerTypeName(ControllerType type);
 
 }  // namespace gnplab

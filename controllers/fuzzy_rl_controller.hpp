@@ -1,0 +1,69 @@
+#pragma once
+/// Learning ball pursuit with a fuzzified input (SPEC §3.2, §3.3):
+///  - Algorithm 2a, RL with fuzzified input: the state is the fuzzy set of largest degree;
+///    its ε-greedy action is applied as is.
+///  - Algorithm 2b, Fuzzy-RL: every set with a non-zero degree proposes an action — the main
+///    (largest-degree) set by the policy, the others greedily — and the heading change is the
+///    centre of mass Σ μᵢ·angle(aᵢ) / Σ μᵢ. Only the main state–action pair is learned.
+/// Both drive at a constant speed with the turn from the RL action set.
+#include <optional>
+#include <vector>
+
+#include "controllers/controller.hpp"
+#include "controllers/fuzzy/linguistic_variable.hpp"
+#include "controllers/rl/policy.hpp"
+#include "controllers/rl/td_learner.hpp"
+#include "sim/observation_source.hpp"
+#include "sim/random.hpp"
+
+namespace gnplab {
+
+enum class FuzzyRlMode {
+  FuzzifiedInput,  ///< Algorithm 2a
+  FuzzyRl,         ///< Algorithm 2b
+};
+
+struct FuzzyRlParams {
+  FuzzyRlMode mode = FuzzyRlMode::FuzzyRl;
+  std::optional<LinguisticVariable> state;                  ///< the fuzzified input; its terms are the states
+  ObservationSource source = ObservationSource::BallAngle;  ///< what the input reads
+  std::vector<double> actionsDeg{0, 1, -1, 5, -5, 25, -25}; ///< heading changes, degrees/step (SPEC §1.2)
+  double speed = 0.6;                                       ///< constant forward speed, cm/step (§3.3.3)
+  TdParams td;
+  PolicyParams policy;                                      ///< ε-greedy with ε = 0.1 by default
+  bool learn = true;                                        ///< update the table from rewards
+  std::optional<std::vector<double>> initialTable;          ///< a trained table to start from
+  double wheelSeparationCm = 6.8;
+};
+
+class FuzzyRlController final : public Controller {
+ public:
+  /// Throws std::invalid_argument without a state variable, without actions, or with an
+  /// initial table of the wrong size.
+  explicit FuzzyRlController(FuzzyRlParams params);
+
+  /// New episode: the policy's generator is reseeded and the traces cleared; the table is kept.
+  void reset(std::uint64_t seed) override;
+  WheelCommand act(const Observation& observation) override;
+  void learn(const Transition& transition) override;
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<FuzzyRlController>(*this); }
+  std::string_view name() const override { return "fuzzy_rl"; }
+
+  const TdLearner& learner() const { return m_learner; }
+  const FuzzyRlParams& params() const { return m_params; }
+  /// The heading change (degrees) the last act() commanded.
+  double lastTurnDeg() const { return m_lastTurn; }
+
+ private:
+  int mainState(const Observation& o, std::array<double, LinguisticVariable::kMaxTerms>& degrees) const;
+
+  FuzzyRlParams m_params;
+  TdLearner m_learner;
+  Rng m_rng;
+  int m_state = 0;          ///< the main state of the pending step
+  int m_action = 0;         ///< its action
+  bool m_chosen = false;    ///< learn() already chose the action for the next act()
+  double m_lastTurn = 0.0;
+};
+
+}  // namespace gnplab

@@ -1,0 +1,27 @@
+#pragma once
+/// Action selection over one row of a Q-table, with a seeded generator.
+#include <cstdint>
+#include <span>
+
+#include "sim/random.hpp"
+
+namespace gnplab {
+
+enum class PolicyKind {
+  Greedy,         ///< always a best action (ties broken at random)
+  EpsilonGreedy,  ///< a uniformly random action with probability ε, else greedy
+  Softmax,        ///< P(a) ∝ exp(Q(a)/τ)
+};
+
+struct PolicyParams {
+  PolicyKind kind = PolicyKind::EpsilonGreedy;
+  double epsilon = 0.1;      ///< exploration rate (SPEC §3: 0.1)
+  double temperature = 1.0;  ///< τ of softmax
+};
+
+/// A best action of a row; ties go to a random one among them.
+int greedyAction(std::span<const double> q, Rng& rng);
+/// The policy's action for a row.
+int selectAction(std::span<const double> q, const PolicyParams& policy, Rng& rng);
+
+}  // namespace gnplab

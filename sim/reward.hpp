@@ -1,0 +1,50 @@
+#pragma once
+/// Task reward functions: named pieces a scenario selects, never baked into a controller.
+#include <optional>
+#include <string_view>
+
+#include "sim/observation.hpp"
+
+namespace gnplab {
+
+enum class RewardKind {
+  None,        ///< no reward: controllers do not learn
+  BallPursuit, ///< SPEC §3.1 (Pseudo code 7, Appendix A)
+};
+
+/// "none", "ball_pursuit".
+std::string_view rewardName(RewardKind kind);
+std::optional<RewardKind> parseReward(std::string_view name);
+
+/// SPEC §3.1: with the old and new angle from ball (degrees), if both are negative and the
+/// new is larger, or both positive and the new smaller, r = 30·(1 − new/old); otherwise 10
+/// if |new| < 1°, else 0.
+constexpr double ballPursuitReward(double oldAngleDeg, double newAngleDeg) {
+  const bool closerFromLeft = oldAngleDeg < 0 && newAngleDeg < 0 && newAngleDeg > oldAngleDeg;
+  const bool closerFromRight = oldAngleDeg > 0 && newAngleDeg > 0 && newAngleDeg < oldAngleDeg;
+  if (closerFromLeft || closerFromRight) return 30.0 * (1.0 - newAngleDeg / oldAngleDeg);
+  return (newAngleDeg < 1.0 && newAngleDeg > -1.0) ? 10.0 : 0.0;
+}
+
+struct RewardFunction {
+  RewardKind kind = RewardKind::None;
+
+  /// The reward of the step from `before` to `after`.
+  constexpr double operator()(const Observation& before, const Observation& after) const {
+    switch (kind) {
+      case RewardKind::None: return 0.0;
+      case RewardKind::BallPursuit: return ballPursuitReward(before.ballAngleDeg, after.ballAngleDeg);
+    }
+    return 0.0;
+  }
+};
+
+inline std::string_view rewardName(RewardKind kind) { return kind == RewardKind::BallPursuit ? "ball_pursuit" : "none"; }
+
+inline std::optional<RewardKind> parseReward(std::string_view name) {
+  if (name == "none") return RewardKind::None;
+  if (name == "ball_pursuit") return RewardKind::BallPursuit;
+  return std::nullopt;
+}
+
+}  // namespace gnplab

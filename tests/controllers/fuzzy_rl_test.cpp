@@ -1,0 +1,129 @@
+// Algorithms 2a and 2b (SPEC §3.2–3.4): unit checks of how they act, and a short seeded
+// behaviour test that Fuzzy-RL learns ball pursuit.
+#include "controllers/fuzzy_rl_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sim/episode.hpp"
+#include "tools/gnplab/scenario.hpp"
+
+namespace gnplab {
+
+namespace {
+
+const Scenario& fuzzyRlScenario() {
+  static const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/sec3_3_fuzzy_rl.yaml");
+  return s;
+}
+
+FuzzyRlParams greedyWithTable(FuzzyRlMode mode, const std::vector<std::pair<int, int>>& bestActions) {
+  FuzzyRlParams p = fuzzyRlScenario().controller.fuzzyRl;
+  p.mode = mode;
+  p.policy.kind = PolicyKind::Greedy;
+  std::vector<double> q(static_cast<std::size_t>(p.state->size()) * p.actionsDeg.size(), 0.0);
+  for (const auto& [state, action] : bestActions) q[static_cast<std::size_t>(state) * p.actionsDeg.size() + static_cast<std::size_t>(action)] = 1.0;
+  p.initialTable = q;
+  return p;
+}
+
+double turnAt(FuzzyRlController& c, double angle) {
+  Observation o;
+  o.ballAngleDeg = angle;
+  c.act(o);
+  return c.lastTurnDeg();
+}
+
+struct Learning {
+  double late = 0.0;         ///< mean |angle| from step 1001 on
+};
+
+Learning learn(FuzzyRlMode mode, std::uint64_t seed, long steps, bool learning = true) {
+  Scenario s = fuzzyRlScenario();
+  s.controller.fuzzyRl.mode = mode;
+  s.controller.fuzzyRl.learn = learning;
+  const auto world = makeWorld(s.world);
+  FuzzyRlController c(s.controller.fuzzyRl);
+  world->reset(s.start);
+  c.reset(seed);
+  Learning out;
+  long lateSteps = 0;
+  runEpisode(*world, c, steps, s.reward, [&](const StepView& v) {
+    if (v.state.step > 1000) out.late += std::abs(v.after.ballAngleDeg), ++lateSteps;
+  });
+  out.late /= static_cast<double>(lateSteps);
+  return out;
+}
+
+}  // namespace
+
+TEST(FuzzyRl, FuzzifiedInputAppliesTheStrongestSetsActionAsIs) {
+  // States NL NM NS ZE PS PM PL = 0..6; actions 0 +1 −1 +5 −5 +25 −25 = 0..6.
+  FuzzyRlController c(greedyWithTable(FuzzyRlMode::FuzzifiedInput, {{3, 3}, {2, 5}}));
+  c.reset(1);
+  EXPECT_EQ(turnAt(c, 0.0), 5.0);     // ZE → +5
+  EXPECT_EQ(turnAt(c, -14.0), 25.0);  // NS (0.93) beats ZE (0.07) → +25, no blending
+}
+
+TEST(FuzzyRl, FuzzyRlBlendsTheProposalsOfEveryFiringSet) {
+  FuzzyRlController c(greedyWithTable(FuzzyRlMode::FuzzyRl, {{2, 3}, {3, 0}}));
+  c.reset(1);
+  // −7.5°: NS 0.5 proposes +5, ZE 0.5 proposes 0 → (0.5·5 + 0.5·0) / 1 = 2.5.
+  EXPECT_DOUBLE_EQ(turnAt(c, -7.5), 2.5);
+  // −12°: NS 0.8 (+5), ZE 0.2 (0) → 4.
+  EXPECT_DOUBLE_EQ(turnAt(c, -12.0), 4.0);
+}
+
+TEST(FuzzyRl, OnlyTheMainPairLearnsAndLearningCanBeOff) {
+  FuzzyRlParams p = fuzzyRlScenario().controller.fuzzyRl;
+  FuzzyRlController c(p);
+  c.reset(3);
+  Observation before, after;
+  before.ballAngleDeg = -12.0;  // main state NS (2)
+  after.ballAngleDeg = -6.0;
+  const WheelCommand cmd = c.act(before);
+  c.learn(Transition{before, cmd, 10.0, after, false, false});
+  for (int s = 0; s < 7; ++s) {
+    for (int a = 0; a < 7; ++a) {
+      if (s != 2) {
+        EXPECT_EQ(c.learner().q(s, a), 0.0) << s << "," << a;
+      }
+    }
+  }
+  double learned = 0.0;
+  for (int a = 0; a < 7; ++a) learned += c.learner().q(2, a);
+  EXPECT_DOUBLE_EQ(learned, 0.1 * 10.0);  // α·δ·e with δ = 10 and e = 1
+  p.learn = false;
+  FuzzyRlController frozen(p);
+  frozen.reset(3);
+  const WheelCommand cmd2 = frozen.act(before);
+  frozen.learn(Transition{before, cmd2, 10.0, after, false, false});
+  for (double v : frozen.learner().table()) EXPECT_EQ(v, 0.0);
+}
+
+TEST(FuzzyRl, SameSeedSameRunOtherSeedOtherRun) {
+  const Learning a = learn(FuzzyRlMode::FuzzyRl, 7, 1200);
+  const Learning b = learn(FuzzyRlMode::FuzzyRl, 7, 1200);
+  const Learning c = learn(FuzzyRlMode::FuzzyRl, 8, 1200);
+  EXPECT_EQ(a.late, b.late);
+  EXPECT_NE(a.late, c.late);
+}
+
+TEST(FuzzyRl, LearnsBallPursuitAndBeatsRlWithFuzzifiedInput) {
+  // The thesis (Fig. 3.11, 3.13): the windowed mean |angle| drops sharply, then Fuzzy-RL holds
+  // about 5° and RL with fuzzified input about 15°. Five seeds of 3000 steps on the kinematic
+  // model; measured means: late 2b ≈ 8°, late 2a ≈ 22°, the same controller not learning ≈ 90°.
+  double lateFuzzyRl = 0.0, lateFuzzified = 0.0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Learning fr = learn(FuzzyRlMode::FuzzyRl, seed, 3000);
+    const Learning fi = learn(FuzzyRlMode::FuzzifiedInput, seed, 3000);
+    const Learning untrained = learn(FuzzyRlMode::FuzzyRl, seed, 3000, /*learning=*/false);
+    EXPECT_GT(untrained.late, 45.0) << "seed " << seed << ": without learning the robot does not pursue";
+    EXPECT_LT(fr.late, 20.0) << "seed " << seed;
+    lateFuzzyRl += fr.late / 5.0;
+    lateFuzzified += fi.late / 5.0;
+  }
+  EXPECT_LT(lateFuzzyRl, 12.0);
+  EXPECT_LT(lateFuzzyRl, lateFuzzified);
+}
+
+}  // namespace gnplab
