@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_executable(gnplab_tests
   sim/angles_test.cpp
+  sim/inner_loop_alloc_test.cpp
   sim/metrics_test.cpp
   sim/reward_test.cpp
   sim/sensors_test.cpp

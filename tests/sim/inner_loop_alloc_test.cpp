@@ -1,0 +1,79 @@
+// "The inner loop is sacred" (DESIGN.md): an evaluation step — sense, act, step the world,
+// reward, learn, record — allocates nothing. Global operator new is replaced in this test
+// binary to count the allocations made on this thread while counting is switched on.
+// (Box2D takes its memory through its own pooled allocator, not operator new, so this
+// measures the kinematic backend: the inner loop of evolution.)
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <new>
+
+#include "sim/episode.hpp"
+#include "sim/metrics.hpp"
+#include "sim/trace.hpp"
+#include "tools/gnplab/scenario.hpp"
+
+namespace {
+thread_local bool g_counting = false;
+thread_local long g_allocations = 0;
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return ::operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace gnplab {
+
+namespace {
+
+long allocationsDuringEpisode(const std::string& scenarioFile, long steps) {
+  Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/" + scenarioFile);
+  s.world.backend = Backend::Kinematic;
+  s.metrics.windowSteps = 50;
+  const auto world = makeWorld(s.world);
+  const auto controller = makeController(s);
+  world->reset(s.start);
+  controller->reset(s.seed);
+  TraceRecorder trace(steps);
+  MetricsAccumulator metrics(s.metrics, steps);
+  g_allocations = 0;
+  g_counting = true;
+  runEpisode(*world, *controller, steps, s.reward, [&](const StepView& v) {
+    trace.record(v.state, v.command);
+    metrics.add(v.after, v.state);
+  });
+  g_counting = false;
+  return g_allocations;
+}
+
+}  // namespace
+
+TEST(InnerLoop, ACountedAllocationIsSeen) {
+  static int* volatile escaped = nullptr;  // a use the optimiser cannot remove
+  g_allocations = 0;
+  g_counting = true;
+  escaped = new int(3);
+  g_counting = false;
+  delete escaped;
+  EXPECT_EQ(g_allocations, 1);
+}
+
+TEST(InnerLoop, FuzzyPursuitStepsAllocateNothing) {
+  EXPECT_EQ(allocationsDuringEpisode("fig3_6_fuzzy_pursuit.yaml", 3000), 0);
+}
+
+TEST(InnerLoop, LearningFuzzyRlStepsAllocateNothing) {
+  EXPECT_EQ(allocationsDuringEpisode("sec3_3_fuzzy_rl.yaml", 3000), 0);
+  EXPECT_EQ(allocationsDuringEpisode("sec3_3_rl_fuzzified_input.yaml", 3000), 0);
+}
+
+TEST(InnerLoop, ChaseStepsAllocateNothing) { EXPECT_EQ(allocationsDuringEpisode("default.yaml", 3000), 0); }
+
+}  // namespace gnplab
