@@ -22,16 +22,25 @@ double tickLabelWidth(const Field& f) {
 
 TraceImageLayout::TraceImageLayout(const Field& field, const TraceImageOptions& options, int layerCount)
     : m_field(field), m_scale(options.pxPerCm) {
-  m_wall = std::max(4.0, 0.8 * m_scale);
   const double textH = Canvas::textHeight(kText);
   const double ticks = options.grid ? tickLabelWidth(field) + kGap : 0.0;
-  m_left = std::ceil(kGap + textH + kGap + ticks + m_wall);  // whole pixels: grid lines land on pixel rows
+  const auto margins = [&](double scale) {
+    m_wall = std::max(4.0, 0.8 * scale);
+    m_left = std::ceil(kGap + textH + kGap + ticks + m_wall);  // whole pixels: grid lines land on pixel rows
+    return m_left + m_wall + kGap + textH + kGap;               // left + right
+  };
+  if (options.widthPx > 0) {
+    // The scale that fills the requested width: the margins grow with the wall bars, so
+    // iterate (it settles in two or three rounds) and keep the largest scale that fits.
+    for (int i = 0; i < 4; ++i) m_scale = std::max(0.05, (options.widthPx - margins(m_scale)) / field.widthCm);
+    while (m_scale > 0.05 && margins(m_scale) + field.widthCm * m_scale > options.widthPx) m_scale *= 0.999;
+  }
+  const double right = margins(m_scale) - m_left;
   m_top = std::ceil(kGap + textH + kGap + m_wall);
-  const double right = m_wall + kGap + textH + kGap;
   const double pitchBottom = m_top + field.heightCm * m_scale;
   m_footerTop = pitchBottom + m_wall + kGap + (options.grid ? textH + kGap : 0.0) + textH + kGap;
   const int footerLines = (options.caption.empty() ? 0 : 1) + (layerCount > 1 ? layerCount : 0);
-  m_width = static_cast<int>(std::ceil(m_left + field.widthCm * m_scale + right));
+  m_width = options.widthPx > 0 ? options.widthPx : static_cast<int>(std::ceil(m_left + field.widthCm * m_scale + right));
   m_height = static_cast<int>(std::ceil(m_footerTop + footerLines * kLine + kGap));
 }
 

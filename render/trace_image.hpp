@@ -22,6 +22,7 @@ struct TraceLayer {
 
 struct TraceImageOptions {
   double pxPerCm = 4.0;        ///< scale: the 220 × 180 cm pitch is 880 × 720 px at 4
+  int widthPx = 0;             ///< if > 0, the image width in pixels: the scale is chosen to fill it
   double dotRadiusPx = 1.5;    ///< radius of a trail dot
   int dotEvery = 1;            ///< draw every n-th row of a trace
   bool grid = true;            ///< 10 cm grid, stronger every 50 cm, with cm ticks

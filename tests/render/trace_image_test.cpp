@@ -103,6 +103,15 @@ TEST(TraceImage, ScaleIsAnOption) {
   const TraceLayer layer{&t, ""};
   const Image image = renderTraceImage(context, field, {&layer, 1}, small);
   EXPECT_EQ(image.width, a.width());
+  for (const int width : {300, 640, 1234}) {
+    TraceImageOptions fixed;
+    fixed.widthPx = width;
+    const TraceImageLayout layout(field, fixed, 1);
+    EXPECT_EQ(layout.width(), width);
+    EXPECT_LE(layout.toPixel({220, 0}).x() + layout.wallThicknessPx(), width) << "the pitch fits";
+    EXPECT_GT(layout.toPixel({220, 0}).x() + layout.wallThicknessPx(), width - 60) << "and fills the width";
+    EXPECT_EQ(renderTraceImage(context, field, {&layer, 1}, fixed).width, width);
+  }
 }
 
 TEST(TraceImage, ThreadsWithTheirOwnContextsDrawTheSameImage) {

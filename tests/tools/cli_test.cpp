@@ -208,6 +208,12 @@ TEST_F(Cli, RenderRedrawsSavedTracesIntoOneImage) {
   ASSERT_EQ(two.status, 0) << two.output;
   const gnplab::Image image = readPng(both);
   EXPECT_LT(image.width, 600);  // 440 px of pitch at 2 px/cm plus margins
+  const fs::path early = dir / "early.png";
+  const Result segment = runGnplab("render " + (dir / "kinematic" / "trace.csv").string() + " --from 0 --to 30 --width-px 500 --out " +
+                                   early.string());
+  ASSERT_EQ(segment.status, 0) << segment.output;
+  EXPECT_EQ(readPng(early).width, 500);
+  EXPECT_EQ(runGnplab("render " + (dir / "kinematic" / "trace.csv").string() + " --from 500 --to 900 --out x.png").status, 2);
   EXPECT_EQ(runGnplab("render --out x.png").status, 2);
   EXPECT_EQ(runGnplab("render /no/such.csv --out x.png").status, 2);
   const fs::path badCsv = write("bad.csv", "step,x\n");

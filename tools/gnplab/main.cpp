@@ -5,12 +5,14 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "controllers/fuzzy/fll_export.hpp"
+#include "render/offscreen_context.hpp"
 #include "render/render_error.hpp"
 #include "render/trace_image.hpp"
 #include "tools/gnplab/atomic_file.hpp"
@@ -84,6 +86,8 @@ options:
                         trace's folder name for trace.csv, else the file name)
   --caption TEXT        a line under the pitch
   --px-per-cm N         scale (default 4: the pitch is 880 x 720 px)
+  --width-px N          image width instead: the scale is chosen to fill it
+  --from STEP, --to STEP   draw only the steps in this range (e.g. early learning)
   --scenario S.yaml     take the pitch size and render settings from a scenario
   -h, --help            show this help
 )";
@@ -233,6 +237,8 @@ int cmdRender(const std::vector<std::string>& args) {
   std::optional<std::filesystem::path> out;
   std::optional<std::string> scenarioPath;
   std::optional<double> pxPerCm;
+  std::optional<int> widthPx;
+  long from = 0, to = std::numeric_limits<long>::max();
   std::string caption;
   ArgReader reader(args);
   while (const std::string* arg = reader.next()) {
@@ -251,6 +257,13 @@ int cmdRender(const std::vector<std::string>& args) {
     } else if (a == "--px-per-cm") {
       pxPerCm = parseNumber(a, reader.value());
       if (!(*pxPerCm >= 0.5 && *pxPerCm <= 100.0)) throw UsageError("--px-per-cm: expected a number in [0.5, 100]");
+    } else if (a == "--width-px") {
+      widthPx = parseInteger<int>(a, reader.value());
+      if (*widthPx < 200 || *widthPx > OffscreenContext::kMaxSide) throw UsageError("--width-px: expected 200 to 16384");
+    } else if (a == "--from") {
+      from = parseInteger<long>(a, reader.value());
+    } else if (a == "--to") {
+      to = parseInteger<long>(a, reader.value());
     } else if (isOption(a)) {
       unknownOption(a, "render");
     } else {
@@ -269,6 +282,8 @@ int cmdRender(const std::vector<std::string>& args) {
     options = scenario.render.trace;
   }
   if (pxPerCm) options.pxPerCm = *pxPerCm;
+  if (widthPx) options.widthPx = *widthPx;
+  if (from > to) throw UsageError("render: --from is after --to");
   options.caption = caption;
 
   std::vector<Trace> loaded;
@@ -281,6 +296,8 @@ int cmdRender(const std::vector<std::string>& args) {
     } catch (const std::runtime_error& e) {
       throw UsageError(e.what());
     }
+    std::erase_if(loaded.back().rows, [&](const TraceRow& r) { return r.step < from || r.step > to; });
+    if (loaded.back().rows.empty()) throw UsageError(path + ": no steps between --from and --to");
   }
   std::vector<TraceLayer> layers;
   for (std::size_t i = 0; i < traces.size(); ++i) {

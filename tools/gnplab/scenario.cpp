@@ -194,6 +194,8 @@ RenderSpec readRender(const ConfigNode& n) {
   RenderSpec r;
   TraceImageOptions& t = r.trace;
   t.pxPerCm = n.number("px_per_cm", t.pxPerCm, 0.5, 100.0);
+  t.widthPx = static_cast<int>(n.integer("width_px", 0, 0, OffscreenContext::kMaxSide));
+  if (t.widthPx > 0 && t.widthPx < 200) n.fail("width_px", "expected 0 (use px_per_cm) or at least 200 pixels");
   t.dotRadiusPx = n.number("dot_radius_px", t.dotRadiusPx, 0.25, 50.0);
   t.dotEvery = static_cast<int>(n.integer("dot_every", t.dotEvery, 1, 1'000'000));
   t.grid = n.flag("grid", t.grid);
