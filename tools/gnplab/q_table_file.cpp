@@ -54,7 +54,7 @@ std::vector<double> readQTable(const std::string& path, const FuzzyRlParams& par
   if (root.integer("version", 0, 0, 1000) != kQTableFormatVersion) {
     root.fail("version", "this gnplab reads Q-table version " + std::to_string(kQTableFormatVersion));
   }
-  (void)root.text("algorithm", "");
+  (void)root.text("algorithm", "");       // informational: read so that finish() accepts them
   (void)root.text("state_variable", "");
   const std::vector<ConfigNode> states = root.sequence("states");
   if (states.size() != static_cast<std::size_t>(params.state->size())) {

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Regenerates the figures under docs/ that README.md shows, from the shipped scenarios.
+# Run after tools/setup.sh; writes its working files under out/docs/.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+G=build/gnplab
+W=out/docs
+mkdir -p "$W" docs
+
+$G run scenarios/default.yaml --out "$W/default" --quiet
+$G run scenarios/default.yaml --out "$W/default_box2d" --backend box2d --quiet
+cp "$W/default/trace.png" docs/default_trace.png
+cp "$W/default/windows_ball_angle.png" docs/default_windows_ball_angle.png
+$G render "$W/default/trace.csv" "$W/default_box2d/trace.csv" --label kinematic --label box2d \
+  --caption "default: kinematic vs box2d" --out docs/default_kinematic_vs_box2d.png
+
+$G run scenarios/fig3_6_fuzzy_pursuit.yaml --out "$W/fig3_6" --quiet
+$G run scenarios/fig3_6_fuzzy_pursuit.yaml --out "$W/fig3_6_box2d" --backend box2d --quiet
+cp "$W/fig3_6/trace.png" docs/fig3_6_fuzzy_pursuit.png
+cp "$W/fig3_6_box2d/trace.png" docs/fig3_6_fuzzy_pursuit_box2d.png
+
+$G sweep scenarios/sec3_3_rl_fuzzified_input.yaml scenarios/sec3_3_fuzzy_rl.yaml --seeds 10 --backend both \
+  --out "$W/sec3_3_sweep" --quiet
+cp "$W/sec3_3_sweep/windows_ball_angle.png" docs/sec3_3_sweep_windows.png
+$G run scenarios/sec3_3_rl_fuzzified_input.yaml --out "$W/sec3_3_2a" --quiet
+$G run scenarios/sec3_3_fuzzy_rl.yaml --out "$W/sec3_3_2b" --quiet
+$G render "$W/sec3_3_2a/trace.csv" "$W/sec3_3_2b/trace.csv" --label "2a RL with fuzzified input" \
+  --label "2b Fuzzy-RL" --from 0 --to 400 --width-px 700 \
+  --caption "sec3_3 | kinematic | seed 1 | steps 0-400: early learning" --out docs/sec3_3_early_learning.png
+$G run scenarios/sec3_3_fuzzy_rl_moving_ball.yaml --out "$W/sec3_3_moving" --quiet
+cp "$W/sec3_3_moving/trace.png" docs/sec3_3_fuzzy_rl_moving_ball.png
+echo "docs/ figures regenerated" >&2
