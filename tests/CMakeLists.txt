@@ -1,7 +1,6 @@
 include(GoogleTest)
 add_executable(gnplab_tests
   sim/angles_test.cpp
-  sim/inner_loop_alloc_test.cpp
   sim/metrics_test.cpp
   sim/reward_test.cpp
   sim/sensors_test.cpp
@@ -32,6 +31,16 @@ if(GNPLAB_SANITIZE)
   set(GNPLAB_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
 gtest_discover_tests(gnplab_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GNPLAB_TEST_ENV}")
+
+# The allocation-counting test replaces global operator new, so it has an executable of its
+# own (the replacement must not reach OSMesa/LLVM in the main suite). Sanitizer builds replace
+# operator new themselves: there the test is not built.
+if(NOT GNPLAB_SANITIZE)
+  add_executable(gnplab_alloc_tests sim/inner_loop_alloc_test.cpp)
+  target_link_libraries(gnplab_alloc_tests PRIVATE gnplab_tools GTest::gtest_main gnplab_warnings)
+  target_compile_definitions(gnplab_alloc_tests PRIVATE GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(gnplab_alloc_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 if(GNPLAB_BUILD_BENCHMARKS)
   add_executable(gnplab_bench bench/gnplab_bench.cpp)
