@@ -35,12 +35,12 @@ constexpr const char* kMainHelp = R"(gnplab - Genetic Network Programming with F
 usage: gnplab <command> [options]
 
 commands:
-  run SCENARIO.yaml --out DIR     run a scenario and write its numbers and pictures into DIR
-  validate SCENARIO.yaml...       check scenario files without running them
-  render TRACE.csv... --out PNG   redraw saved traces (several: one image, a legend)
-  sweep SCENARIO.yaml... --out DIR     many seeds (and backends) in parallel: mean and spread
-  export-fll SCENARIO.yaml --out DIR   write the scenario's fuzzy systems as fuzzylite FLL
-  help [COMMAND]                  show help (also: gnplab COMMAND --help)
+  run SCENARIO.yaml --out DIR           run a scenario and write its numbers and pictures into DIR
+  validate SCENARIO.yaml...             check scenario files without running them
+  render TRACE.csv... --out PNG         redraw saved traces (several: one image, a legend)
+  sweep SCENARIO.yaml... --out DIR      many seeds (and backends) in parallel: mean and spread
+  export-fll SCENARIO.yaml --out DIR    write the scenario's fuzzy systems as fuzzylite FLL
+  help [COMMAND]                        show help (also: gnplab COMMAND --help)
 
 exit status: 0 success, 1 the run failed, 2 bad command line or invalid input.
 The scenario format and every key's default are documented in README.md.
