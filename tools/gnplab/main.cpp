@@ -165,6 +165,21 @@ T parseInteger(std::string_view option, std::string_view text) {
   return value;
 }
 
+/// Draw the pictures once the numbers are written: a drawing failure is reported, keeps the
+/// numbers and makes the exit status 1.
+template <class Draw>
+int drawPictures(Draw&& draw, const std::filesystem::path& out, std::vector<std::filesystem::path>& written) {
+  try {
+    const auto pictures = draw();
+    written.insert(written.end(), pictures.begin(), pictures.end());
+    return kExitOk;
+  } catch (const RenderError& e) {
+    std::cerr << "gnplab: error: cannot draw the pictures: " << e.what() << "\n"
+              << "gnplab: the numeric outputs were written to " << out.string() << '\n';
+    return kExitFailure;
+  }
+}
+
 int cmdRun(const std::vector<std::string>& args) {
   std::optional<std::string> scenarioPath;
   std::optional<std::filesystem::path> out;
@@ -209,15 +224,7 @@ int cmdRun(const std::vector<std::string>& args) {
   }
   const RunResult result = runScenario(scenario);
   auto written = writeRunOutputs(scenario, result, *out);
-  int status = kExitOk;
-  try {
-    const auto pictures = writeRunPictures(scenario, result, *out);
-    written.insert(written.end(), pictures.begin(), pictures.end());
-  } catch (const RenderError& e) {
-    std::cerr << "gnplab: error: cannot draw the pictures: " << e.what() << "\n"
-              << "gnplab: the numeric outputs were written to " << out->string() << '\n';
-    status = kExitFailure;
-  }
+  const int status = drawPictures([&] { return writeRunPictures(scenario, result, *out); }, *out, written);
   if (!quiet) {
     const SpanMetrics& m = result.total;
     std::fprintf(stderr,
@@ -376,15 +383,7 @@ int cmdSweep(const std::vector<std::string>& args) {
   if (!out) throw UsageError("sweep: missing --out DIR (see gnplab sweep --help)");
   const SweepResult result = runSweep(options);
   auto written = writeSweepOutputs(result, *out);
-  int status = kExitOk;
-  try {
-    const auto pictures = writeSweepPictures(result, *out);
-    written.insert(written.end(), pictures.begin(), pictures.end());
-  } catch (const RenderError& e) {
-    std::cerr << "gnplab: error: cannot draw the pictures: " << e.what() << "\n"
-              << "gnplab: the numeric outputs were written to " << out->string() << '\n';
-    status = kExitFailure;
-  }
+  const int status = drawPictures([&] { return writeSweepPictures(result, *out); }, *out, written);
   if (!options.quiet) {
     std::cout << sweepTable(result);
     for (const auto& path : written) std::cout << path.string() << '\n';
