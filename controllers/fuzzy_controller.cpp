@@ -5,15 +5,7 @@
 namespace gnplab {
 
 WiredFuzzySystem::WiredFuzzySystem(FuzzySystem s) : system(std::move(s)) {
-  for (const LinguisticVariable& v : system.inputs()) {
-    const auto source = parseObservationSource(v.name());
-    if (!source) {
-      std::string names;
-      for (const auto& info : kObservationSources) names += (names.empty() ? "" : ", ") + std::string(info.name);
-      throw std::invalid_argument("input '" + v.name() + "' is not an observation quantity (expected one of: " + names + ")");
-    }
-    sources.push_back(*source);
-  }
+  for (const LinguisticVariable& v : system.inputs()) sources.push_back(requireObservationSource(v.name(), "input"));
 }
 
 double WiredFuzzySystem::evaluate(const Observation& o) const {

@@ -25,13 +25,7 @@ void FuzzyRlController::reset(std::uint64_t seed) {
 }
 
 int FuzzyRlController::mainState(const Observation& o, std::array<double, LinguisticVariable::kMaxTerms>& degrees) const {
-  const double x = observationValue(o, m_params.source);
-  m_params.state->fuzzify(x, degrees);
-  int best = 0;
-  for (int i = 1; i < m_params.state->size(); ++i) {
-    if (degrees[static_cast<std::size_t>(i)] > degrees[static_cast<std::size_t>(best)]) best = i;
-  }
-  return best;
+  return m_params.state->strongestTerm(observationValue(o, m_params.source), degrees);
 }
 
 WheelCommand FuzzyRlController::act(const Observation& observation) {
@@ -62,11 +56,8 @@ void FuzzyRlController::learn(const Transition& t) {
   if (!m_params.learn) return;
   std::array<double, LinguisticVariable::kMaxTerms> degrees{};
   const int next = mainState(t.after, degrees);
-  const auto row = m_learner.row(next);
-  const int nextAction = t.terminated ? 0 : selectAction(row, m_params.policy, m_rng);
-  bool greedy = true;
-  for (double v : row) greedy = greedy && v <= row[static_cast<std::size_t>(nextAction)];
-  m_learner.update(m_state, m_action, t.reward, next, nextAction, t.terminated, greedy);
+  const int nextAction = t.terminated ? 0 : selectAction(m_learner.row(next), m_params.policy, m_rng);
+  m_learner.update(m_state, m_action, t.reward, next, nextAction, t.terminated);
   if (t.terminated || t.truncated) {
     m_learner.beginEpisode();
     m_chosen = false;

@@ -28,32 +28,30 @@ void MetricsAccumulator::add(const Observation& after, const WorldState& state) 
   }
   m_collisions = state.wallCollisions;
   m_lastDistance = after.ballDistanceCm;
-  close(m_all, m_total);
-  if (m_late.steps > 0) close(m_late, m_lateMetrics);
-  if (m_options.windowSteps > 0 && m_window.steps == m_options.windowSteps) {
-    m_windows.emplace_back();
-    close(m_window, m_windows.back());
-    m_window = Sums{};
-  }
+  if (m_options.windowSteps > 0 && m_window.steps == m_options.windowSteps) closeWindow();
 }
 
 void MetricsAccumulator::finish() {
-  if (m_options.windowSteps > 0 && m_window.steps > 0) {
-    m_windows.emplace_back();
-    close(m_window, m_windows.back());
-    m_window = Sums{};
-  }
+  if (m_options.windowSteps > 0 && m_window.steps > 0) closeWindow();
 }
 
-void MetricsAccumulator::close(const Sums& s, SpanMetrics& out) const {
+void MetricsAccumulator::closeWindow() {
+  m_windows.push_back(close(m_window));  // within the reserved capacity: no allocation
+  m_window = Sums{};
+}
+
+SpanMetrics MetricsAccumulator::close(const Sums& s) const {
+  SpanMetrics out;
+  if (s.steps == 0) return out;
+  const auto n = static_cast<double>(s.steps);
   out.startStep = s.firstStep;
   out.steps = s.steps;
-  const double n = s.steps > 0 ? static_cast<double>(s.steps) : 1.0;
   out.meanAbsBallAngleDeg = s.absAngle / n;
   out.desiredSpeedFraction = static_cast<double>(s.desiredSpeed) / n;
   out.wallCloseSteps = s.wallClose;
   out.wallCollisions = m_collisions - s.collisionsAtStart;
   out.finalBallDistanceCm = m_lastDistance;
+  return out;
 }
 
 }  // namespace gnplab

@@ -35,10 +35,10 @@ class MetricsAccumulator {
   /// Close the last, possibly partial, window (call once at the end of an episode).
   void finish();
 
-  const SpanMetrics& total() const { return m_total; }
+  /// Every step so far.
+  SpanMetrics total() const { return close(m_all); }
   /// The steps from lateFromStep on: what a learner holds after learning.
-  const SpanMetrics& late() const { return m_lateMetrics; }
-  long lateFromStep() const { return m_lateFrom; }
+  SpanMetrics late() const { return close(m_late); }
   const std::vector<SpanMetrics>& windows() const { return m_windows; }
 
  private:
@@ -50,17 +50,17 @@ class MetricsAccumulator {
     long collisionsAtStart = 0;
     long firstStep = 1;
   };
-  void close(const Sums& sums, SpanMetrics& out) const;
+  /// The metrics of a span (all zero for a span with no steps).
+  SpanMetrics close(const Sums& sums) const;
+  void closeWindow();
 
   MetricsOptions m_options;
   Sums m_all;
   Sums m_window;
   Sums m_late;
   long m_lateFrom;
-  SpanMetrics m_lateMetrics;
   long m_collisions = 0;
   double m_lastDistance = 0.0;
-  SpanMetrics m_total;
   std::vector<SpanMetrics> m_windows;
 };
 

@@ -3,6 +3,8 @@
 /// input (a fuzzy variable, an RL state) without code.
 #include <array>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "sim/observation.hpp"
@@ -43,6 +45,15 @@ constexpr std::optional<ObservationSource> parseObservationSource(std::string_vi
     if (info.name == name) return info.source;
   }
   return std::nullopt;
+}
+
+/// The source with a scenario name; throws std::invalid_argument, "<role> '<name>' is not an
+/// observation quantity", listing the valid names.
+inline ObservationSource requireObservationSource(std::string_view name, std::string_view role) {
+  if (const auto source = parseObservationSource(name)) return *source;
+  std::string names;
+  for (const auto& info : kObservationSources) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  throw std::invalid_argument(std::string(role) + " '" + std::string(name) + "' is not an observation quantity (expected one of: " + names + ")");
 }
 
 /// The value of a quantity in an observation.

@@ -50,7 +50,7 @@ FuzzySystem::FuzzySystem(std::string name, std::vector<LinguisticVariable> input
       full = full && m_rules[r].terms[i] != FuzzyRule::kAny;
       cell += static_cast<std::size_t>(std::max(0, m_rules[r].terms[i])) * m_stride[i];
     }
-    if (!full || m_cellRule[cell] >= 0 || cells > 4096) {
+    if (!full || m_cellRule[cell] >= 0) {
       m_cellRule.clear();  // the general rule loop serves
       break;
     }

@@ -1,6 +1,7 @@
 #include "controllers/fuzzy/linguistic_variable.hpp"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 namespace gnplab {
@@ -32,16 +33,17 @@ std::optional<int> LinguisticVariable::termIndex(std::string_view name) const {
 }
 
 int LinguisticVariable::strongestTerm(double x) const {
-  int best = 0;
-  double bestDegree = -1.0;
-  for (std::size_t i = 0; i < m_terms.size(); ++i) {
-    const double d = m_terms[i].membership.degree(x);
-    if (d > bestDegree) {
-      bestDegree = d;
-      best = static_cast<int>(i);
-    }
+  std::array<double, kMaxTerms> degrees;
+  return strongestTerm(x, degrees);
+}
+
+int LinguisticVariable::strongestTerm(double x, std::span<double> out) const {
+  fuzzify(x, out);
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < m_terms.size(); ++i) {
+    if (out[i] > out[best]) best = i;
   }
-  return best;
+  return static_cast<int>(best);
 }
 
 std::optional<double> LinguisticVariable::uncoveredPoint() const {

@@ -37,6 +37,8 @@ class LinguisticVariable {
   }
   /// The term of largest degree at x (ties: the first).
   int strongestTerm(double x) const;
+  /// The same, also leaving every term's degree in out[0 .. size()).
+  int strongestTerm(double x, std::span<double> out) const;
   /// A point of [min, max] where every term has degree 0, if there is one. Exact for
   /// piecewise-linear terms: it checks every breakpoint and every midpoint between them.
   std::optional<double> uncoveredPoint() const;

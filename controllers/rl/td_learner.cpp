@@ -15,6 +15,13 @@ std::string_view tdAlgorithmName(TdAlgorithm algorithm) {
   return "?";
 }
 
+std::optional<TdAlgorithm> parseTdAlgorithm(std::string_view name) {
+  for (TdAlgorithm a : {TdAlgorithm::Sarsa, TdAlgorithm::SarsaLambda, TdAlgorithm::QLearning, TdAlgorithm::WatkinsQLambda}) {
+    if (tdAlgorithmName(a) == name) return a;
+  }
+  return std::nullopt;
+}
+
 TdLearner::TdLearner(int states, int actions, const TdParams& params, double initialQ)
     : m_states(states), m_actions(actions), m_params(params),
       m_q(static_cast<std::size_t>(states) * static_cast<std::size_t>(actions), initialQ),
@@ -27,15 +34,14 @@ void TdLearner::setTable(std::vector<double> q) {
   m_q = std::move(q);
 }
 
-double TdLearner::update(int s, int a, double reward, int sNext, int aNext, bool terminated, bool nextIsGreedy) {
+double TdLearner::update(int s, int a, double reward, int sNext, int aNext, bool terminated) {
   const TdAlgorithm alg = m_params.algorithm;
   const bool offPolicy = alg == TdAlgorithm::QLearning || alg == TdAlgorithm::WatkinsQLambda;
+  const auto next = row(sNext);
+  const double best = *std::max_element(next.begin(), next.end());
+  const bool nextIsGreedy = next[static_cast<std::size_t>(aNext)] == best;  // read before the update
   double target = reward;
-  if (!terminated) {
-    const auto next = row(sNext);
-    const double bootstrap = offPolicy ? *std::max_element(next.begin(), next.end()) : next[static_cast<std::size_t>(aNext)];
-    target += m_params.gamma * bootstrap;
-  }
+  if (!terminated) target += m_params.gamma * (offPolicy ? best : next[static_cast<std::size_t>(aNext)]);
   const double delta = target - m_q[index(s, a)];
   const bool lambda = alg == TdAlgorithm::SarsaLambda || alg == TdAlgorithm::WatkinsQLambda;
   if (!lambda) {

@@ -6,6 +6,7 @@
 /// (SARSA bootstraps from it; Watkins cuts the traces when it is not greedy). A terminated
 /// step does not bootstrap; a truncated one (time limit) does, like any other.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,8 @@ enum class TdAlgorithm { Sarsa, SarsaLambda, QLearning, WatkinsQLambda };
 
 /// "sarsa", "sarsa_lambda", "q_learning", "watkins_q_lambda".
 std::string_view tdAlgorithmName(TdAlgorithm algorithm);
+/// The algorithm with that name, or nothing.
+std::optional<TdAlgorithm> parseTdAlgorithm(std::string_view name);
 
 struct TdParams {
   TdAlgorithm algorithm = TdAlgorithm::SarsaLambda;
@@ -34,9 +37,9 @@ class TdLearner {
 
   /// Start an episode: every trace to zero.
   void beginEpisode() { m_traces.clear(); }
-  /// Learn from one step. `nextIsGreedy`: a′ is a greedy action of s′ (Watkins's test).
+  /// Learn from one step (Watkins's Q(λ) cuts the traces when a′ is not a greedy action of s′).
   /// Returns the TD error δ.
-  double update(int s, int a, double reward, int sNext, int aNext, bool terminated, bool nextIsGreedy);
+  double update(int s, int a, double reward, int sNext, int aNext, bool terminated);
 
   std::span<const double> row(int s) const { return {m_q.data() + static_cast<std::size_t>(s) * m_actions, static_cast<std::size_t>(m_actions)}; }
   double q(int s, int a) const { return m_q[index(s, a)]; }

@@ -97,13 +97,6 @@ WiredFuzzySystem readWiredFuzzySystem(const ConfigNode& parent, std::string_view
   }
 }
 
-TdAlgorithm parseAlgorithm(const std::string& name) {
-  if (name == "sarsa") return TdAlgorithm::Sarsa;
-  if (name == "q_learning") return TdAlgorithm::QLearning;
-  if (name == "watkins_q_lambda") return TdAlgorithm::WatkinsQLambda;
-  return TdAlgorithm::SarsaLambda;
-}
-
 void readFuzzyRl(const ConfigNode& n, const Field& f, const std::string& source, ControllerSpec& c) {
   FuzzyRlParams& p = c.fuzzyRl;
   p.wheelSeparationCm = f.wheelSeparationCm;
@@ -112,16 +105,18 @@ void readFuzzyRl(const ConfigNode& n, const Field& f, const std::string& source,
   n.require("state");
   const ConfigNode stateNode = n.map("state");
   p.state = readLinguisticVariable(stateNode);
-  const auto observed = parseObservationSource(p.state->name());
-  if (!observed) stateNode.fail("name", "'" + p.state->name() + "' is not an observation quantity (see README)");
-  p.source = *observed;
+  try {
+    p.source = requireObservationSource(p.state->name(), "the state variable");
+  } catch (const std::invalid_argument& e) {
+    stateNode.fail("name", e.what());
+  }
   if (n.has("actions_deg")) {
     p.actionsDeg.clear();
     for (const ConfigNode& a : n.sequence("actions_deg")) p.actionsDeg.push_back(a.asNumber(-180, 180));
     if (p.actionsDeg.empty()) n.fail("actions_deg", "expected at least one action");
   }
   p.speed = n.number("speed", p.speed, -f.maxWheelSpeed, f.maxWheelSpeed);
-  p.td.algorithm = parseAlgorithm(n.choice("algorithm", "sarsa_lambda", {"sarsa", "sarsa_lambda", "q_learning", "watkins_q_lambda"}));
+  p.td.algorithm = *parseTdAlgorithm(n.choice("algorithm", "sarsa_lambda", {"sarsa", "sarsa_lambda", "q_learning", "watkins_q_lambda"}));
   p.td.alpha = n.number("alpha", p.td.alpha, 0.0, 1.0);
   p.td.gamma = n.number("gamma", p.td.gamma, 0.0, 1.0);
   p.td.lambda = n.number("lambda", p.td.lambda, 0.0, 1.0);

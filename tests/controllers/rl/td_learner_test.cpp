@@ -53,9 +53,7 @@ double cliffEpisodes(TdLearner& learner, int episodes, Rng& rng) {
       const CliffStep step = cliffStep(s, a);
       total += step.reward;
       const int next = step.terminal ? 0 : selectAction(learner.row(step.next), policy, rng);
-      const auto row = learner.row(step.next);
-      const bool greedy = row[static_cast<std::size_t>(next)] == *std::max_element(row.begin(), row.end());
-      learner.update(s, a, step.reward, step.next, next, step.terminal, greedy);
+      learner.update(s, a, step.reward, step.next, next, step.terminal);
       if (step.terminal) break;
       s = step.next;
       a = next;
@@ -171,7 +169,7 @@ TEST(SparseTraces, EqualTheThesisWholeTableSweep) {
       const int s2 = static_cast<int>(rng.below(states));
       const int a2 = static_cast<int>(rng.below(actions));
       const double r = rng.uniform(-1, 30);
-      sparse.update(s, a, r, s2, a2, false, true);
+      sparse.update(s, a, r, s2, a2, false);
       naive.update(s, a, r, s2, a2);
       s = s2;
       a = a2;
@@ -212,9 +210,9 @@ TEST(TdLearner, TerminationDoesNotBootstrapButTruncationDoes) {
   params.alpha = 1.0;
   params.gamma = 0.5;
   TdLearner a(2, 1, params, 10.0), b(2, 1, params, 10.0);
-  a.update(0, 0, 1.0, 1, 0, /*terminated=*/true, true);
+  a.update(0, 0, 1.0, 1, 0, /*terminated=*/true);
   EXPECT_EQ(a.q(0, 0), 1.0);  // r only
-  b.update(0, 0, 1.0, 1, 0, /*terminated=*/false, true);
+  b.update(0, 0, 1.0, 1, 0, /*terminated=*/false);
   EXPECT_EQ(b.q(0, 0), 6.0);  // r + γ·Q(s′, a′), as for a time limit
 }
 
@@ -222,9 +220,10 @@ TEST(TdLearner, WatkinsCutsTracesAfterAnExploratoryAction) {
   TdParams params;
   params.algorithm = TdAlgorithm::WatkinsQLambda;
   TdLearner l(3, 2, params);
-  l.update(0, 0, 1.0, 1, 0, false, /*nextIsGreedy=*/true);
+  l.setTable({0, 0, 0, 0, 1, 0});   // in state 2, action 0 is greedy and action 1 is not
+  l.update(0, 0, 1.0, 1, 0, false);  // a′ = 0 ties for best in state 1: greedy
   EXPECT_GT(l.activeTraces(), 0u);
-  l.update(1, 0, 1.0, 2, 1, false, /*nextIsGreedy=*/false);
+  l.update(1, 0, 1.0, 2, 1, false);  // a′ = 1 is exploratory in state 2
   EXPECT_EQ(l.activeTraces(), 0u);
   // Q-learning bootstraps from the best next action, not the chosen one.
   TdParams q;
@@ -233,7 +232,7 @@ TEST(TdLearner, WatkinsCutsTracesAfterAnExploratoryAction) {
   q.gamma = 1.0;
   TdLearner ql(2, 2, q);
   ql.setTable({0, 0, 5, -3});
-  ql.update(0, 0, 0.0, 1, 1, false, false);
+  ql.update(0, 0, 0.0, 1, 1, false);
   EXPECT_EQ(ql.q(0, 0), 5.0);
 }
 
