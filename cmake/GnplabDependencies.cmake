@@ -23,6 +23,16 @@ if(NOT TARGET yaml-cpp)
   gnplab_missing("yaml-cpp" libyaml-cpp-dev)
 endif()
 
+find_package(CLI11 2.1 CONFIG QUIET)
+if(NOT TARGET CLI11::CLI11)
+  gnplab_missing("CLI11" libcli11-dev)
+endif()
+
+find_package(nlohmann_json 3.10 CONFIG QUIET)
+if(NOT TARGET nlohmann_json::nlohmann_json)
+  gnplab_missing("nlohmann-json" nlohmann-json3-dev)
+endif()
+
 find_package(PNG QUIET)
 if(NOT TARGET PNG::PNG)
   gnplab_missing("libpng" libpng-dev)

@@ -4,7 +4,7 @@
 
 namespace gnplab {
 
-struct ChaseParams {
+struct ChaseConfig {
   double gain = 0.5;              ///< heading change per degree of angle from ball, deg/deg
   double maxTurnDeg = 25.0;       ///< |heading change| limit, degrees/step (the RL set's largest action)
   double speed = 1.0;             ///< forward speed, cm/step
@@ -13,14 +13,14 @@ struct ChaseParams {
 
 class ChaseController final : public Controller {
  public:
-  explicit ChaseController(const ChaseParams& params) : m_params(params) {}
+  explicit ChaseController(const ChaseConfig& params) : m_params(params) {}
   void reset(std::uint64_t) override {}
   WheelCommand act(const Observation& observation) override;
   std::unique_ptr<Controller> clone() const override { return std::make_unique<ChaseController>(*this); }
   std::string_view name() const override { return "chase"; }
 
  private:
-  ChaseParams m_params;
+  ChaseConfig m_params;
 };
 
 }  // namespace gnplab

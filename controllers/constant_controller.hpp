@@ -4,14 +4,14 @@
 
 namespace gnplab {
 
-struct ConstantParams {
+struct ConstantConfig {
   double leftWheel = 1.0;   ///< cm/step
   double rightWheel = 1.0;  ///< cm/step
 };
 
 class ConstantController final : public Controller {
  public:
-  explicit ConstantController(const ConstantParams& params) : m_command{params.leftWheel, params.rightWheel} {}
+  explicit ConstantController(const ConstantConfig& params) : m_command{params.leftWheel, params.rightWheel} {}
   void reset(std::uint64_t) override {}
   WheelCommand act(const Observation&) override { return m_command; }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<ConstantController>(*this); }

@@ -5,12 +5,16 @@
 #include <cstdint>
 #include <memory>
 #include <string_view>
+#include <vector>
 
+#include "controllers/artefact.hpp"
 #include "sim/observation.hpp"
 #include "sim/transition.hpp"
 #include "sim/wheel_command.hpp"
 
 namespace gnplab {
+
+class FuzzySystem;
 
 class Controller {
  public:
@@ -26,6 +30,10 @@ class Controller {
   virtual std::unique_ptr<Controller> clone() const = 0;
   /// The controller's type name as written in scenarios.
   virtual std::string_view name() const = 0;
+  /// What it learned so far, to be saved (a learning Fuzzy-RL: its Q-table); none by default.
+  virtual std::vector<Artefact> artefacts() const { return {}; }
+  /// The fuzzy systems it evaluates (for export to fuzzylite); none by default.
+  virtual std::vector<const FuzzySystem*> fuzzySystems() const { return {}; }
 };
 
 }  // namespace gnplab

@@ -14,13 +14,19 @@ double WiredFuzzySystem::evaluate(const Observation& o) const {
   return system.evaluate(std::span<const double>(x.data(), sources.size()));
 }
 
-FuzzyController::FuzzyController(FuzzyControllerParams params) : m_params(std::move(params)) {
+FuzzyController::FuzzyController(FuzzyControllerConfig params) : m_params(std::move(params)) {
   if (!m_params.steering) throw std::invalid_argument("a fuzzy controller needs a steering system");
 }
 
 Drive FuzzyController::drive(const Observation& observation) const {
   return {m_params.steering->evaluate(observation),
           m_params.speed ? m_params.speed->evaluate(observation) : m_params.constantSpeed};
+}
+
+std::vector<const FuzzySystem*> FuzzyController::fuzzySystems() const {
+  std::vector<const FuzzySystem*> systems{&m_params.steering->system};
+  if (m_params.speed) systems.push_back(&m_params.speed->system);
+  return systems;
 }
 
 }  // namespace gnplab

@@ -22,7 +22,7 @@ struct WiredFuzzySystem {
   double evaluate(const Observation& o) const;
 };
 
-struct FuzzyControllerParams {
+struct FuzzyControllerConfig {
   std::optional<WiredFuzzySystem> steering;  ///< heading change, degrees/step (positive = left); required
   std::optional<WiredFuzzySystem> speed;     ///< forward speed, cm/step; if absent, constantSpeed
   double constantSpeed = 1.0;                ///< cm/step
@@ -32,17 +32,18 @@ struct FuzzyControllerParams {
 class FuzzyController final : public Controller {
  public:
   /// Throws std::invalid_argument without a steering system.
-  explicit FuzzyController(FuzzyControllerParams params);
+  explicit FuzzyController(FuzzyControllerConfig params);
   void reset(std::uint64_t) override {}
   WheelCommand act(const Observation& observation) override { return toWheels(drive(observation), m_params.wheelSeparationCm); }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<FuzzyController>(*this); }
   std::string_view name() const override { return "fuzzy"; }
+  std::vector<const FuzzySystem*> fuzzySystems() const override;
 
   /// The steering and speed outputs for an observation.
   Drive drive(const Observation& observation) const;
 
  private:
-  FuzzyControllerParams m_params;
+  FuzzyControllerConfig m_params;
 };
 
 }  // namespace gnplab

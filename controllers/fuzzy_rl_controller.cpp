@@ -6,7 +6,7 @@ namespace gnplab {
 
 namespace {
 
-TdLearner makeLearner(const FuzzyRlParams& p) {
+TdLearner makeLearner(const FuzzyRlConfig& p) {
   if (!p.state) throw std::invalid_argument("a Fuzzy-RL controller needs a state variable");
   if (p.actionsDeg.empty()) throw std::invalid_argument("a Fuzzy-RL controller needs at least one action");
   TdLearner learner(p.state->size(), static_cast<int>(p.actionsDeg.size()), p.td);
@@ -16,7 +16,7 @@ TdLearner makeLearner(const FuzzyRlParams& p) {
 
 }  // namespace
 
-FuzzyRlController::FuzzyRlController(FuzzyRlParams params) : m_params(std::move(params)), m_learner(makeLearner(m_params)) {}
+FuzzyRlController::FuzzyRlController(FuzzyRlConfig params) : m_params(std::move(params)), m_learner(makeLearner(m_params)) {}
 
 void FuzzyRlController::reset(std::uint64_t seed) {
   m_rng.reseed(deriveSeed(seed, {0x66727ULL}));  // the controller's own stream of the run seed
@@ -50,6 +50,20 @@ WheelCommand FuzzyRlController::act(const Observation& observation) {
   }
   m_lastTurn = turn;
   return toWheels(Drive{turn, m_params.speed}, m_params.wheelSeparationCm);
+}
+
+std::vector<Artefact> FuzzyRlController::artefacts() const {
+  if (!m_params.learn) return {};
+  QTableArtefact table;
+  table.algorithm = tdAlgorithmName(m_params.td.algorithm);
+  table.stateVariable = m_params.state->name();
+  for (const FuzzyTerm& t : m_params.state->terms()) table.states.push_back(t.name);
+  table.actionsDeg = m_params.actionsDeg;
+  for (int s = 0; s < m_learner.states(); ++s) {
+    const auto row = m_learner.row(s);
+    table.q.insert(table.q.end(), row.begin(), row.end());
+  }
+  return {Artefact{"q_table", std::move(table)}};
 }
 
 void FuzzyRlController::learn(const Transition& t) {

@@ -22,15 +22,17 @@ enum class FuzzyRlMode {
   FuzzifiedInput,  ///< Algorithm 2a
   FuzzyRl,         ///< Algorithm 2b
 };
+inline constexpr std::array<EnumName<FuzzyRlMode>, 2> kFuzzyRlModeNames{
+    {{FuzzyRlMode::FuzzifiedInput, "fuzzified_input"}, {FuzzyRlMode::FuzzyRl, "fuzzy_rl"}}};
 
-struct FuzzyRlParams {
+struct FuzzyRlConfig {
   FuzzyRlMode mode = FuzzyRlMode::FuzzyRl;
   std::optional<LinguisticVariable> state;                  ///< the fuzzified input; its terms are the states
   ObservationSource source = ObservationSource::BallAngle;  ///< what the input reads
   std::vector<double> actionsDeg{0, 1, -1, 5, -5, 25, -25}; ///< heading changes, degrees/step (SPEC §1.2)
   double speed = 0.6;                                       ///< constant forward speed, cm/step (§3.3.3)
-  TdParams td;
-  PolicyParams policy;                                      ///< ε-greedy with ε = 0.1 by default
+  TdConfig td;
+  PolicyConfig policy;                                      ///< ε-greedy with ε = 0.1 by default
   bool learn = true;                                        ///< update the table from rewards
   std::optional<std::vector<double>> initialTable;          ///< a trained table to start from
   double wheelSeparationCm = 6.8;
@@ -40,7 +42,7 @@ class FuzzyRlController final : public Controller {
  public:
   /// Throws std::invalid_argument without a state variable, without actions, or with an
   /// initial table of the wrong size.
-  explicit FuzzyRlController(FuzzyRlParams params);
+  explicit FuzzyRlController(FuzzyRlConfig params);
 
   /// New episode: the policy's generator is reseeded and the traces cleared; the table is kept.
   void reset(std::uint64_t seed) override;
@@ -48,16 +50,18 @@ class FuzzyRlController final : public Controller {
   void learn(const Transition& transition) override;
   std::unique_ptr<Controller> clone() const override { return std::make_unique<FuzzyRlController>(*this); }
   std::string_view name() const override { return "fuzzy_rl"; }
+  /// The Q-table, when the controller learns.
+  std::vector<Artefact> artefacts() const override;
 
   const TdLearner& learner() const { return m_learner; }
-  const FuzzyRlParams& params() const { return m_params; }
+  const FuzzyRlConfig& params() const { return m_params; }
   /// The heading change (degrees) the last act() commanded.
   double lastTurnDeg() const { return m_lastTurn; }
 
  private:
   int mainState(const Observation& o, std::array<double, LinguisticVariable::kMaxTerms>& degrees) const;
 
-  FuzzyRlParams m_params;
+  FuzzyRlConfig m_params;
   TdLearner m_learner;
   Rng m_rng;
   int m_state = 0;          ///< the main state of the pending step

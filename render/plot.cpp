@@ -67,7 +67,7 @@ std::string tickLabel(double value, double step) {
   return buf;
 }
 
-PlotLayout::PlotLayout(const LinePlot& plot, const PlotOptions& options) {
+PlotLayout::PlotLayout(const LinePlot& plot, const PlotConfig& options) {
   Range xs, ys;
   for (const PlotSeries& s : plot.series) {
     for (double v : s.x) xs.add(v);
@@ -102,7 +102,7 @@ Rgba seriesColor(const LinePlot& plot, std::size_t i) {
   return plot.series[i].color.value_or(colors::kSeries[i % colors::kSeries.size()]);
 }
 
-Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotOptions& options) {
+Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotConfig& options) {
   const PlotLayout L(plot, options);
   Canvas canvas(context, options.widthPx, options.heightPx);
   canvas.clear(colors::kPaper);

@@ -35,7 +35,7 @@ struct LinePlot {
   std::optional<double> xMin, xMax, yMin, yMax;  ///< fixed axis ends; default: from the data
 };
 
-struct PlotOptions {
+struct PlotConfig {
   int widthPx = 800;
   int heightPx = 480;
 };
@@ -53,7 +53,7 @@ std::string tickLabel(double value, double step);
 /// Where things land in a plot image. Pixel coordinates: origin top-left, y down.
 class PlotLayout {
  public:
-  PlotLayout(const LinePlot& plot, const PlotOptions& options);
+  PlotLayout(const LinePlot& plot, const PlotConfig& options);
   Eigen::Vector2d toPixel(double x, double y) const;
   const PlotAxis& xAxis() const { return m_x; }
   const PlotAxis& yAxis() const { return m_y; }
@@ -71,7 +71,7 @@ class PlotLayout {
 Rgba seriesColor(const LinePlot& plot, std::size_t i);
 
 /// Draw the plot. Throws RenderError.
-Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotOptions& options = {});
+Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotConfig& options = {});
 
 /// The data behind a plot as CSV: series,x,y (one row per point), then marker rows.
 std::string plotCsv(const LinePlot& plot);

@@ -20,7 +20,7 @@ double tickLabelWidth(const Field& f) {
 
 }  // namespace
 
-TraceImageLayout::TraceImageLayout(const Field& field, const TraceImageOptions& options, int layerCount)
+TraceImageLayout::TraceImageLayout(const Field& field, const TraceImageConfig& options, int layerCount)
     : m_field(field), m_scale(options.pxPerCm) {
   const double textH = Canvas::textHeight(kText);
   const double ticks = options.grid ? tickLabelWidth(field) + kGap : 0.0;
@@ -53,7 +53,7 @@ Rgba ballTrailColor(int layer, int layerCount) {
 }
 
 Image renderTraceImage(OffscreenContext& context, const Field& field, std::span<const TraceLayer> layers,
-                       const TraceImageOptions& options) {
+                       const TraceImageConfig& options) {
   const int n = static_cast<int>(layers.size());
   const TraceImageLayout layout(field, options, n);
   Canvas canvas(context, layout.width(), layout.height());

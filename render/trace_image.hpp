@@ -20,7 +20,7 @@ struct TraceLayer {
   std::string label;  ///< legend text (images with several layers)
 };
 
-struct TraceImageOptions {
+struct TraceImageConfig {
   double pxPerCm = 4.0;        ///< scale: the 220 × 180 cm pitch is 880 × 720 px at 4
   int widthPx = 0;             ///< if > 0, the image width in pixels: the scale is chosen to fill it
   double dotRadiusPx = 1.5;    ///< radius of a trail dot
@@ -34,7 +34,7 @@ struct TraceImageOptions {
 /// Where things land in a trace image. Pixel coordinates: origin top-left, y down.
 class TraceImageLayout {
  public:
-  TraceImageLayout(const Field& field, const TraceImageOptions& options, int layerCount);
+  TraceImageLayout(const Field& field, const TraceImageConfig& options, int layerCount);
 
   int width() const { return m_width; }
   int height() const { return m_height; }
@@ -59,6 +59,6 @@ Rgba ballTrailColor(int layer, int layerCount);
 
 /// Draw the traces on the pitch. Throws RenderError.
 Image renderTraceImage(OffscreenContext& context, const Field& field, std::span<const TraceLayer> layers,
-                       const TraceImageOptions& options);
+                       const TraceImageConfig& options);
 
 }  // namespace gnplab

@@ -27,7 +27,7 @@ struct Box2DWorld::Physics {
   b2Body* ball = nullptr;
 };
 
-Box2DWorld::Box2DWorld(const Field& field, const Box2DParams& params) : m_field(field), m_params(params) {
+Box2DWorld::Box2DWorld(const Field& field, const Box2DConfig& params) : m_field(field), m_params(params) {
   reset(StartState{});
 }
 
@@ -129,8 +129,13 @@ void Box2DWorld::step(const WheelCommand& command) {
     // (Fl + Fr = m·Δv/dt), the difference turns the body (a·(Fr − Fl) = I·Δω/dt). Saturated.
     const double sum = mass * (dl + dr) / (2.0 * dt);
     const double diff = inertia * (dr - dl) / (2.0 * a * a * dt);
-    const double fr = std::clamp(0.5 * (sum + diff), -maxForce, maxForce);
-    const double fl = std::clamp(0.5 * (sum - diff), -maxForce, maxForce);
+    // The two motors share one budget, as a drive with a torque limit does: the turning part is
+    // kept first and the driving part gets what is left, so a saturated robot still steers.
+    const double turn = std::clamp(0.5 * diff, -maxForce, maxForce);
+    const double room = maxForce - std::abs(turn);
+    const double drive = std::clamp(0.5 * sum, -room, room);
+    const double fr = drive + turn;
+    const double fl = drive - turn;
     robot.ApplyForce(f32(fl) * forward, pl, true);
     robot.ApplyForce(f32(fr) * forward, pr, true);
     // The tyres remove sideways slip up to their grip, μ·m·g over the sub-step.
@@ -143,6 +148,19 @@ void Box2DWorld::step(const WheelCommand& command) {
   }
   ++m_state.step;
   readState();
+}
+
+void Box2DWorld::placeBall(const Eigen::Vector2d& positionCm, const Eigen::Vector2d& velocityCmPerStep) {
+  const double rb = m_field.ballRadiusCm();
+  const double x = std::clamp(positionCm.x(), rb, m_field.widthCm - rb);
+  const double y = std::clamp(positionCm.y(), rb, m_field.heightCm - rb);
+  const double s = 1.0 / m_params.cmPerUnit;
+  b2Body& ball = *m_physics->ball;
+  ball.SetTransform(vec(x * s, y * s), 0.0f);
+  ball.SetLinearVelocity(vec(velocityCmPerStep.x() * s / m_params.stepSeconds, velocityCmPerStep.y() * s / m_params.stepSeconds));
+  ball.SetAngularVelocity(0.0f);
+  m_state.ball.position = {x, y};
+  m_state.ball.velocity = velocityCmPerStep;
 }
 
 void Box2DWorld::readState() {

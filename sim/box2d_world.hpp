@@ -10,8 +10,8 @@ namespace gnplab {
 
 /// Physical parameters, realistic FIRA-like defaults [ours]. Lengths stay in cm at this
 /// interface; the world converts with cmPerUnit at the boundary.
-struct Box2DParams {
-  double cmPerUnit = 10.0;            ///< length scale: 1 Box2D unit = 10 cm (ball 0.15, pitch 22 × 18)
+struct Box2DConfig {
+  double cmPerUnit = 5.0;             ///< length scale: 1 Box2D unit = 5 cm (robot 1.5, ball radius 0.3, pitch 44 × 36): Box2D's 0.005-unit slop is then 0.025 cm of overlap
   double stepSeconds = 1.0 / 60.0;    ///< duration of one time step, s
   int subSteps = 4;                   ///< Box2D steps per time step
   int velocityIterations = 8;         ///< solver iterations per sub-step
@@ -28,13 +28,14 @@ struct Box2DParams {
 
 class Box2DWorld final : public World {
  public:
-  Box2DWorld(const Field& field, const Box2DParams& params);
+  Box2DWorld(const Field& field, const Box2DConfig& params);
   ~Box2DWorld() override;
   Box2DWorld(const Box2DWorld&) = delete;
   Box2DWorld& operator=(const Box2DWorld&) = delete;
 
   void reset(const StartState& start) override;
   void step(const WheelCommand& command) override;
+  void placeBall(const Eigen::Vector2d& positionCm, const Eigen::Vector2d& velocityCmPerStep) override;
   const WorldState& state() const override { return m_state; }
   const Field& field() const override { return m_field; }
   std::string_view backendName() const override { return "box2d"; }
@@ -44,7 +45,7 @@ class Box2DWorld final : public World {
   void readState();
 
   Field m_field;
-  Box2DParams m_params;
+  Box2DConfig m_params;
   std::unique_ptr<Physics> m_physics;
   WheelCommand m_target;
   WorldState m_state;

@@ -1,12 +1,14 @@
 #pragma once
-/// The episode loop: sense → act → step → record. A template over the agent and the sink, so
-/// a concrete controller is called without a virtual dispatch and nothing here allocates.
+/// The episode loop: sense → act → step → reward → terminate? → record. A template over the
+/// agent and the sink, so a concrete controller is called without a virtual dispatch and
+/// nothing here allocates.
 #include <utility>
 
 #include "sim/observation.hpp"
 #include "sim/reward.hpp"
-#include "sim/transition.hpp"
 #include "sim/sensors.hpp"
+#include "sim/termination.hpp"
+#include "sim/transition.hpp"
 #include "sim/wheel_command.hpp"
 #include "sim/world.hpp"
 
@@ -19,31 +21,49 @@ struct StepView {
   const Observation& after;     ///< what it observes after the step
   const WorldState& state;      ///< the world after the step
   double reward = 0.0;          ///< the task reward of the step (0 without a reward function)
+  bool terminated = false;      ///< the termination rule ended the episode at this step
 };
 
-/// Run `steps` steps from the world's current state. Agent: `WheelCommand act(const Observation&)`
-/// and, when a reward function is given, `void learn(const Transition&)` after every step (the
-/// last one marked truncated: the time limit, not the task, ends it). Sink: callable with a
-/// StepView. Returns the number of steps run.
+/// How an episode ended.
+struct EpisodeEnd {
+  long steps = 0;           ///< steps run
+  bool terminated = false;  ///< ended by the termination rule (else by the step limit)
+};
+
+/// Run at most `steps` steps from the world's current state. Agent: `WheelCommand
+/// act(const Observation&)` and, when a reward function is given, `void learn(const
+/// Transition&)` after every step: the step where the rule fires is `terminated`, the last
+/// step of the limit `truncated`. Sink: callable with a StepView.
 template <class Agent, class Sink>
-long runEpisode(World& world, Agent& agent, long steps, const RewardFunction& reward, Sink&& sink) {
+EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFunction& reward,
+                      const TerminationRule& termination, Sink&& sink) {
   Observation before = observe(world.state(), world.field());
   for (long t = 0; t < steps; ++t) {
     const WheelCommand command = agent.act(before);
     world.step(command);
     const Observation after = observe(world.state(), world.field());
     const double r = reward(before, after);
-    if (reward.kind != RewardKind::None) agent.learn(Transition{before, command, r, after, false, t + 1 == steps});
-    sink(StepView{before, command, after, world.state(), r});
+    const bool terminated = termination(after);
+    if (reward.kind != RewardKind::None) {
+      agent.learn(Transition{before, command, r, after, terminated, !terminated && t + 1 == steps});
+    }
+    sink(StepView{before, command, after, world.state(), r, terminated});
+    if (terminated) return {t + 1, true};
     before = after;
   }
-  return steps;
+  return {steps, false};
+}
+
+/// An episode that runs to its step limit.
+template <class Agent, class Sink>
+EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFunction& reward, Sink&& sink) {
+  return runEpisode(world, agent, steps, reward, TerminationRule{}, std::forward<Sink>(sink));
 }
 
 /// An episode without learning.
 template <class Agent, class Sink>
-long runEpisode(World& world, Agent& agent, long steps, Sink&& sink) {
-  return runEpisode(world, agent, steps, RewardFunction{}, std::forward<Sink>(sink));
+EpisodeEnd runEpisode(World& world, Agent& agent, long steps, Sink&& sink) {
+  return runEpisode(world, agent, steps, RewardFunction{}, TerminationRule{}, std::forward<Sink>(sink));
 }
 
 }  // namespace gnplab

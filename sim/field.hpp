@@ -24,7 +24,7 @@ struct Field {
   double robotSizeCm = 7.5;        ///< side of the square robot, cm
   double ballDiameterCm = 3.0;     ///< cm
   double wheelSeparationCm = 6.8;  ///< L, distance between the wheel contact points, cm [ours]
-  double maxWheelSpeed = 6.0;      ///< |wheel speed| limit, cm/step [ours]
+  double maxWheelSpeed = 3.0;      ///< |wheel speed| limit, cm/step [ours]: 1.8 m/s at 60 Hz, a MiroSot robot's top speed and the thesis's fastest command
 
   /// Half the robot side: the collision margin of SPEC §1 (3.75 cm).
   double robotHalfCm() const { return 0.5 * robotSizeCm; }

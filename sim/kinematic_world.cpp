@@ -7,8 +7,52 @@
 
 namespace gnplab {
 
-KinematicWorld::KinematicWorld(const Field& field, const KinematicParams& params)
-    : m_field(field), m_params(params) {
+namespace {
+
+constexpr double kSqrt2 = 1.4142135623730951;
+constexpr int kMaxBallSubSteps = 64;  // a 50 cm/step ball against the 7.5 cm robot needs 45
+
+/// How far a disc reaches into a square: depth > 0 is an overlap, and `normal` (unit, world
+/// frame) points from the square towards the disc.
+struct Contact {
+  double depth = -1.0;
+  Eigen::Vector2d normal{1.0, 0.0};
+};
+
+Contact discInSquare(const Eigen::Vector2d& centre, double radius, const Eigen::Vector2d& squareCentre, double cos,
+                     double sin, double half) {
+  const Eigen::Vector2d d = centre - squareCentre;
+  const double lx = cos * d.x() + sin * d.y();  // the disc centre in the square's frame
+  const double ly = -sin * d.x() + cos * d.y();
+  double nx = lx - std::clamp(lx, -half, half);
+  double ny = ly - std::clamp(ly, -half, half);
+  Contact c;
+  const double dist2 = nx * nx + ny * ny;
+  if (dist2 > 1e-24) {
+    if (dist2 >= radius * radius) return c;
+    const double dist = std::sqrt(dist2);
+    nx /= dist;
+    ny /= dist;
+    c.depth = radius - dist;
+  } else {  // the centre is inside the square: out through the nearest side
+    const double px = half - std::abs(lx), py = half - std::abs(ly);
+    if (px < py) {
+      nx = lx >= 0.0 ? 1.0 : -1.0;
+      ny = 0.0;
+      c.depth = radius + px;
+    } else {
+      nx = 0.0;
+      ny = ly >= 0.0 ? 1.0 : -1.0;
+      c.depth = radius + py;
+    }
+  }
+  c.normal = {cos * nx - sin * ny, sin * nx + cos * ny};
+  return c;
+}
+
+}  // namespace
+
+KinematicWorld::KinematicWorld(const Field& field, const KinematicConfig& params) : m_field(field), m_params(params) {
   reset(StartState{});
 }
 
@@ -22,11 +66,39 @@ void KinematicWorld::reset(const StartState& start) {
   m_state.ball.velocity = start.ballVelocity;
 }
 
+void KinematicWorld::placeBall(const Eigen::Vector2d& positionCm, const Eigen::Vector2d& velocityCmPerStep) {
+  m_state.ball.position = positionCm;
+  m_state.ball.velocity = velocityCmPerStep;
+  keepBallInside();
+}
+
 void KinematicWorld::step(const WheelCommand& command) {
   const WheelCommand wheels = saturateWheels(command, m_field.maxWheelSpeed);
+  RobotState& r = m_state.robot;
+  const double heading0 = degToRad(r.headingDeg);
+  const Pose from{r.position, std::cos(heading0), std::sin(heading0)};
   moveRobot(wheels);
-  moveBall();
+  const double heading1 = degToRad(r.headingDeg);
+  const Pose to{r.position, std::cos(heading1), std::sin(heading1)};
+  moveBall(from, to);
+
+  const bool touching = keepRobotInside(r.position, heading1);
+  if (touching && !m_state.touchingWall) ++m_state.wallCollisions;
+  m_state.touchingWall = touching;
+  r.speed = (r.position - from.position).dot(Eigen::Vector2d(to.cos, to.sin));  // what it travelled
   ++m_state.step;
+}
+
+bool KinematicWorld::keepRobotInside(Eigen::Vector2d& position, double headingRad) const {
+  // Half the extent of the rotated square along each axis: its corners stay inside.
+  const double h = m_field.robotHalfCm();
+  const double ex = h * (std::abs(std::cos(headingRad)) + std::abs(std::sin(headingRad)));
+  const double ey = ex;  // a square's extent is the same along both axes
+  position.x() = std::clamp(position.x(), ex, m_field.widthCm - ex);
+  position.y() = std::clamp(position.y(), ey, m_field.heightCm - ey);
+  const double eps = 1e-9;
+  return position.x() <= ex + eps || position.y() <= ey + eps || position.x() >= m_field.widthCm - ex - eps ||
+         position.y() >= m_field.heightCm - ey - eps;
 }
 
 void KinematicWorld::moveRobot(const WheelCommand& wheels) {
@@ -45,57 +117,86 @@ void KinematicWorld::moveRobot(const WheelCommand& wheels) {
     r.position.y() += drive.speed * std::sin(theta);
   }
   r.headingDeg = wrapDeg360(radToDeg(theta1));
-  r.speed = drive.speed;
   r.leftWheel = wheels.left;
   r.rightWheel = wheels.right;
-
-  // Keep the centre at least half a robot from every wall; a new contact is a collision.
-  const double m = m_field.robotHalfCm();
-  r.position.x() = std::clamp(r.position.x(), m, m_field.widthCm - m);
-  r.position.y() = std::clamp(r.position.y(), m, m_field.heightCm - m);
-  const double eps = 1e-9;
-  const bool touching = r.position.x() <= m + eps || r.position.y() <= m + eps ||
-                        r.position.x() >= m_field.widthCm - m - eps || r.position.y() >= m_field.heightCm - m - eps;
-  if (touching && !m_state.touchingWall) ++m_state.wallCollisions;
-  m_state.touchingWall = touching;
+  keepRobotInside(r.position, theta1);
 }
 
-void KinematicWorld::moveBall() {
+void KinematicWorld::keepBallInside() {
+  // The wall stops the ball at contact and reflects its normal velocity (restitution).
   BallState& b = m_state.ball;
-  const RobotState& r = m_state.robot;
   const double rb = m_field.ballRadiusCm();
-
-  b.position += b.velocity;
-
-  // Contact: the robot pushes the ball along its direction of travel and the ball is moved
-  // out to the contact distance along the centre line.
-  const double contact = m_field.robotHalfCm() + rb;
-  const Eigen::Vector2d offset = b.position - r.position;
-  const double dist = offset.norm();
-  if (dist <= contact) {
-    const double theta = degToRad(r.headingDeg);
-    const Eigen::Vector2d heading{std::cos(theta), std::sin(theta)};
-    const Eigen::Vector2d normal = dist > 1e-12 ? Eigen::Vector2d(offset / dist) : heading;
-    b.position = r.position + normal * contact;
-    const Eigen::Vector2d travel = r.speed >= 0.0 ? heading : Eigen::Vector2d(-heading);
-    const double pushed = m_params.kickFactor * std::abs(r.speed);
-    const double along = b.velocity.dot(travel);
-    if (along < pushed) b.velocity += (pushed - along) * travel;
-  }
-
-  // Bounce off the walls.
-  const double lo[2] = {rb, rb};
   const double hi[2] = {m_field.widthCm - rb, m_field.heightCm - rb};
   for (int axis = 0; axis < 2; ++axis) {
     double& p = b.position[axis];
     double& v = b.velocity[axis];
-    if (p < lo[axis]) {
-      p = std::min(2.0 * lo[axis] - p, hi[axis]);
+    if (p < rb) {
+      p = rb;
       v = std::abs(v) * m_params.ballRestitution;
     } else if (p > hi[axis]) {
-      p = std::max(2.0 * hi[axis] - p, lo[axis]);
+      p = hi[axis];
       v = -std::abs(v) * m_params.ballRestitution;
     }
+  }
+}
+
+void KinematicWorld::moveBall(const Pose& from, const Pose& to) {
+  BallState& b = m_state.ball;
+  RobotState& robot = m_state.robot;
+  const double rb = m_field.ballRadiusCm();
+  const double half = m_field.robotHalfCm();
+  const Eigen::Vector2d disp = to.position - from.position;
+  const double dTheta = std::atan2(from.cos * to.sin - from.sin * to.cos, from.cos * to.cos + from.sin * to.sin);
+
+  // Broad phase: the ball can touch the robot this step only if the gap between the ball and
+  // the robot's circumcircle is smaller than their combined motion. Else one plain move.
+  const double motion = b.velocity.norm() + disp.norm() + half * kSqrt2 * std::abs(dTheta);
+  const double gap = (b.position - from.position).norm() - (half * kSqrt2 + rb);
+  if (gap > motion) {
+    b.position += b.velocity;
+    keepBallInside();
+  } else {
+    // Sub-steps of at most half a ball radius of relative motion: the ball cannot tunnel.
+    const int k = std::clamp(static_cast<int>(std::ceil(motion / (0.5 * rb))), 1, kMaxBallSubSteps);
+    const double fraction = 1.0 / k;
+    const double cosStep = std::cos(dTheta * fraction), sinStep = std::sin(dTheta * fraction);
+    Pose pose = from;
+    Eigen::Vector2d pushedBack{0.0, 0.0};  // how far squeezes pushed the robot back
+    for (int i = 1; i <= k; ++i) {
+      if (i == k) {
+        pose.cos = to.cos;
+        pose.sin = to.sin;
+      } else {
+        const double c = pose.cos * cosStep - pose.sin * sinStep;
+        pose.sin = pose.sin * cosStep + pose.cos * sinStep;
+        pose.cos = c;
+      }
+      pose.position = from.position + disp * (i * fraction) + pushedBack;
+      b.position += b.velocity * fraction;
+
+      const Contact c = discInSquare(b.position, rb, pose.position, pose.cos, pose.sin, half);
+      if (c.depth > 0.0) {
+        b.position += c.normal * c.depth;
+        // The robot's velocity at the contact point (cm/step): translation plus rotation.
+        const Eigen::Vector2d arm = b.position - c.normal * rb - pose.position;
+        const Eigen::Vector2d u = disp + dTheta * Eigen::Vector2d(-arm.y(), arm.x());
+        const double approach = (b.velocity - u).dot(c.normal);
+        if (approach < 0.0) b.velocity -= (1.0 + m_params.ballRestitution) * approach * c.normal;
+        const double kick = m_params.kickFactor * u.dot(c.normal);
+        const double along = b.velocity.dot(c.normal);
+        if (along < kick) b.velocity += (kick - along) * c.normal;
+      }
+      keepBallInside();
+      // Squeezed against a wall: the ball stays, pinned, and pushes the robot back.
+      const Contact squeeze = discInSquare(b.position, rb, pose.position, pose.cos, pose.sin, half);
+      if (squeeze.depth > 0.0) {
+        pushedBack -= squeeze.normal * squeeze.depth;
+        pose.position -= squeeze.normal * squeeze.depth;
+        const double into = b.velocity.dot(squeeze.normal);
+        if (into < 0.0) b.velocity -= into * squeeze.normal;
+      }
+    }
+    robot.position = to.position + pushedBack;
   }
 
   b.velocity *= 1.0 - m_params.ballDamping;

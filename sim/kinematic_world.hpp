@@ -1,5 +1,21 @@
 #pragma once
-/// The thesis's kinematic model (SPEC §1.3): cheap, deterministic, allocation-free per step.
+/// The thesis's kinematic model (SPEC §1.3) with geometric contacts: cheap, deterministic,
+/// allocation-free per step.
+///
+/// Contact model (README "The kinematic contact model"):
+///  - the robot is its 7.5 cm square: its rotated corners stay inside the pitch (the centre is
+///    clamped by the square's extent along each axis), and a new contact with a wall is a
+///    collision;
+///  - the ball is a disc against that square and the walls. It is moved in sub-steps short
+///    enough that it cannot pass through the robot (swept test), with the robot's pose
+///    interpolated over the step; a contact pushes the ball out along the contact normal and
+///    gives it at least `kickFactor` times the robot's normal speed there (a front push sends
+///    it along the heading at kickFactor·speed, the thesis's push), bouncing with
+///    `ballRestitution` off a robot it runs into;
+///  - a ball squeezed between robot and wall stays against the wall and pushes the robot back:
+///    the ball never overlaps the robot nor leaves the pitch;
+///  - the reported speed is the distance actually travelled along the heading this step.
+#include "sim/enum_names.hpp"
 #include "sim/world.hpp"
 
 namespace gnplab {
@@ -9,32 +25,44 @@ enum class KinematicMotion {
   Euler,  ///< the thesis: turn by Δθ, then move v along the new heading
   Arc,    ///< exact integration of constant wheel speeds over the step (a circular arc)
 };
+inline constexpr std::array<EnumName<KinematicMotion>, 2> kKinematicMotionNames{
+    {{KinematicMotion::Euler, "euler"}, {KinematicMotion::Arc, "arc"}}};
 
 /// Parameters of the kinematic backend; the ball numbers are [ours] (SPEC §1.3).
-struct KinematicParams {
+struct KinematicConfig {
   KinematicMotion motion = KinematicMotion::Euler;
   double ballDamping = 0.05;      ///< fraction of the ball's speed lost per step (rolling friction)
-  double kickFactor = 1.5;        ///< ball speed after a push / robot speed
-  double ballRestitution = 0.7;   ///< fraction of normal speed kept when the ball bounces off a wall
+  double kickFactor = 1.5;        ///< ball normal speed after a push / robot normal speed at the contact
+  double ballRestitution = 0.7;   ///< fraction of normal speed kept when the ball bounces off a wall or the robot
   double ballStopSpeed = 1e-3;    ///< cm/step below which a rolling ball stops (no denormal drift)
 };
 
 class KinematicWorld final : public World {
  public:
-  KinematicWorld(const Field& field, const KinematicParams& params);
+  KinematicWorld(const Field& field, const KinematicConfig& params);
 
   void reset(const StartState& start) override;
   void step(const WheelCommand& command) override;
+  void placeBall(const Eigen::Vector2d& positionCm, const Eigen::Vector2d& velocityCmPerStep) override;
   const WorldState& state() const override { return m_state; }
   const Field& field() const override { return m_field; }
   std::string_view backendName() const override { return "kinematic"; }
 
  private:
+  /// Where the robot's square is: centre and the cosine and sine of its heading.
+  struct Pose {
+    Eigen::Vector2d position;
+    double cos = 1.0, sin = 0.0;
+  };
   void moveRobot(const WheelCommand& wheels);
-  void moveBall();
+  void moveBall(const Pose& from, const Pose& to);
+  /// Keep the robot's square inside the pitch; true when it touches a wall.
+  bool keepRobotInside(Eigen::Vector2d& position, double headingRad) const;
+  /// Keep the ball's disc inside the pitch, bouncing off the walls.
+  void keepBallInside();
 
   Field m_field;
-  KinematicParams m_params;
+  KinematicConfig m_params;
   WorldState m_state;
 };
 

@@ -6,7 +6,7 @@
 
 namespace gnplab {
 
-MetricsAccumulator::MetricsAccumulator(const MetricsOptions& options, long expectedSteps)
+MetricsAccumulator::MetricsAccumulator(const MetricsConfig& options, long expectedSteps)
     : m_options(options), m_lateFrom(options.lateFromStep > 0 ? options.lateFromStep : expectedSteps / 2 + 1) {
   if (options.windowSteps > 0) m_windows.reserve(static_cast<std::size_t>(expectedSteps / options.windowSteps + 1));
 }
@@ -25,6 +25,7 @@ void MetricsAccumulator::add(const Observation& after, const WorldState& state) 
     s->absAngle += std::abs(after.ballAngleDeg);
     s->desiredSpeed += desired;
     s->wallClose += nearWall;
+    if (s->reachedAfter < 0 && after.ballDistanceCm <= m_options.reachDistanceCm) s->reachedAfter = s->steps;
   }
   m_collisions = state.wallCollisions;
   m_lastDistance = after.ballDistanceCm;
@@ -51,6 +52,7 @@ SpanMetrics MetricsAccumulator::close(const Sums& s) const {
   out.wallCloseSteps = s.wallClose;
   out.wallCollisions = m_collisions - s.collisionsAtStart;
   out.finalBallDistanceCm = m_lastDistance;
+  out.stepsToReachBall = s.reachedAfter;
   return out;
 }
 

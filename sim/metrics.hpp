@@ -1,5 +1,9 @@
 #pragma once
 /// The metrics of SPEC §8, over a whole episode and per window of steps.
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string_view>
 #include <vector>
 
 #include "sim/observation.hpp"
@@ -7,11 +11,12 @@
 
 namespace gnplab {
 
-struct MetricsOptions {
+struct MetricsConfig {
   double wallCloseCm = 15.0;    ///< a step is "close to a wall" below this distance, cm (SPEC §5)
   double speedTolerance = 0.25; ///< |speed − table speed| counted as desired, cm/step [ours]: half the table's spacing
   long windowSteps = 0;         ///< window length for per-window metrics, steps; 0 = no windows
   long lateFromStep = 0;        ///< first step of the "late" span (after learning); 0 = the second half
+  double reachDistanceCm = 7.0; ///< the ball counts as reached within this centre distance, cm [ours]: corner contact 6.8 cm
 };
 
 /// Metrics over a span of steps, each sampled on the observation after the step.
@@ -23,12 +28,61 @@ struct SpanMetrics {
   long wallCloseSteps = 0;          ///< steps with distance from the nearest wall < wallCloseCm
   long wallCollisions = 0;          ///< robot-wall contacts begun in the span
   double finalBallDistanceCm = 0.0; ///< distance from ball after the span's last step, cm
+  long stepsToReachBall = -1;       ///< steps from the span's start until the ball is first reached; −1 = never
 };
+
+/// One metric of a span, by name: the single list that JSON, CSV, sweep statistics and the
+/// terminal table are all written from.
+struct SpanMetricInfo {
+  std::string_view name;   ///< key in JSON and CSV
+  std::string_view label;  ///< column heading in terminal tables
+  double (*value)(const SpanMetrics&);  ///< NaN when the span has no value (a ball never reached)
+  bool integer;            ///< a count: written without a fraction
+};
+
+inline constexpr std::array<SpanMetricInfo, 6> kSpanMetrics{{
+    {"mean_abs_ball_angle_deg", "|angle| (deg)", [](const SpanMetrics& m) { return m.meanAbsBallAngleDeg; }, false},
+    {"desired_speed_fraction", "desired speed", [](const SpanMetrics& m) { return m.desiredSpeedFraction; }, false},
+    {"wall_close_steps", "near wall", [](const SpanMetrics& m) { return static_cast<double>(m.wallCloseSteps); }, true},
+    {"wall_collisions", "collisions", [](const SpanMetrics& m) { return static_cast<double>(m.wallCollisions); }, true},
+    {"final_ball_distance_cm", "final dist (cm)", [](const SpanMetrics& m) { return m.finalBallDistanceCm; }, false},
+    {"steps_to_reach_ball", "steps to ball",
+     [](const SpanMetrics& m) {
+       return m.stepsToReachBall < 0 ? std::numeric_limits<double>::quiet_NaN() : static_cast<double>(m.stepsToReachBall);
+     },
+     true},
+}};
+
+/// The values of kSpanMetrics for one span, or their mean over several.
+using MetricValues = std::array<double, kSpanMetrics.size()>;
+
+/// Every metric of a span, in kSpanMetrics order.
+inline MetricValues metricValues(const SpanMetrics& m) {
+  MetricValues v{};
+  for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) v[i] = kSpanMetrics[i].value(m);
+  return v;
+}
+
+/// The mean of each metric over spans, skipping NaN (a ball never reached); NaN when none has one.
+inline MetricValues meanMetrics(const std::vector<MetricValues>& spans) {
+  MetricValues mean{};
+  for (std::size_t i = 0; i < mean.size(); ++i) {
+    double sum = 0.0;
+    int n = 0;
+    for (const MetricValues& s : spans) {
+      if (std::isnan(s[i])) continue;
+      sum += s[i];
+      ++n;
+    }
+    mean[i] = n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
+  }
+  return mean;
+}
 
 /// Accumulates metrics step by step; allocation-free after construction.
 class MetricsAccumulator {
  public:
-  MetricsAccumulator(const MetricsOptions& options, long expectedSteps);
+  MetricsAccumulator(const MetricsConfig& options, long expectedSteps);
 
   /// Sample the state reached by a step and what the robot observes there.
   void add(const Observation& after, const WorldState& state);
@@ -49,12 +103,13 @@ class MetricsAccumulator {
     long wallClose = 0;
     long collisionsAtStart = 0;
     long firstStep = 1;
+    long reachedAfter = -1;  ///< steps of the span until the ball was first reached
   };
   /// The metrics of a span (all zero for a span with no steps).
   SpanMetrics close(const Sums& sums) const;
   void closeWindow();
 
-  MetricsOptions m_options;
+  MetricsConfig m_options;
   Sums m_all;
   Sums m_window;
   Sums m_late;

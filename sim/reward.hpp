@@ -3,6 +3,7 @@
 #include <optional>
 #include <string_view>
 
+#include "sim/enum_names.hpp"
 #include "sim/observation.hpp"
 
 namespace gnplab {
@@ -12,9 +13,7 @@ enum class RewardKind {
   BallPursuit, ///< SPEC §3.1 (Pseudo code 7, Appendix A)
 };
 
-/// "none", "ball_pursuit".
-std::string_view rewardName(RewardKind kind);
-std::optional<RewardKind> parseReward(std::string_view name);
+inline constexpr std::array<EnumName<RewardKind>, 2> kRewardNames{{{RewardKind::None, "none"}, {RewardKind::BallPursuit, "ball_pursuit"}}};
 
 /// SPEC §3.1: with the old and new angle from ball (degrees), if both are negative and the
 /// new is larger, or both positive and the new smaller, r = 30·(1 − new/old); otherwise 10
@@ -39,12 +38,7 @@ struct RewardFunction {
   }
 };
 
-inline std::string_view rewardName(RewardKind kind) { return kind == RewardKind::BallPursuit ? "ball_pursuit" : "none"; }
-
-inline std::optional<RewardKind> parseReward(std::string_view name) {
-  if (name == "none") return RewardKind::None;
-  if (name == "ball_pursuit") return RewardKind::BallPursuit;
-  return std::nullopt;
-}
+/// "none", "ball_pursuit".
+constexpr std::string_view rewardName(RewardKind kind) { return enumName(kRewardNames, kind); }
 
 }  // namespace gnplab

@@ -19,6 +19,9 @@ class World {
   /// Field::maxWheelSpeed are saturated; a NaN or infinite speed throws std::invalid_argument
   /// and leaves the state untouched.
   virtual void step(const WheelCommand& command) = 0;
+  /// Put the ball somewhere during an episode (chapter 4 puts it back into a band along the
+  /// walls); the position is clamped into the pitch. Counters are kept.
+  virtual void placeBall(const Eigen::Vector2d& positionCm, const Eigen::Vector2d& velocityCmPerStep) = 0;
   /// The state after the last reset or step.
   virtual const WorldState& state() const = 0;
   /// The pitch this world simulates.
@@ -27,7 +30,8 @@ class World {
   virtual std::string_view backendName() const = 0;
 };
 
-/// Saturate wheel speeds to ±limit; throws std::invalid_argument on NaN or infinity.
+/// Saturate wheel speeds to ±limit keeping the turn (a shared motor budget: the wheel
+/// difference is kept, the common speed reduced); throws std::invalid_argument on NaN or infinity.
 WheelCommand saturateWheels(const WheelCommand& command, double limit);
 
 }  // namespace gnplab

@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_executable(gnplab_tests
   sim/angles_test.cpp
+  sim/contact_invariants_test.cpp
   sim/metrics_test.cpp
   sim/reward_test.cpp
   sim/sensors_test.cpp
@@ -19,11 +20,10 @@ add_executable(gnplab_tests
   render/trace_image_test.cpp
   tools/cli_test.cpp
   tools/fuzzy_config_test.cpp
-  tools/json_writer_test.cpp
   tools/q_table_file_test.cpp
   tools/scenario_test.cpp
 )
-target_link_libraries(gnplab_tests PRIVATE gnplab_tools GTest::gtest_main PkgConfig::FUZZYLITE gnplab_warnings)
+target_link_libraries(gnplab_tests PRIVATE gnplab_cli GTest::gtest_main PkgConfig::FUZZYLITE gnplab_warnings)
 target_compile_definitions(gnplab_tests PRIVATE GNPLAB_EXE="$<TARGET_FILE:gnplab>" GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gnplab_tests gnplab)
 set(GNPLAB_TEST_ENV "")
@@ -37,13 +37,13 @@ gtest_discover_tests(gnplab_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "$
 # operator new themselves: there the test is not built.
 if(NOT GNPLAB_SANITIZE)
   add_executable(gnplab_alloc_tests sim/inner_loop_alloc_test.cpp)
-  target_link_libraries(gnplab_alloc_tests PRIVATE gnplab_tools GTest::gtest_main gnplab_warnings)
+  target_link_libraries(gnplab_alloc_tests PRIVATE gnplab_cli GTest::gtest_main gnplab_warnings)
   target_compile_definitions(gnplab_alloc_tests PRIVATE GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(gnplab_alloc_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 if(GNPLAB_BUILD_BENCHMARKS)
   add_executable(gnplab_bench bench/gnplab_bench.cpp)
-  target_link_libraries(gnplab_bench PRIVATE gnplab_tools benchmark::benchmark PkgConfig::FUZZYLITE gnplab_warnings)
+  target_link_libraries(gnplab_bench PRIVATE gnplab_cli benchmark::benchmark PkgConfig::FUZZYLITE gnplab_warnings)
   target_compile_definitions(gnplab_bench PRIVATE GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

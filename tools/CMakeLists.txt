@@ -1,16 +1,31 @@
-# tools: the gnplab command, scenario loading and outputs; the only layer that knows every other.
-add_library(gnplab_tools
-  gnplab/atomic_file.cpp
-  gnplab/config_node.cpp
-  gnplab/fuzzy_config.cpp
+# tools/scenario: the scenario model and its readers (YAML → configs), the controller
+# registry and the artefact files. The CLI, the tests and later bindings load scenarios here.
+add_library(gnplab_scenario
+  scenario/atomic_file.cpp
+  scenario/config_node.cpp
+  scenario/controller_registry.cpp
+  scenario/fuzzy_config.cpp
+  scenario/q_table_file.cpp
+  scenario/scenario.cpp
+)
+target_link_libraries(gnplab_scenario PUBLIC gnplab_evolution gnplab_render gnplab_controllers gnplab_sim
+                                      PRIVATE yaml-cpp gnplab_warnings)
+target_compile_definitions(gnplab_scenario PUBLIC GNPLAB_VERSION="${PROJECT_VERSION}")
+
+# tools/gnplab: the gnplab command (CLI11), one file per command, and what the commands share.
+add_library(gnplab_cli
   gnplab/pictures.cpp
-  gnplab/q_table_file.cpp
   gnplab/run_scenario.cpp
-  gnplab/scenario.cpp
   gnplab/sweep.cpp
 )
-target_link_libraries(gnplab_tools PUBLIC gnplab_evolution gnplab_render gnplab_controllers gnplab_sim yaml-cpp OpenMP::OpenMP_CXX
-                                   PRIVATE gnplab_warnings)
+target_link_libraries(gnplab_cli PUBLIC gnplab_scenario nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PRIVATE gnplab_warnings)
 
-add_executable(gnplab gnplab/main.cpp)
-target_link_libraries(gnplab PRIVATE gnplab_tools gnplab_warnings)
+add_executable(gnplab
+  gnplab/main.cpp
+  gnplab/cmd_export_fll.cpp
+  gnplab/cmd_render.cpp
+  gnplab/cmd_run.cpp
+  gnplab/cmd_sweep.cpp
+  gnplab/cmd_validate.cpp
+)
+target_link_libraries(gnplab PRIVATE gnplab_cli CLI11::CLI11 gnplab_warnings)

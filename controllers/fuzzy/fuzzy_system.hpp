@@ -10,10 +10,12 @@
 #include <vector>
 
 #include "controllers/fuzzy/linguistic_variable.hpp"
+#include "sim/enum_names.hpp"
 
 namespace gnplab {
 
 enum class FuzzyAnd { Minimum, Product };
+inline constexpr std::array<EnumName<FuzzyAnd>, 2> kFuzzyAndNames{{{FuzzyAnd::Minimum, "min"}, {FuzzyAnd::Product, "product"}}};
 
 /// A named singleton output value.
 struct Singleton {

@@ -2,17 +2,6 @@
 
 namespace gnplab {
 
-std::string_view shapeName(MembershipShape shape) {
-  switch (shape) {
-    case MembershipShape::Triangle: return "triangle";
-    case MembershipShape::Trapezoid: return "trapezoid";
-    case MembershipShape::LeftShoulder: return "left_shoulder";
-    case MembershipShape::RightShoulder: return "right_shoulder";
-    case MembershipShape::Gaussian: return "gaussian";
-  }
-  return "?";
-}
-
 std::string_view Membership::problem() const {
   for (int i = 0; i < shapeArity(shape); ++i) {
     if (!std::isfinite(p[static_cast<std::size_t>(i)])) return "parameters must be finite numbers";

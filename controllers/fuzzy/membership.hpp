@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "sim/enum_names.hpp"
+
 namespace gnplab {
 
 enum class MembershipShape {
@@ -16,8 +18,13 @@ enum class MembershipShape {
   Gaussian,       ///< (mean, sigma)
 };
 
+inline constexpr std::array<EnumName<MembershipShape>, 5> kMembershipShapeNames{{{MembershipShape::Triangle, "triangle"},
+                                                                                 {MembershipShape::Trapezoid, "trapezoid"},
+                                                                                 {MembershipShape::LeftShoulder, "left_shoulder"},
+                                                                                 {MembershipShape::RightShoulder, "right_shoulder"},
+                                                                                 {MembershipShape::Gaussian, "gaussian"}}};
 /// The YAML/FLL-facing name of a shape ("triangle", "left_shoulder", ...).
-std::string_view shapeName(MembershipShape shape);
+constexpr std::string_view shapeName(MembershipShape shape) { return enumName(kMembershipShapeNames, shape); }
 /// Number of parameters a shape takes.
 constexpr int shapeArity(MembershipShape shape) {
   switch (shape) {

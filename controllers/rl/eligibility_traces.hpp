@@ -6,12 +6,16 @@
 #include <cstddef>
 #include <vector>
 
+#include "sim/enum_names.hpp"
+
 namespace gnplab {
 
 enum class TraceKind {
   Accumulating,  ///< e += 1 on a visit (the thesis's Pseudo code 5)
   Replacing,     ///< e = 1 on a visit
 };
+inline constexpr std::array<EnumName<TraceKind>, 2> kTraceKindNames{
+    {{TraceKind::Accumulating, "accumulating"}, {TraceKind::Replacing, "replacing"}}};
 
 class EligibilityTraces {
  public:

@@ -16,7 +16,7 @@ int greedyAction(std::span<const double> q, Rng& rng) {
   return 0;
 }
 
-int selectAction(std::span<const double> q, const PolicyParams& policy, Rng& rng) {
+int selectAction(std::span<const double> q, const PolicyConfig& policy, Rng& rng) {
   switch (policy.kind) {
     case PolicyKind::Greedy: return greedyAction(q, rng);
     case PolicyKind::EpsilonGreedy:

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <span>
 
+#include "sim/enum_names.hpp"
 #include "sim/random.hpp"
 
 namespace gnplab {
@@ -12,8 +13,10 @@ enum class PolicyKind {
   EpsilonGreedy,  ///< a uniformly random action with probability ε, else greedy
   Softmax,        ///< P(a) ∝ exp(Q(a)/τ)
 };
+inline constexpr std::array<EnumName<PolicyKind>, 3> kPolicyNames{
+    {{PolicyKind::Greedy, "greedy"}, {PolicyKind::EpsilonGreedy, "epsilon_greedy"}, {PolicyKind::Softmax, "softmax"}}};
 
-struct PolicyParams {
+struct PolicyConfig {
   PolicyKind kind = PolicyKind::EpsilonGreedy;
   double epsilon = 0.1;      ///< exploration rate (SPEC §3: 0.1)
   double temperature = 1.0;  ///< τ of softmax
@@ -22,6 +25,6 @@ struct PolicyParams {
 /// A best action of a row; ties go to a random one among them.
 int greedyAction(std::span<const double> q, Rng& rng);
 /// The policy's action for a row.
-int selectAction(std::span<const double> q, const PolicyParams& policy, Rng& rng);
+int selectAction(std::span<const double> q, const PolicyConfig& policy, Rng& rng);
 
 }  // namespace gnplab

@@ -5,24 +5,7 @@
 
 namespace gnplab {
 
-std::string_view tdAlgorithmName(TdAlgorithm algorithm) {
-  switch (algorithm) {
-    case TdAlgorithm::Sarsa: return "sarsa";
-    case TdAlgorithm::SarsaLambda: return "sarsa_lambda";
-    case TdAlgorithm::QLearning: return "q_learning";
-    case TdAlgorithm::WatkinsQLambda: return "watkins_q_lambda";
-  }
-  return "?";
-}
-
-std::optional<TdAlgorithm> parseTdAlgorithm(std::string_view name) {
-  for (TdAlgorithm a : {TdAlgorithm::Sarsa, TdAlgorithm::SarsaLambda, TdAlgorithm::QLearning, TdAlgorithm::WatkinsQLambda}) {
-    if (tdAlgorithmName(a) == name) return a;
-  }
-  return std::nullopt;
-}
-
-TdLearner::TdLearner(int states, int actions, const TdParams& params, double initialQ)
+TdLearner::TdLearner(int states, int actions, const TdConfig& params, double initialQ)
     : m_states(states), m_actions(actions), m_params(params),
       m_q(static_cast<std::size_t>(states) * static_cast<std::size_t>(actions), initialQ),
       m_traces(m_q.size(), params.traces, params.traceCutoff) {

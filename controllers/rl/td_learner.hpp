@@ -12,17 +12,20 @@
 #include <vector>
 
 #include "controllers/rl/eligibility_traces.hpp"
+#include "sim/enum_names.hpp"
 
 namespace gnplab {
 
 enum class TdAlgorithm { Sarsa, SarsaLambda, QLearning, WatkinsQLambda };
+inline constexpr std::array<EnumName<TdAlgorithm>, 4> kTdAlgorithmNames{{{TdAlgorithm::Sarsa, "sarsa"},
+                                                                         {TdAlgorithm::SarsaLambda, "sarsa_lambda"},
+                                                                         {TdAlgorithm::QLearning, "q_learning"},
+                                                                         {TdAlgorithm::WatkinsQLambda, "watkins_q_lambda"}}};
 
 /// "sarsa", "sarsa_lambda", "q_learning", "watkins_q_lambda".
-std::string_view tdAlgorithmName(TdAlgorithm algorithm);
-/// The algorithm with that name, or nothing.
-std::optional<TdAlgorithm> parseTdAlgorithm(std::string_view name);
+constexpr std::string_view tdAlgorithmName(TdAlgorithm algorithm) { return enumName(kTdAlgorithmNames, algorithm); }
 
-struct TdParams {
+struct TdConfig {
   TdAlgorithm algorithm = TdAlgorithm::SarsaLambda;
   double alpha = 0.1;   ///< learning rate (SPEC §3)
   double gamma = 0.7;   ///< discount
@@ -33,7 +36,7 @@ struct TdParams {
 
 class TdLearner {
  public:
-  TdLearner(int states, int actions, const TdParams& params, double initialQ = 0.0);
+  TdLearner(int states, int actions, const TdConfig& params, double initialQ = 0.0);
 
   /// Start an episode: every trace to zero.
   void beginEpisode() { m_traces.clear(); }
@@ -48,14 +51,14 @@ class TdLearner {
   const std::vector<double>& table() const { return m_q; }
   /// Replace the table (a loaded, trained one); throws std::invalid_argument on a size mismatch.
   void setTable(std::vector<double> q);
-  const TdParams& params() const { return m_params; }
+  const TdConfig& params() const { return m_params; }
   std::size_t activeTraces() const { return m_traces.activeCount(); }
 
  private:
   std::size_t index(int s, int a) const { return static_cast<std::size_t>(s) * static_cast<std::size_t>(m_actions) + static_cast<std::size_t>(a); }
 
   int m_states, m_actions;
-  TdParams m_params;
+  TdConfig m_params;
   std::vector<double> m_q;
   EligibilityTraces m_traces;
 };

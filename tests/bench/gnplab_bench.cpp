@@ -10,7 +10,7 @@
 #include "controllers/fuzzy/fll_export.hpp"
 #include "sim/episode.hpp"
 #include "sim/random.hpp"
-#include "tools/gnplab/scenario.hpp"
+#include "tools/scenario/scenario.hpp"
 
 namespace {
 
@@ -19,6 +19,12 @@ using namespace gnplab;
 const Scenario& fig36() {
   static const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/fig3_6_fuzzy_pursuit.yaml");
   return s;
+}
+
+/// The steering system of Algorithm 1 (Table 3.1: 28 rules).
+const FuzzySystem& fig36Steering() {
+  static const std::unique_ptr<Controller> c = fig36().controller.make();
+  return *c->fuzzySystems().front();
 }
 
 /// Inputs spread over the whole angle and distance ranges.
@@ -30,7 +36,7 @@ std::vector<std::array<double, 2>> inputs() {
 }
 
 void BM_FuzzySteering28Rules(benchmark::State& state) {
-  const FuzzySystem& s = fig36().controller.fuzzy.steering->system;
+  const FuzzySystem& s = fig36Steering();
   const auto x = inputs();
   std::size_t i = 0;
   for (auto _ : state) {
@@ -43,7 +49,7 @@ void BM_FuzzySteering28Rules(benchmark::State& state) {
 BENCHMARK(BM_FuzzySteering28Rules);
 
 void BM_FuzzyliteSteering28Rules(benchmark::State& state) {
-  std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(toFll(fig36().controller.fuzzy.steering->system)));
+  std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(toFll(fig36Steering())));
   fl::InputVariable* angle = engine->getInputVariable(0);
   fl::InputVariable* distance = engine->getInputVariable(1);
   fl::OutputVariable* out = engine->getOutputVariable(0);
@@ -64,12 +70,12 @@ void episodeSteps(benchmark::State& state, Backend backend) {
   Scenario s = fig36();
   s.world.backend = backend;
   const auto world = makeWorld(s.world);
-  FuzzyController controller(s.controller.fuzzy);
+  const std::unique_ptr<Controller> controller = s.controller.make();
   constexpr long kSteps = 1000;
   for (auto _ : state) {
-    world->reset(s.start);
+    world->reset(s.task.environments.front().start);
     double sum = 0.0;
-    runEpisode(*world, controller, kSteps, [&](const StepView& v) { sum += v.after.ballDistanceCm; });
+    runEpisode(*world, *controller, kSteps, [&](const StepView& v) { sum += v.after.ballDistanceCm; });
     benchmark::DoNotOptimize(sum);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kSteps);
@@ -79,6 +85,26 @@ void BM_KinematicSteps(benchmark::State& state) { episodeSteps(state, Backend::K
 void BM_Box2DSteps(benchmark::State& state) { episodeSteps(state, Backend::Box2D); }
 BENCHMARK(BM_KinematicSteps);
 BENCHMARK(BM_Box2DSteps);
+
+/// The world step alone: the robot circles and dribbles the ball, so contacts and wall
+/// bounces are part of the measured cost.
+void BM_KinematicWorldStep(benchmark::State& state) {
+  Scenario s = fig36();
+  KinematicWorld world(s.world.field, s.world.kinematic);
+  StartState start;
+  start.robotPosition = {30.0, 90.0};
+  start.robotHeadingDeg = 180.0;
+  start.ballPosition = {20.0, 90.0};
+  constexpr long kSteps = 1000;
+  for (auto _ : state) {
+    world.reset(start);
+    for (long t = 0; t < kSteps; ++t) world.step(WheelCommand{1.0, 1.2});
+    benchmark::DoNotOptimize(world.state().ball.position.x());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kSteps);
+  state.SetLabel("world steps/s = items_per_second");
+}
+BENCHMARK(BM_KinematicWorldStep);
 
 }  // namespace
 

@@ -4,7 +4,7 @@
 
 #include "sim/episode.hpp"
 #include "sim/speed_table.hpp"
-#include "tools/gnplab/scenario.hpp"
+#include "tests/support/scenario_support.hpp"
 
 namespace gnplab {
 
@@ -20,8 +20,8 @@ struct Outcome {
 Outcome pursue(Scenario s, Backend backend, long steps) {
   s.world.backend = backend;
   const auto world = makeWorld(s.world);
-  const auto controller = makeController(s);
-  world->reset(s.start);
+  const auto controller = s.controller.make();
+  world->reset(test::firstStart(s));
   const double contact = s.world.field.robotHalfCm() + s.world.field.ballRadiusCm() + 0.5;
   Outcome out;
   double angleSum = 0, nearSum = 0, farSum = 0;
@@ -51,8 +51,8 @@ TEST_P(FuzzyPursuit, ReachesTheBallKeepsWithItAndControlsSpeed) {
   // Ball on the left rolling (the scenario's), ball behind, ball on the right, ball at rest far off.
   for (const Start st : {Start{60, 150, 1.6, -0.4}, Start{110, 20, 0, 0}, Start{200, 100, -0.5, 1.0}, Start{15, 15, 0, 0}}) {
     Scenario s = base;
-    s.start.ballPosition = {st.bx, st.by};
-    s.start.ballVelocity = {st.vx, st.vy};
+    s.task.environments.front().start.ballPosition = {st.bx, st.by};
+    s.task.environments.front().start.ballVelocity = {st.vx, st.vy};
     const Outcome o = pursue(s, GetParam(), 400);
     // 85–130 cm away at up to 3 cm/step: well within 200 steps.
     EXPECT_GT(o.reachedAt, 0) << st.bx << "," << st.by;

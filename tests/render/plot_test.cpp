@@ -34,7 +34,7 @@ TEST(Plot, SeriesPassThroughTheirPointsWithMarkersAndLegend) {
   plot.series.push_back({"mean", {0, 10, 20, 30}, {50, 80, 120, 130}, false, std::nullopt});
   plot.markers.push_back({10.0, "HC"});
   OffscreenContext context;
-  const PlotOptions options;
+  const PlotConfig options;
   const Image image = renderPlot(context, plot, options);
   ASSERT_EQ(image.width, 800);
   ASSERT_EQ(image.height, 480);

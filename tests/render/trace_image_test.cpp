@@ -31,7 +31,7 @@ TEST(TraceImage, PixelsAreWhereTheTraceSaysAfterAPngRoundTrip) {
   OffscreenContext context;
   const Field field;
   const Trace trace = straightTrace();
-  TraceImageOptions options;
+  TraceImageConfig options;
   options.caption = "test | kinematic | chase | seed 1 | 180 steps";
   const TraceLayer layer{&trace, "t"};
   const Image image = decodePng(encodePng(renderTraceImage(context, field, {&layer, 1}, options)));
@@ -71,7 +71,7 @@ TEST(TraceImage, SeveralTrailsHaveTheirOwnColoursAndALegend) {
   Trace b = straightTrace();
   for (TraceRow& r : b.rows) r.robotY = 80.0;
   const TraceLayer layers[] = {{&a, "kinematic"}, {&b, "box2d"}};
-  const TraceImageOptions options;
+  const TraceImageConfig options;
   const Image image = renderTraceImage(context, field, layers, options);
   const TraceImageLayout layout(field, options, 2);
   EXPECT_GT(layout.height(), TraceImageLayout(field, options, 1).height()) << "legend lines below the pitch";
@@ -90,9 +90,9 @@ TEST(TraceImage, SeveralTrailsHaveTheirOwnColoursAndALegend) {
 
 TEST(TraceImage, ScaleIsAnOption) {
   const Field field;
-  TraceImageOptions small;
+  TraceImageConfig small;
   small.pxPerCm = 2.0;
-  TraceImageOptions large;
+  TraceImageConfig large;
   large.pxPerCm = 8.0;
   const TraceImageLayout a(field, small, 1), b(field, large, 1);
   EXPECT_NEAR((a.toPixel({220, 0}) - a.toPixel({0, 0})).x(), 440.0, 1e-9);
@@ -104,7 +104,7 @@ TEST(TraceImage, ScaleIsAnOption) {
   const Image image = renderTraceImage(context, field, {&layer, 1}, small);
   EXPECT_EQ(image.width, a.width());
   for (const int width : {300, 640, 1234}) {
-    TraceImageOptions fixed;
+    TraceImageConfig fixed;
     fixed.widthPx = width;
     const TraceImageLayout layout(field, fixed, 1);
     EXPECT_EQ(layout.width(), width);
@@ -123,7 +123,7 @@ TEST(TraceImage, ThreadsWithTheirOwnContextsDrawTheSameImage) {
   for (int i = 0; i < 2; ++i) {
     threads[i] = std::thread([&, i] {
       OffscreenContext context;
-      for (int k = 0; k < 3; ++k) images[i] = renderTraceImage(context, field, {&layer, 1}, TraceImageOptions{});
+      for (int k = 0; k < 3; ++k) images[i] = renderTraceImage(context, field, {&layer, 1}, TraceImageConfig{});
     });
   }
   for (auto& th : threads) th.join();
@@ -132,7 +132,7 @@ TEST(TraceImage, ThreadsWithTheirOwnContextsDrawTheSameImage) {
   OffscreenContext shared;
   Image sharedImages[2];
   for (int i = 0; i < 2; ++i) {
-    threads[i] = std::thread([&, i] { sharedImages[i] = renderTraceImage(shared, field, {&layer, 1}, TraceImageOptions{}); });
+    threads[i] = std::thread([&, i] { sharedImages[i] = renderTraceImage(shared, field, {&layer, 1}, TraceImageConfig{}); });
   }
   for (auto& th : threads) th.join();
   EXPECT_EQ(sharedImages[0].rgba, images[0].rgba);
@@ -143,7 +143,7 @@ TEST(TraceImage, AnImageBeyondTheRendererLimitIsAClearError) {
   OffscreenContext context;
   const Trace t = straightTrace();
   const TraceLayer layer{&t, ""};
-  TraceImageOptions options;
+  TraceImageConfig options;
   options.pxPerCm = 100.0;
   try {
     (void)renderTraceImage(context, Field{}, {&layer, 1}, options);

@@ -11,7 +11,7 @@
 #include "sim/episode.hpp"
 #include "sim/metrics.hpp"
 #include "sim/trace.hpp"
-#include "tools/gnplab/scenario.hpp"
+#include "tools/scenario/scenario.hpp"
 
 namespace {
 thread_local bool g_counting = false;
@@ -38,14 +38,14 @@ long allocationsDuringEpisode(const std::string& scenarioFile, long steps) {
   s.world.backend = Backend::Kinematic;
   s.metrics.windowSteps = 50;
   const auto world = makeWorld(s.world);
-  const auto controller = makeController(s);
-  world->reset(s.start);
+  const auto controller = s.controller.make();
+  world->reset(s.task.environments.front().start);
   controller->reset(s.seed);
   TraceRecorder trace(steps);
   MetricsAccumulator metrics(s.metrics, steps);
   g_allocations = 0;
   g_counting = true;
-  runEpisode(*world, *controller, steps, s.reward, [&](const StepView& v) {
+  runEpisode(*world, *controller, steps, s.task.reward, s.task.termination, [&](const StepView& v) {
     trace.record(v.state, v.command);
     metrics.add(v.after, v.state);
   });

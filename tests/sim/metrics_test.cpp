@@ -22,7 +22,7 @@ void feed(MetricsAccumulator& m, long step, double angle, double distance, doubl
 }  // namespace
 
 TEST(Metrics, TotalsAndWindowsByHand) {
-  MetricsOptions options;
+  MetricsConfig options;
   options.windowSteps = 2;
   MetricsAccumulator m(options, 5);
   feed(m, 1, -10, 60, 2.0, 50, 0);  // desired (2.0 at >= 50 cm)
@@ -52,7 +52,7 @@ TEST(Metrics, TotalsAndWindowsByHand) {
 }
 
 TEST(Metrics, NoWindowsUnlessAsked) {
-  MetricsAccumulator m(MetricsOptions{}, 3);
+  MetricsAccumulator m(MetricsConfig{}, 3);
   feed(m, 1, 5, 10, 1, 50, 0);
   m.finish();
   EXPECT_TRUE(m.windows().empty());

@@ -25,8 +25,8 @@ TEST(BallPursuitReward, PseudoCode7) {
   after.ballAngleDeg = -45;
   EXPECT_DOUBLE_EQ((RewardFunction{RewardKind::BallPursuit})(before, after), 15.0);
   EXPECT_EQ((RewardFunction{RewardKind::None})(before, after), 0.0);
-  EXPECT_EQ(parseReward("ball_pursuit"), RewardKind::BallPursuit);
-  EXPECT_FALSE(parseReward("fitness"));
+  EXPECT_EQ(parseEnum(kRewardNames, "ball_pursuit"), RewardKind::BallPursuit);
+  EXPECT_FALSE(parseEnum(kRewardNames, "fitness"));
 }
 
 }  // namespace gnplab

@@ -123,7 +123,7 @@ TEST_P(WorldConformance, UnequalWheelSpeedsTraceThePredictedCircle) {
 TEST(KinematicWorld, EulerMotionIsTheThesisPolygon) {
   // The thesis's model turns then moves: the positions are the vertices of a regular polygon
   // with side v and exterior angle ω, whose circumradius v / (2 sin(ω/2)) tends to R as ω → 0.
-  KinematicWorld world(Field{}, KinematicParams{});
+  KinematicWorld world(Field{}, KinematicConfig{});
   const double vl = 0.8, vr = 1.2, L = Field{}.wheelSeparationCm;
   const double omega = (vr - vl) / L, v = 0.5 * (vl + vr);
   world.reset(start(110, 60, 0, 1.0));

@@ -1,6 +1,8 @@
 // End-to-end tests of the gnplab command: exit codes, outputs, and that invalid input writes nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -139,8 +141,29 @@ TEST_F(Cli, BadOptionsAreUsageErrors) {
   EXPECT_EQ(runGnplab("run " + s + " --out x --backend ode").status, 2);
   EXPECT_EQ(runGnplab("run " + s + " --out x --seed -3").status, 2);
   EXPECT_EQ(runGnplab("run " + s + " --out x --wat").status, 2);
-  EXPECT_NE(runGnplab("run " + s + " --out x --backend ode").output.find("--backend: expected kinematic or box2d"),
+  EXPECT_NE(runGnplab("run " + s + " --out x --backend ode").output.find("--backend: ode not in {kinematic,box2d}"),
             std::string::npos);
+  const Result threads = runGnplab("sweep " + s + " --out x --threads 100000");
+  EXPECT_EQ(threads.status, 2);
+  EXPECT_NE(threads.output.find("--threads: Value 100000 not in range"), std::string::npos) << threads.output;
+  EXPECT_EQ(runGnplab("run " + s + " --out x --steps 0").status, 2);
+  EXPECT_EQ(runGnplab("frobnicate").status, 2);
+}
+
+TEST_F(Cli, VersionAndPerCommandHelp) {
+  const Result version = runGnplab("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_NE(version.output.find("gnplab 0."), std::string::npos) << version.output;
+  for (const char* command : {"run", "validate", "render", "sweep", "export-fll"}) {
+    const Result help = runGnplab(std::string(command) + " --help");
+    EXPECT_EQ(help.status, 0) << command;
+    EXPECT_NE(help.output.find("Usage: gnplab " + std::string(command)), std::string::npos) << help.output;
+  }
+  const Result main = runGnplab("--help");
+  EXPECT_EQ(main.status, 0);
+  for (const char* command : {"run", "validate", "render", "sweep", "export-fll"}) {
+    EXPECT_NE(main.output.find(command), std::string::npos) << command;
+  }
 }
 
 TEST_F(Cli, ValidateChecksEveryShippedScenario) {
@@ -233,4 +256,59 @@ TEST_F(Cli, ExportFllWritesFilesFuzzyliteLoads) {
     EXPECT_EQ(engine->getRuleBlock(0)->numberOfRules(), 28u);
   }
   EXPECT_EQ(runGnplab("export-fll " + kScenarios + "default.yaml --out " + (dir / "x").string()).status, 2);
+}
+
+namespace {
+
+constexpr const char* kTaskScenario = R"(version: 2
+name: four_walls
+task:
+  reward: ball_pursuit
+  termination: [{rule: ball_reached}]
+  environments:
+    - {name: wall1, robot: {x: 110, y: 130, speed: 1.5, heading_deg: 180}, ball: {x: 110, y: 175}, steps: 200}
+    - {name: wall2, robot: {x: 170, y: 90, speed: 1.5, heading_deg: 270}, ball: {x: 215, y: 90}, steps: 200}
+    - {name: wall3, robot: {x: 110, y: 50, speed: 1.5, heading_deg: 180}, ball: {x: 110, y: 5}, steps: 200}
+    - {name: wall4, robot: {x: 50, y: 90, speed: 1.5, heading_deg: 90}, ball: {x: 5, y: 90}, steps: 200}
+  random_test_environments: {count: 3, seed: 4, steps: 300}
+controller: {type: chase, speed: 1.5}
+metrics: {window_steps: 50}
+)";
+
+}  // namespace
+
+TEST_F(Cli, AVersion2TaskRunsItsEnvironmentsTerminatesAndMeasuresHeldOutTests) {
+  const fs::path scenario = write("four.yaml", kTaskScenario);
+  const fs::path out = dir / "out";
+  const Result r = runGnplab("run " + scenario.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* file : {"trace_wall1.csv", "trace_wall4.csv", "test_trace_random1.csv", "test_trace_random3.csv",
+                           "trace.png", "test_traces.png", "summary.json", "scenario.resolved.yaml", "windows.csv"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  const std::string summary = readFile(out / "summary.json");
+  EXPECT_NE(summary.find("\"test_metrics\""), std::string::npos);
+  EXPECT_NE(summary.find("\"environment\": \"wall3\""), std::string::npos);
+  // The chase robot reaches each ball: the rule ends the episode, well before 200 steps.
+  EXPECT_NE(summary.find("\"terminated\": true"), std::string::npos) << summary;
+  const std::string wall1 = readFile(out / "trace_wall1.csv");
+  const long rows = std::count(wall1.begin(), wall1.end(), '\n');
+  EXPECT_LT(rows, 100) << "terminated when the ball was reached";
+  EXPECT_NE(readFile(out / "windows.csv").find("environment,start_step"), std::string::npos);
+}
+
+TEST_F(Cli, TheResolvedScenarioRepeatsTheRunExactly) {
+  for (const std::string& source : {kScenarios + "sec3_3_fuzzy_rl.yaml", write("four.yaml", kTaskScenario).string()}) {
+    const fs::path first = dir / "first", again = dir / "again";
+    ASSERT_EQ(runGnplab("run " + source + " --out " + first.string() + " --steps 400 --seed 3 --backend box2d --quiet").status, 0);
+    // Run the resolved file from elsewhere: every default, override and path is in it.
+    ASSERT_EQ(runGnplab("run " + (first / "scenario.resolved.yaml").string() + " --out " + again.string() + " --quiet").status, 0);
+    for (const auto& entry : fs::directory_iterator(first)) {
+      if (entry.path().extension() != ".csv" && entry.path().filename() != "q_table.yaml") continue;
+      EXPECT_EQ(readFile(entry.path()), readFile(again / entry.path().filename())) << entry.path().filename();
+    }
+    EXPECT_NE(readFile(first / "summary.json").find("\"gnplab_version\""), std::string::npos);
+    fs::remove_all(first);
+    fs::remove_all(again);
+  }
 }

@@ -1,8 +1,8 @@
-#include "tools/gnplab/fuzzy_config.hpp"
+#include "tools/scenario/fuzzy_config.hpp"
 
 #include <gtest/gtest.h>
 
-#include "tools/gnplab/scenario.hpp"
+#include "tools/scenario/scenario.hpp"
 
 namespace gnplab {
 
@@ -97,7 +97,7 @@ TEST(FuzzyConfig, UncoveredRangesAndBadShapesAreErrors) {
             std::string::npos);
   EXPECT_NE(errorOf(replace(kSystem, "points: [-90, 0, 90]", "points: [0, -90, 90]")).find("a triangle needs a <= b <= c"),
             std::string::npos);
-  EXPECT_NE(errorOf(replace(kSystem, "shape: triangle", "shape: blob")).find("expected one of triangle, trapezoid"),
+  EXPECT_NE(errorOf(replace(kSystem, "shape: triangle", "shape: blob")).find("expected triangle, trapezoid, left_shoulder, right_shoulder or gaussian"),
             std::string::npos);
   EXPECT_NE(errorOf(replace(kSystem, "range: [0, 300]", "range: [300, 0]")).find("inputs[1].range: expected min < max"),
             std::string::npos);

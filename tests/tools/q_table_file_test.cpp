@@ -1,4 +1,4 @@
-#include "tools/gnplab/q_table_file.hpp"
+#include "tools/scenario/q_table_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,9 +6,10 @@
 #include <fstream>
 
 #include "sim/episode.hpp"
-#include "tools/gnplab/config_node.hpp"
+#include "tools/scenario/config_node.hpp"
 #include "tools/gnplab/run_scenario.hpp"
 #include "tools/gnplab/sweep.hpp"
+#include "tests/support/scenario_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -31,32 +32,39 @@ TEST(QTableFile, ATrainedTableLoadsIntoALaterScenarioExactly) {
   const fs::path dir = tempDir("roundtrip");
   Scenario train = loadScenario(kScenario);
   const auto world = makeWorld(train.world);
-  FuzzyRlController learner(train.controller.fuzzyRl);
-  world->reset(train.start);
-  learner.reset(train.seed);
-  runEpisode(*world, learner, 800, train.reward, [](const StepView&) {});
-  std::ofstream(dir / "q_table.yaml") << qTableYaml(learner);
+  const auto learner = test::makeControllerAs<FuzzyRlController>(train);
+  world->reset(test::firstStart(train));
+  learner->reset(train.seed);
+  runEpisode(*world, *learner, 800, train.task.reward, [](const StepView&) {});
+  const std::vector<Artefact> artefacts = learner->artefacts();
+  ASSERT_EQ(artefacts.size(), 1u);
+  EXPECT_EQ(artefacts[0].name, "q_table");
+  std::ofstream(dir / "q_table.yaml") << qTableYaml(std::get<QTableArtefact>(artefacts[0].content));
 
   std::ifstream in(kScenario);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text.replace(text.find("  policy: epsilon_greedy"), 24, "  policy: greedy\n  learn: false\n  q_table: q_table.yaml");
   std::ofstream(dir / "greedy.yaml") << text;
   const Scenario greedy = loadScenario((dir / "greedy.yaml").string());
-  ASSERT_TRUE(greedy.controller.fuzzyRl.initialTable);
-  EXPECT_EQ(*greedy.controller.fuzzyRl.initialTable, learner.learner().table()) << "the table reads back to the last bit";
-  EXPECT_EQ(greedy.controller.qTablePath, (dir / "q_table.yaml").string());
-  EXPECT_FALSE(greedy.controller.fuzzyRl.learn);
-  EXPECT_EQ(greedy.controller.fuzzyRl.policy.kind, PolicyKind::Greedy);
+  const FuzzyRlConfig loaded = test::makeControllerAs<FuzzyRlController>(greedy)->params();
+  ASSERT_TRUE(loaded.initialTable);
+  EXPECT_EQ(*loaded.initialTable, learner->learner().table()) << "the table reads back to the last bit";
+  EXPECT_NE(greedy.resolvedYaml.find("q_table: " + fs::absolute(dir / "q_table.yaml").lexically_normal().string()),
+            std::string::npos)
+      << "the resolved scenario names the table by its absolute path";
+  EXPECT_FALSE(loaded.learn);
+  EXPECT_EQ(loaded.policy.kind, PolicyKind::Greedy);
   const RunResult greedyRun = runScenario(greedy);
-  EXPECT_TRUE(greedyRun.qTableYaml.empty()) << "a frozen controller writes no table";
+  EXPECT_TRUE(greedyRun.artefacts.empty()) << "a frozen controller writes no table";
   // A greedy run of the trained table pursues better than the untrained start.
-  EXPECT_LT(greedyRun.total.meanAbsBallAngleDeg, 20.0);
+  EXPECT_LT(greedyRun.episodes.front().total.meanAbsBallAngleDeg, 20.0);
   fs::remove_all(dir);
 }
 
 TEST(QTableFile, AMismatchedTableIsALocatedError) {
   const fs::path dir = tempDir("mismatch");
-  std::ofstream(dir / "q.yaml") << "format: gnplab-q-table\nversion: 1\nstates: [A, B]\nactions_deg: [0]\nq:\n  - [1]\n  - [2]\n";
+  std::ofstream(dir / "q.yaml") << "format: gnplab-q-table\nversion: 1\nalgorithm: sarsa_lambda\nstate_variable: ball_angle_deg\n"
+                                  "states: [A, B]\nactions_deg: [0]\nq:\n  - [1]\n  - [2]\n";
   std::ifstream in(kScenario);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text.replace(text.find("  policy: epsilon_greedy"), 24, "  q_table: q.yaml");
@@ -67,7 +75,22 @@ TEST(QTableFile, AMismatchedTableIsALocatedError) {
   } catch (const ConfigError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("controller.q_table: cannot use the trained table"), std::string::npos) << what;
-    EXPECT_NE(what.find("q.yaml:3:9: error: states: the table has 2 states"), std::string::npos) << what;
+    EXPECT_NE(what.find("q.yaml:5:9: error: states: the table has 2 states"), std::string::npos) << what;
+  }
+  // A table learned by another algorithm, or over another state variable, is refused.
+  for (const auto& [line, expected] : {std::pair<std::string, std::string>{"algorithm: q_learning", "q.yaml:3:12: error: algorithm: the table was learned by 'q_learning'"},
+                                      {"state_variable: wall_angle_deg", "q.yaml:4:17: error: state_variable: the table's states fuzzify 'wall_angle_deg'"}}) {
+    std::string table = "format: gnplab-q-table\nversion: 1\nalgorithm: sarsa_lambda\nstate_variable: ball_angle_deg\nstates: [A]\n";
+    const std::string key = line.substr(0, line.find(':') + 1);
+    const std::size_t at = table.find(key);
+    table.replace(at, table.find('\n', at) - at, line);
+    std::ofstream(dir / "q.yaml") << table;
+    try {
+      (void)loadScenario((dir / "s.yaml").string());
+      FAIL() << line;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
   }
   text.replace(text.find("  q_table: q.yaml"), 17, "  q_table: missing.yaml");
   std::ofstream(dir / "s.yaml") << text;
@@ -81,7 +104,7 @@ TEST(QTableFile, AMismatchedTableIsALocatedError) {
 }
 
 TEST(Sweep, ResultsDoNotDependOnTheThreadCount) {
-  SweepOptions options;
+  SweepConfig options;
   options.scenarioPaths = {kScenario};
   options.backends = {Backend::Kinematic, Backend::Box2D};
   options.seeds = 4;
@@ -96,12 +119,17 @@ TEST(Sweep, ResultsDoNotDependOnTheThreadCount) {
   for (std::size_t i = 0; i < one.runs.size(); ++i) {
     EXPECT_EQ(one.runs[i].seed, two.runs[i].seed);
     EXPECT_EQ(one.runs[i].backend, two.runs[i].backend);
-    EXPECT_EQ(one.runs[i].total.meanAbsBallAngleDeg, two.runs[i].total.meanAbsBallAngleDeg) << i;
-    EXPECT_EQ(one.runs[i].total.finalBallDistanceCm, two.runs[i].total.finalBallDistanceCm) << i;
+    for (std::size_t m = 0; m < kSpanMetrics.size(); ++m) {
+      if (std::isnan(one.runs[i].total[m])) {
+        EXPECT_TRUE(std::isnan(two.runs[i].total[m])) << i << " " << kSpanMetrics[m].name;
+      } else {
+        EXPECT_EQ(one.runs[i].total[m], two.runs[i].total[m]) << i << " " << kSpanMetrics[m].name;
+      }
+    }
   }
   ASSERT_EQ(one.groups.size(), 2u);
   EXPECT_EQ(one.groups[0].runs.size(), 4u);
-  EXPECT_NE(one.runs[0].total.meanAbsBallAngleDeg, one.runs[1].total.meanAbsBallAngleDeg) << "seeds differ";
+  EXPECT_NE(one.runs[0].total[0], one.runs[1].total[0]) << "seeds differ";
   const MeanSd m = meanSd({1.0, 2.0, 3.0, 4.0});
   EXPECT_DOUBLE_EQ(m.mean, 2.5);
   EXPECT_DOUBLE_EQ(m.sd, std::sqrt(5.0 / 3.0));

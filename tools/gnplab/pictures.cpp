@@ -3,14 +3,13 @@
 #include "render/offscreen_context.hpp"
 #include "render/png.hpp"
 #include "render/trace_image.hpp"
-#include "tools/gnplab/atomic_file.hpp"
+#include "tools/scenario/atomic_file.hpp"
 
 namespace gnplab {
 
-std::string traceCaption(const Scenario& scenario) {
-  return scenario.name + " | " + std::string(backendName(scenario.world.backend)) + " | " +
-         std::string(controllerTypeName(scenario.controller.type)) + " | seed " + std::to_string(scenario.seed) + " | " +
-         std::to_string(scenario.steps) + " steps";
+std::string traceCaption(const Scenario& scenario, long steps) {
+  return scenario.name + " | " + std::string(backendName(scenario.world.backend)) + " | " + scenario.controller.type +
+         " | seed " + std::to_string(scenario.seed) + " | " + std::to_string(steps) + " steps";
 }
 
 LinePlot windowBallAnglePlot(const std::vector<SpanMetrics>& windows, long windowSteps, const std::string& seriesName) {
@@ -35,22 +34,52 @@ void writePng(const std::filesystem::path& path, const Image& image) {
   writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
+namespace {
+
+/// One image of the episodes that are (or are not) tests, a layer each.
+Image episodesImage(OffscreenContext& context, const Scenario& scenario, const RunResult& result, bool test) {
+  std::vector<TraceLayer> layers;
+  long steps = 0;
+  for (const EpisodeResult& e : result.episodes) {
+    if (e.test != test) continue;
+    layers.push_back({&e.trace, layers.empty() && result.episodes.size() == 1 ? scenario.name : e.environment});
+    steps += e.end.steps;
+  }
+  TraceImageConfig options = scenario.render.trace;
+  options.caption = traceCaption(scenario, steps) + (test ? " | held-out tests" : "");
+  return renderTraceImage(context, scenario.world.field, layers, options);
+}
+
+}  // namespace
+
 std::vector<std::filesystem::path> writeRunPictures(const Scenario& scenario, const RunResult& result,
                                                     const std::filesystem::path& outDir) {
   std::vector<std::filesystem::path> written;
-  const bool plot = scenario.output.windowPlot && scenario.metrics.windowSteps > 0 && !result.windows.empty();
+  const EpisodeResult& first = result.episodes.front();
+  const bool plot = scenario.output.windowPlot && scenario.metrics.windowSteps > 0 && !first.windows.empty();
   if (!scenario.output.tracePng && !plot) return written;
   OffscreenContext context;
   if (scenario.output.tracePng) {
-    TraceImageOptions options = scenario.render.trace;
-    options.caption = traceCaption(scenario);
-    const TraceLayer layer{&result.trace, scenario.name};
-    writePng(outDir / "trace.png", renderTraceImage(context, scenario.world.field, {&layer, 1}, options));
+    writePng(outDir / "trace.png", episodesImage(context, scenario, result, false));
     written.push_back(outDir / "trace.png");
+    if (!scenario.task.testEnvironments.empty()) {
+      writePng(outDir / "test_traces.png", episodesImage(context, scenario, result, true));
+      written.push_back(outDir / "test_traces.png");
+    }
   }
   if (plot) {
-    const LinePlot p = windowBallAnglePlot(result.windows, scenario.metrics.windowSteps,
-                                           scenario.name + " (" + std::string(backendName(scenario.world.backend)) + ")");
+    LinePlot p;
+    for (const EpisodeResult& e : result.episodes) {
+      if (e.test || e.windows.empty()) continue;
+      LinePlot one = windowBallAnglePlot(e.windows, scenario.metrics.windowSteps,
+                                         (scenario.task.environments.size() == 1 ? scenario.name : e.environment) + " (" +
+                                             std::string(backendName(scenario.world.backend)) + ")");
+      if (p.series.empty()) {
+        p = std::move(one);
+      } else {
+        p.series.push_back(std::move(one.series.front()));
+      }
+    }
     writePng(outDir / "windows_ball_angle.png", renderPlot(context, p, scenario.render.plot));
     writeFileAtomically(outDir / "windows_ball_angle.csv", plotCsv(p));
     written.push_back(outDir / "windows_ball_angle.png");

@@ -10,7 +10,7 @@
 namespace gnplab {
 
 /// "default | kinematic | chase | seed 1 | 600 steps".
-std::string traceCaption(const Scenario& scenario);
+std::string traceCaption(const Scenario& scenario, long steps);
 
 /// Mean |angle from ball| per window (Figures 3.11, 3.13).
 LinePlot windowBallAnglePlot(const std::vector<SpanMetrics>& windows, long windowSteps, const std::string& seriesName);

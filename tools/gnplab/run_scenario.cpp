@@ -1,109 +1,168 @@
 #include "tools/gnplab/run_scenario.hpp"
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 
-#include "sim/episode.hpp"
+#include "sim/csv.hpp"
 #include "sim/number_text.hpp"
-#include "tools/gnplab/atomic_file.hpp"
-#include "tools/gnplab/json_writer.hpp"
-#include "tools/gnplab/q_table_file.hpp"
+#include "sim/random.hpp"
+#include "tools/scenario/atomic_file.hpp"
+#include "tools/scenario/q_table_file.hpp"
+#include "tools/scenario/version.hpp"
 
 namespace gnplab {
 
-void applyOverrides(Scenario& scenario, const RunOverrides& overrides) {
-  if (overrides.seed) scenario.seed = *overrides.seed;
-  if (overrides.backend) scenario.world.backend = *overrides.backend;
-  if (overrides.steps) scenario.steps = *overrides.steps;
-}
+namespace {
 
-RunResult runScenario(const Scenario& scenario) {
-  const std::unique_ptr<World> world = makeWorld(scenario.world);
-  const std::unique_ptr<Controller> controller = makeController(scenario);
-  world->reset(scenario.start);
-  controller->reset(scenario.seed);
-
-  TraceRecorder trace(scenario.steps);
-  MetricsAccumulator metrics(scenario.metrics, scenario.steps);
-  trace.start(world->state());
-
-  const auto t0 = std::chrono::steady_clock::now();
-  runEpisode(*world, *controller, scenario.steps, scenario.reward, [&](const StepView& v) {
+EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environment& env, const Scenario& scenario,
+                           bool test, std::uint64_t seed) {
+  world.reset(env.start);
+  controller.reset(seed);
+  TraceRecorder trace(env.steps);
+  MetricsAccumulator metrics(scenario.metrics, env.steps);
+  trace.start(world.state());
+  const RewardFunction reward = test ? RewardFunction{} : scenario.task.reward;
+  EpisodeResult out;
+  out.environment = env.name;
+  out.test = test;
+  out.end = runEpisode(world, controller, env.steps, reward, scenario.task.termination, [&](const StepView& v) {
     trace.record(v.state, v.command);
     metrics.add(v.after, v.state);
   });
-  const auto t1 = std::chrono::steady_clock::now();
   metrics.finish();
+  out.trace = trace.take();
+  out.total = metrics.total();
+  out.late = metrics.late();
+  out.windows = metrics.windows();
+  return out;
+}
 
+}  // namespace
+
+RunResult runScenario(const Scenario& scenario) {
+  const std::unique_ptr<World> world = makeWorld(scenario.world);
+  const std::unique_ptr<Controller> controller = scenario.controller.make();
   RunResult result;
-  result.trace = trace.take();
-  result.total = metrics.total();
-  result.late = metrics.late();
-  if (const auto* rl = dynamic_cast<const FuzzyRlController*>(controller.get()); rl != nullptr && rl->params().learn) {
-    result.qTableYaml = qTableYaml(*rl);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::uint64_t index = 0;
+  for (const Environment& env : scenario.task.environments) {
+    // Episode k of the run draws from its own stream of the run seed.
+    result.episodes.push_back(runEpisodeOf(*world, *controller, env, scenario, false, deriveSeed(scenario.seed, {index++})));
   }
-  result.windows = metrics.windows();
-  result.wallTimeS = std::chrono::duration<double>(t1 - t0).count();
+  for (const Environment& env : scenario.task.testEnvironments) {
+    result.episodes.push_back(runEpisodeOf(*world, *controller, env, scenario, true, deriveSeed(scenario.seed, {index++})));
+  }
+  result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const EpisodeResult& e : result.episodes) result.steps += e.end.steps;
+  result.artefacts = controller->artefacts();
   return result;
+}
+
+MetricValues RunResult::meanTotal(bool test) const {
+  std::vector<MetricValues> spans;
+  for (const EpisodeResult& e : episodes) {
+    if (e.test == test) spans.push_back(metricValues(e.total));
+  }
+  return meanMetrics(spans);
+}
+
+MetricValues RunResult::meanLate() const {
+  std::vector<MetricValues> spans;
+  for (const EpisodeResult& e : episodes) {
+    if (!e.test) spans.push_back(metricValues(e.late));
+  }
+  return meanMetrics(spans);
 }
 
 namespace {
 
-void writeSpan(JsonWriter& json, const SpanMetrics& m) {
-  json.field("mean_abs_ball_angle_deg", m.meanAbsBallAngleDeg)
-      .field("desired_speed_fraction", m.desiredSpeedFraction)
-      .field("wall_close_steps", m.wallCloseSteps)
-      .field("wall_collisions", m.wallCollisions)
-      .field("final_ball_distance_cm", m.finalBallDistanceCm);
+using Json = nlohmann::ordered_json;
+
+Json metricsJson(const MetricValues& values) {
+  Json j = Json::object();
+  for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
+    const double v = values[i];
+    if (std::isnan(v)) {
+      j[std::string(kSpanMetrics[i].name)] = nullptr;
+    } else if (kSpanMetrics[i].integer && v == std::floor(v)) {
+      j[std::string(kSpanMetrics[i].name)] = static_cast<long long>(v);
+    } else {
+      j[std::string(kSpanMetrics[i].name)] = v;
+    }
+  }
+  return j;
+}
+
+Json spanJson(const SpanMetrics& m) {
+  Json j = {{"start_step", m.startStep}, {"steps", m.steps}};
+  j.update(metricsJson(metricValues(m)));
+  return j;
+}
+
+bool hasTests(const RunResult& r) {
+  for (const EpisodeResult& e : r.episodes) {
+    if (e.test) return true;
+  }
+  return false;
 }
 
 }  // namespace
 
 std::string summaryJson(const Scenario& scenario, const RunResult& result) {
-  JsonWriter json;
-  json.beginObject()
-      .field("format_version", 1)
-      .field("scenario", scenario.name)
-      .field("scenario_file", scenario.sourcePath)
-      .field("backend", backendName(scenario.world.backend))
-      .field("controller", controllerTypeName(scenario.controller.type))
-      .field("reward", rewardName(scenario.reward.kind))
-      .field("seed", scenario.seed)
-      .field("steps", scenario.steps)
-      .field("wall_time_s", result.wallTimeS)
-      .field("steps_per_second", result.wallTimeS > 0 ? static_cast<double>(scenario.steps) / result.wallTimeS : 0.0);
-  json.key("metrics").beginObject();
-  writeSpan(json, result.total);
-  json.endObject();
-  json.key("late_metrics").beginObject().field("from_step", result.late.startStep).field("steps", result.late.steps);
-  writeSpan(json, result.late);
-  json.endObject();
-  if (scenario.metrics.windowSteps > 0) {
-    json.field("window_steps", scenario.metrics.windowSteps);
-    json.key("windows").beginArray();
-    for (const SpanMetrics& w : result.windows) {
-      json.beginObject().field("start_step", w.startStep).field("steps", w.steps);
-      writeSpan(json, w);
-      json.endObject();
+  Json j;
+  j["format_version"] = 2;
+  j["gnplab_version"] = kGnplabVersion;
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = scenario.sourcePath;
+  j["backend"] = backendName(scenario.world.backend);
+  j["controller"] = scenario.controller.type;
+  j["reward"] = rewardName(scenario.task.reward.kind);
+  j["seed"] = scenario.seed;
+  j["steps"] = result.steps;
+  j["wall_time_s"] = result.wallTimeS;
+  j["steps_per_second"] = result.wallTimeS > 0 ? static_cast<double>(result.steps) / result.wallTimeS : 0.0;
+  j["metrics"] = metricsJson(result.meanTotal(false));
+  j["late_metrics"] = metricsJson(result.meanLate());
+  if (hasTests(result)) j["test_metrics"] = metricsJson(result.meanTotal(true));
+  Json episodes = Json::array();
+  for (const EpisodeResult& e : result.episodes) {
+    Json ej = {{"environment", e.environment}, {"test", e.test}, {"steps", e.end.steps}, {"terminated", e.end.terminated}};
+    ej["metrics"] = spanJson(e.total);
+    ej["late_metrics"] = spanJson(e.late);
+    if (scenario.metrics.windowSteps > 0 && !e.test) {
+      Json windows = Json::array();
+      for (const SpanMetrics& w : e.windows) windows.push_back(spanJson(w));
+      ej["window_steps"] = scenario.metrics.windowSteps;
+      ej["windows"] = std::move(windows);
     }
-    json.endArray();
+    episodes.push_back(std::move(ej));
   }
-  json.endObject();
-  return json.str();
+  j["episodes"] = std::move(episodes);
+  // Invalid UTF-8 in a name is replaced, never written raw: the file stays JSON.
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-std::string windowsCsv(const std::vector<SpanMetrics>& windows) {
-  std::string out = "start_step,steps,mean_abs_ball_angle_deg,desired_speed_fraction,wall_close_steps,wall_collisions,final_ball_distance_cm\n";
-  for (const SpanMetrics& w : windows) {
-    const double values[] = {static_cast<double>(w.startStep), static_cast<double>(w.steps), w.meanAbsBallAngleDeg,
-                             w.desiredSpeedFraction, static_cast<double>(w.wallCloseSteps),
-                             static_cast<double>(w.wallCollisions), w.finalBallDistanceCm};
-    for (double v : values) {
-      appendNumber(out, v);
-      out += ',';
+std::string windowsCsv(const RunResult& result) {
+  std::string out = "environment,start_step,steps";
+  for (const SpanMetricInfo& m : kSpanMetrics) out.append(",").append(m.name);
+  out += '\n';
+  for (const EpisodeResult& e : result.episodes) {
+    if (e.test) continue;
+    for (const SpanMetrics& w : e.windows) {
+      out += csvField(e.environment) + "," + std::to_string(w.startStep) + "," + std::to_string(w.steps);
+      for (double v : metricValues(w)) {
+        out += ',';
+        if (!std::isnan(v)) appendNumber(out, v);
+      }
+      out += '\n';
     }
-    out.back() = '\n';
   }
   return out;
+}
+
+std::string traceFileName(const RunResult& result, const EpisodeResult& episode) {
+  if (result.episodes.size() == 1) return "trace.csv";
+  return (episode.test ? "test_trace_" : "trace_") + episode.environment + ".csv";
 }
 
 std::vector<std::filesystem::path> writeRunOutputs(const Scenario& scenario, const RunResult& result,
@@ -112,13 +171,18 @@ std::vector<std::filesystem::path> writeRunOutputs(const Scenario& scenario, con
   std::filesystem::create_directories(outDir, ec);
   if (ec) throw std::runtime_error(outDir.string() + ": cannot create the output folder: " + ec.message());
   std::vector<std::filesystem::path> written;
-  const auto write = [&](const char* name, const std::string& content) {
+  const auto write = [&](const std::string& name, const std::string& content) {
     writeFileAtomically(outDir / name, content);
     written.push_back(outDir / name);
   };
-  if (scenario.output.traceCsv) write("trace.csv", traceToCsv(result.trace));
-  if (scenario.metrics.windowSteps > 0) write("windows.csv", windowsCsv(result.windows));
-  if (!result.qTableYaml.empty()) write("q_table.yaml", result.qTableYaml);
+  write("scenario.resolved.yaml", scenario.resolvedYaml);
+  if (scenario.output.traceCsv) {
+    for (const EpisodeResult& e : result.episodes) write(traceFileName(result, e), traceToCsv(e.trace));
+  }
+  if (scenario.metrics.windowSteps > 0) write("windows.csv", windowsCsv(result));
+  for (const Artefact& a : result.artefacts) {
+    write(a.name + ".yaml", std::visit([](const auto& content) { return qTableYaml(content); }, a.content));
+  }
   if (scenario.output.summaryJson) write("summary.json", summaryJson(scenario, result));
   return written;
 }

@@ -8,41 +8,70 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
 
 #include "render/offscreen_context.hpp"
 #include "sim/number_text.hpp"
-#include "tools/gnplab/atomic_file.hpp"
-#include "tools/gnplab/json_writer.hpp"
+#include "sim/csv.hpp"
+#include "tools/scenario/atomic_file.hpp"
+#include "tools/scenario/version.hpp"
 #include "tools/gnplab/pictures.hpp"
 
 namespace gnplab {
 
 MeanSd meanSd(const std::vector<double>& values) {
   MeanSd m;
-  if (values.empty()) return m;
-  for (double v : values) m.mean += v;
-  m.mean /= static_cast<double>(values.size());
-  if (values.size() > 1) {
+  for (double v : values) {
+    if (std::isnan(v)) continue;
+    m.mean += v;
+    ++m.n;
+  }
+  if (m.n == 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(), 0};
+  m.mean /= m.n;
+  if (m.n > 1) {
     double ss = 0.0;
-    for (double v : values) ss += (v - m.mean) * (v - m.mean);
-    m.sd = std::sqrt(ss / static_cast<double>(values.size() - 1));
+    for (double v : values) {
+      if (!std::isnan(v)) ss += (v - m.mean) * (v - m.mean);
+    }
+    m.sd = std::sqrt(ss / (m.n - 1));
   }
   return m;
 }
 
-SweepResult runSweep(const SweepOptions& options) {
+namespace {
+
+std::array<MeanSd, kSpanMetrics.size()> statistics(const std::vector<const SweepRun*>& runs,
+                                                   const MetricValues* (*pick)(const SweepRun&)) {
+  std::array<MeanSd, kSpanMetrics.size()> out{};
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    std::vector<double> values;
+    for (const SweepRun* r : runs) {
+      if (const MetricValues* v = pick(*r)) values.push_back((*v)[i]);
+    }
+    out[i] = meanSd(values);
+  }
+  return out;
+}
+
+}  // namespace
+
+SweepResult runSweep(const SweepConfig& options) {
   struct Job {
-    const Scenario* scenario;
+    std::size_t scenario;
     Backend backend;
     std::uint64_t seed;
   };
+  ScenarioOverrides overrides;
+  overrides.steps = options.steps;
   std::vector<Scenario> scenarios;
-  for (const std::string& path : options.scenarioPaths) scenarios.push_back(loadScenario(path));
+  for (const std::string& path : options.scenarioPaths) scenarios.push_back(loadScenario(path, overrides));
   std::vector<Job> jobs;
-  for (const Scenario& s : scenarios) {
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const Scenario& s = scenarios[i];
     const std::vector<Backend> backends = options.backends.empty() ? std::vector<Backend>{s.world.backend} : options.backends;
     for (Backend b : backends) {
-      for (int k = 0; k < options.seeds; ++k) jobs.push_back({&s, b, options.firstSeed + static_cast<std::uint64_t>(k)});
+      for (int k = 0; k < options.seeds; ++k) jobs.push_back({i, b, options.firstSeed + static_cast<std::uint64_t>(k)});
     }
   }
 
@@ -53,16 +82,32 @@ SweepResult runSweep(const SweepOptions& options) {
   const bool progress = !options.quiet && ::isatty(2);  // a live counter on a terminal only
   const auto t0 = std::chrono::steady_clock::now();
   const long n = static_cast<long>(jobs.size());
+  // An exception must not leave the parallel region (std::terminate): each job catches its
+  // own, and the first failing job's (in job order) is rethrown afterwards.
+  std::vector<std::string> errors(jobs.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(result.threads)
   for (long i = 0; i < n; ++i) {
     const Job& job = jobs[static_cast<std::size_t>(i)];
-    Scenario s = *job.scenario;
-    s.world.backend = job.backend;
-    s.seed = job.seed;
-    if (options.steps) s.steps = *options.steps;
-    const RunResult r = runScenario(s);
-    SweepRun& out = result.runs[static_cast<std::size_t>(i)];
-    out = {s.name, job.backend, job.seed, r.total, r.late, r.windows, r.wallTimeS};
+    try {
+      Scenario s = scenarios[job.scenario];
+      s.world.backend = job.backend;
+      s.seed = job.seed;
+      const RunResult r = runScenario(s);
+      SweepRun& out = result.runs[static_cast<std::size_t>(i)];
+      out.scenarioIndex = job.scenario;
+      out.scenario = s.name;
+      out.backend = job.backend;
+      out.seed = job.seed;
+      out.total = r.meanTotal(false);
+      out.late = r.meanLate();
+      if (!s.task.testEnvironments.empty()) out.test = r.meanTotal(true);
+      out.lateFromStep = r.episodes.front().late.startStep;
+      out.windows = r.episodes.front().windows;
+      out.wallTimeS = r.wallTimeS;
+    } catch (const std::exception& e) {
+      errors[static_cast<std::size_t>(i)] = options.scenarioPaths[job.scenario] + " (" + std::string(backendName(job.backend)) +
+                                            ", seed " + std::to_string(job.seed) + "): " + e.what();
+    }
     const long finished = ++done;
     if (progress) {
 #pragma omp critical(gnplab_progress)
@@ -70,46 +115,51 @@ SweepResult runSweep(const SweepOptions& options) {
     }
   }
   if (progress) std::fprintf(stderr, "\n");
+  for (const std::string& e : errors) {
+    if (!e.empty()) throw std::runtime_error("sweep run failed: " + e);
+  }
   result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   for (const SweepRun& run : result.runs) {
-    if (result.groups.empty() || result.groups.back().scenario != run.scenario || result.groups.back().backend != run.backend) {
-      result.groups.push_back({run.scenario, run.backend, {}, {}, {}, {}, {}, {}, {}, 0});
+    if (result.groups.empty() || result.groups.back().scenarioIndex != run.scenarioIndex ||
+        result.groups.back().backend != run.backend) {
+      SweepGroup g;
+      g.scenarioIndex = run.scenarioIndex;
+      g.scenario = run.scenario;
+      g.backend = run.backend;
+      g.windowSteps = scenarios[run.scenarioIndex].metrics.windowSteps;
+      g.hasTest = run.test.has_value();
+      result.groups.push_back(std::move(g));
     }
     result.groups.back().runs.push_back(&run);
   }
-  std::size_t scenarioIndex = 0;
   for (SweepGroup& g : result.groups) {
-    while (scenarios[scenarioIndex].name != g.scenario) ++scenarioIndex;
-    g.windowSteps = scenarios[scenarioIndex].metrics.windowSteps;
-    std::vector<double> late, total, dist, speed, close, coll;
-    for (const SweepRun* r : g.runs) {
-      late.push_back(r->late.meanAbsBallAngleDeg);
-      total.push_back(r->total.meanAbsBallAngleDeg);
-      dist.push_back(r->total.finalBallDistanceCm);
-      speed.push_back(r->total.desiredSpeedFraction);
-      close.push_back(static_cast<double>(r->total.wallCloseSteps));
-      coll.push_back(static_cast<double>(r->total.wallCollisions));
-    }
-    g.lateAngle = meanSd(late);
-    g.totalAngle = meanSd(total);
-    g.finalDistance = meanSd(dist);
-    g.desiredSpeed = meanSd(speed);
-    g.wallCloseSteps = meanSd(close);
-    g.collisions = meanSd(coll);
+    g.total = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return &r.total; });
+    g.late = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return &r.late; });
+    g.test = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return r.test ? &*r.test : nullptr; });
   }
   return result;
 }
 
 namespace {
 
-void field(std::string& out, double v) {
-  appendNumber(out, v);
+using Json = nlohmann::ordered_json;
+
+void appendValue(std::string& out, double v) {
   out += ',';
+  if (!std::isnan(v)) appendNumber(out, v);
 }
 
-void writeMeanSd(JsonWriter& json, std::string_view key, const MeanSd& m) {
-  json.key(key).beginObject().field("mean", m.mean).field("sd", m.sd).endObject();
+Json statsJson(const std::array<MeanSd, kSpanMetrics.size()>& stats) {
+  Json j = Json::object();
+  for (std::size_t i = 0; i < stats.size(); ++i) {
+    const MeanSd& m = stats[i];
+    Json one = {{"n", m.n}};
+    one["mean"] = m.n > 0 ? Json(m.mean) : Json(nullptr);
+    one["sd"] = m.n > 0 ? Json(m.sd) : Json(nullptr);
+    j[std::string(kSpanMetrics[i].name)] = std::move(one);
+  }
+  return j;
 }
 
 }  // namespace
@@ -118,37 +168,44 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);
   if (ec) throw std::runtime_error(outDir.string() + ": cannot create the output folder: " + ec.message());
-  std::string csv =
-      "scenario,backend,seed,mean_abs_ball_angle_deg,late_mean_abs_ball_angle_deg,desired_speed_fraction,"
-      "wall_close_steps,wall_collisions,final_ball_distance_cm,wall_time_s\n";
+  bool anyTest = false;
+  for (const SweepRun& r : result.runs) anyTest = anyTest || r.test.has_value();
+  std::string csv = "scenario,backend,seed";
+  for (const char* prefix : {"", "late_", "test_"}) {
+    if (std::string_view(prefix) == "test_" && !anyTest) continue;
+    for (const SpanMetricInfo& m : kSpanMetrics) csv.append(",").append(prefix).append(m.name);
+  }
+  csv += ",wall_time_s\n";
   for (const SweepRun& r : result.runs) {
-    csv += r.scenario + "," + std::string(backendName(r.backend)) + "," + std::to_string(r.seed) + ",";
-    for (double v : {r.total.meanAbsBallAngleDeg, r.late.meanAbsBallAngleDeg, r.total.desiredSpeedFraction,
-                     static_cast<double>(r.total.wallCloseSteps), static_cast<double>(r.total.wallCollisions),
-                     r.total.finalBallDistanceCm, r.wallTimeS}) {
-      field(csv, v);
+    csv += csvField(r.scenario) + "," + std::string(backendName(r.backend)) + "," + std::to_string(r.seed);
+    for (double v : r.total) appendValue(csv, v);
+    for (double v : r.late) appendValue(csv, v);
+    if (anyTest) {
+      for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
+        appendValue(csv, r.test ? (*r.test)[i] : std::numeric_limits<double>::quiet_NaN());
+      }
     }
-    csv.back() = '\n';
+    appendValue(csv, r.wallTimeS);
+    csv += '\n';
   }
-  JsonWriter json;
-  json.beginObject().field("format_version", 1).field("runs", static_cast<long>(result.runs.size()));
-  json.field("threads", result.threads).field("wall_time_s", result.wallTimeS);
-  json.key("groups").beginArray();
+  Json json;
+  json["format_version"] = 2;
+  json["gnplab_version"] = kGnplabVersion;
+  json["runs"] = result.runs.size();
+  json["threads"] = result.threads;
+  json["wall_time_s"] = result.wallTimeS;
+  Json groups = Json::array();
   for (const SweepGroup& g : result.groups) {
-    json.beginObject().field("scenario", g.scenario).field("backend", backendName(g.backend));
-    json.field("seeds", static_cast<long>(g.runs.size()));
-    json.field("late_from_step", g.runs.empty() ? 0L : g.runs.front()->late.startStep);
-    writeMeanSd(json, "late_mean_abs_ball_angle_deg", g.lateAngle);
-    writeMeanSd(json, "mean_abs_ball_angle_deg", g.totalAngle);
-    writeMeanSd(json, "desired_speed_fraction", g.desiredSpeed);
-    writeMeanSd(json, "wall_close_steps", g.wallCloseSteps);
-    writeMeanSd(json, "wall_collisions", g.collisions);
-    writeMeanSd(json, "final_ball_distance_cm", g.finalDistance);
-    json.endObject();
+    Json gj = {{"scenario", g.scenario}, {"backend", backendName(g.backend)}, {"seeds", g.runs.size()}};
+    gj["late_from_step"] = g.runs.empty() ? 0L : g.runs.front()->lateFromStep;
+    gj["metrics"] = statsJson(g.total);
+    gj["late_metrics"] = statsJson(g.late);
+    if (g.hasTest) gj["test_metrics"] = statsJson(g.test);
+    groups.push_back(std::move(gj));
   }
-  json.endArray().endObject();
+  json["groups"] = std::move(groups);
   writeFileAtomically(outDir / "sweep.csv", csv);
-  writeFileAtomically(outDir / "sweep.json", json.str());
+  writeFileAtomically(outDir / "sweep.json", json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
   return {outDir / "sweep.csv", outDir / "sweep.json"};
 }
 
@@ -176,28 +233,43 @@ std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result,
   if (plot.series.empty()) return {};
   plot.title = "Mean |angle from ball| per " + std::to_string(windowSteps) + "-step window, mean over seeds";
   OffscreenContext context;
-  writePng(outDir / "windows_ball_angle.png", renderPlot(context, plot, PlotOptions{900, 520}));
+  writePng(outDir / "windows_ball_angle.png", renderPlot(context, plot, PlotConfig{900, 520}));
   writeFileAtomically(outDir / "windows_ball_angle.csv", plotCsv(plot));
   return {outDir / "windows_ball_angle.png", outDir / "windows_ball_angle.csv"};
 }
 
 std::string sweepTable(const SweepResult& result) {
   std::string out;
-  char line[512];
-  std::snprintf(line, sizeof line, "%-28s %-9s %5s  %-22s %-22s %-16s\n", "scenario", "backend", "seeds",
-                "late |angle| (deg)", "all |angle| (deg)", "final dist (cm)");
-  out += line;
+  char cell[96];
+  const auto column = [&](const char* text, int width) {
+    std::snprintf(cell, sizeof cell, "%-*s", width, text);
+    out += cell;
+  };
+  column("scenario", 30);
+  column("backend", 10);
+  column("seeds", 6);
+  column("late |angle| (deg)", 20);
+  for (const SpanMetricInfo& m : kSpanMetrics) column(std::string(m.label).c_str(), 20);
+  out += '\n';
+  const auto stat = [&](const MeanSd& m) {
+    char text[64];
+    if (m.n == 0) {
+      std::snprintf(text, sizeof text, "-");
+    } else {
+      std::snprintf(text, sizeof text, "%.2f +- %.2f", m.mean, m.sd);
+    }
+    column(text, 20);
+  };
   for (const SweepGroup& g : result.groups) {
-    char late[64], all[64], dist[64];
-    std::snprintf(late, sizeof late, "%.2f +- %.2f", g.lateAngle.mean, g.lateAngle.sd);
-    std::snprintf(all, sizeof all, "%.2f +- %.2f", g.totalAngle.mean, g.totalAngle.sd);
-    std::snprintf(dist, sizeof dist, "%.1f +- %.1f", g.finalDistance.mean, g.finalDistance.sd);
-    std::snprintf(line, sizeof line, "%-28s %-9s %5zu  %-22s %-22s %-16s\n", g.scenario.c_str(),
-                  std::string(backendName(g.backend)).c_str(), g.runs.size(), late, all, dist);
-    out += line;
+    column(g.scenario.substr(0, 29).c_str(), 30);
+    column(std::string(backendName(g.backend)).c_str(), 10);
+    column(std::to_string(g.runs.size()).c_str(), 6);
+    stat(g.late[0]);
+    for (const MeanSd& m : g.total) stat(m);
+    out += '\n';
   }
-  std::snprintf(line, sizeof line, "%zu runs in %.2f s on %d threads\n", result.runs.size(), result.wallTimeS, result.threads);
-  out += line;
+  std::snprintf(cell, sizeof cell, "%zu runs in %.2f s on %d threads\n", result.runs.size(), result.wallTimeS, result.threads);
+  out += cell;
   return out;
 }
 

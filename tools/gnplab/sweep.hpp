@@ -1,8 +1,9 @@
 #pragma once
 /// `gnplab sweep`: many seeded runs of one or more scenarios on one or both backends, run in
 /// parallel (OpenMP) with results that do not depend on the thread count, summarised as
-/// mean and spread.
+/// mean and spread of every metric of kSpanMetrics.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,7 @@
 
 namespace gnplab {
 
-struct SweepOptions {
+struct SweepConfig {
   std::vector<std::string> scenarioPaths;
   std::vector<Backend> backends;   ///< empty: each scenario's own backend
   int seeds = 10;                  ///< seeds first_seed .. first_seed + seeds − 1
@@ -23,27 +24,33 @@ struct SweepOptions {
 
 /// One run of the sweep.
 struct SweepRun {
-  std::string scenario;
+  std::size_t scenarioIndex = 0;     ///< which of SweepConfig::scenarioPaths
+  std::string scenario;              ///< its name
   Backend backend = Backend::Kinematic;
   std::uint64_t seed = 0;
-  SpanMetrics total;
-  SpanMetrics late;
-  std::vector<SpanMetrics> windows;
+  MetricValues total{};              ///< mean over the training episodes
+  MetricValues late{};               ///< the same from metrics.late_from_step on
+  std::optional<MetricValues> test;  ///< mean over the held-out test episodes, when there are any
+  long lateFromStep = 0;             ///< first step of the late span (of the first episode)
+  std::vector<SpanMetrics> windows;  ///< of the first episode
   double wallTimeS = 0.0;
 };
 
-/// Mean and sample standard deviation.
+/// Mean and sample standard deviation over the values that exist (NaN skipped).
 struct MeanSd {
   double mean = 0.0;
   double sd = 0.0;
+  int n = 0;  ///< how many values
 };
 
 /// The runs of one scenario on one backend.
 struct SweepGroup {
+  std::size_t scenarioIndex = 0;
   std::string scenario;
   Backend backend = Backend::Kinematic;
   std::vector<const SweepRun*> runs;
-  MeanSd lateAngle, totalAngle, finalDistance, desiredSpeed, wallCloseSteps, collisions;
+  std::array<MeanSd, kSpanMetrics.size()> total{}, late{}, test{};
+  bool hasTest = false;
   long windowSteps = 0;
 };
 
@@ -55,14 +62,15 @@ struct SweepResult {
 };
 
 /// Load every scenario (all are validated before any run), run everything, summarise.
-/// Throws ConfigError for an invalid scenario.
-SweepResult runSweep(const SweepOptions& options);
+/// Throws ConfigError for an invalid scenario; an error in a run is rethrown after the
+/// parallel loop, naming the run (scenario, backend, seed).
+SweepResult runSweep(const SweepConfig& options);
 
 MeanSd meanSd(const std::vector<double>& values);
 
-/// Writes sweep.csv, sweep.json and, with windows, windows_ball_angle.png/.csv into outDir.
-/// Returns the files written; the picture's failure (RenderError) is left to the caller.
+/// Writes sweep.csv and sweep.json into outDir. Returns the files written.
 std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, const std::filesystem::path& outDir);
+/// windows_ball_angle.png/.csv; a RenderError is left to the caller.
 std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result, const std::filesystem::path& outDir);
 
 /// A text table of the groups for the terminal.

@@ -7,7 +7,7 @@
 
 #include <memory>
 
-#include "tools/gnplab/scenario.hpp"
+#include "tools/scenario/scenario.hpp"
 
 namespace gnplab {
 
@@ -45,10 +45,12 @@ void expectFuzzyliteAgrees(const FuzzySystem& system, int gridPerInput) {
 
 TEST(FllExport, FuzzyliteComputesTheSameAsAlgorithm1sSystems) {
   const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/fig3_6_fuzzy_pursuit.yaml");
-  ASSERT_TRUE(s.controller.fuzzy.steering && s.controller.fuzzy.speed);
-  expectFuzzyliteAgrees(s.controller.fuzzy.steering->system, 120);
-  expectFuzzyliteAgrees(s.controller.fuzzy.speed->system, 120);
-  const std::string fll = toFll(s.controller.fuzzy.steering->system);
+  const std::unique_ptr<Controller> c = s.controller.make();
+  const std::vector<const FuzzySystem*> systems = c->fuzzySystems();
+  ASSERT_EQ(systems.size(), 2u) << "steering and speed";
+  expectFuzzyliteAgrees(*systems[0], 120);
+  expectFuzzyliteAgrees(*systems[1], 120);
+  const std::string fll = toFll(*systems[0]);
   EXPECT_NE(fll.find("term: Very_Sharp_Left Constant 25"), std::string::npos) << fll;
   EXPECT_NE(fll.find("rule: if ball_angle_deg is NL and ball_distance_cm is NEAR then turn_deg is Very_Sharp_Left"),
             std::string::npos);

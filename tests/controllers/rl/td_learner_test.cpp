@@ -42,7 +42,7 @@ struct CliffRun {
 
 /// Episodes of ε-greedy control; returns the mean online return of the last 100.
 double cliffEpisodes(TdLearner& learner, int episodes, Rng& rng) {
-  const PolicyParams policy{PolicyKind::EpsilonGreedy, 0.1, 1.0};
+  const PolicyConfig policy{PolicyKind::EpsilonGreedy, 0.1, 1.0};
   double late = 0.0;
   for (int episode = 0; episode < episodes; ++episode) {
     learner.beginEpisode();
@@ -64,7 +64,7 @@ double cliffEpisodes(TdLearner& learner, int episodes, Rng& rng) {
 }
 
 CliffRun cliffWalking(TdAlgorithm algorithm, std::uint64_t seed) {
-  TdParams params;
+  TdConfig params;
   params.algorithm = algorithm;
   params.alpha = 0.5;
   params.gamma = 1.0;
@@ -158,7 +158,7 @@ struct NaiveSarsaLambda {
 TEST(SparseTraces, EqualTheThesisWholeTableSweep) {
   const int states = 7, actions = 7;
   for (const double cutoff : {0.0, 1e-8}) {
-    TdParams params;  // SARSA(λ), α 0.1, γ 0.7, λ 0.5
+    TdConfig params;  // SARSA(λ), α 0.1, γ 0.7, λ 0.5
     params.traceCutoff = cutoff;
     TdLearner sparse(states, actions, params);
     NaiveSarsaLambda naive{std::vector<double>(states * actions, 0.0), std::vector<double>(states * actions, 0.0), actions,
@@ -205,7 +205,7 @@ TEST(SparseTraces, AnIdleRunLeavesNoDenormalTraces) {
 }
 
 TEST(TdLearner, TerminationDoesNotBootstrapButTruncationDoes) {
-  TdParams params;
+  TdConfig params;
   params.algorithm = TdAlgorithm::Sarsa;
   params.alpha = 1.0;
   params.gamma = 0.5;
@@ -217,7 +217,7 @@ TEST(TdLearner, TerminationDoesNotBootstrapButTruncationDoes) {
 }
 
 TEST(TdLearner, WatkinsCutsTracesAfterAnExploratoryAction) {
-  TdParams params;
+  TdConfig params;
   params.algorithm = TdAlgorithm::WatkinsQLambda;
   TdLearner l(3, 2, params);
   l.setTable({0, 0, 0, 0, 1, 0});   // in state 2, action 0 is greedy and action 1 is not
@@ -226,7 +226,7 @@ TEST(TdLearner, WatkinsCutsTracesAfterAnExploratoryAction) {
   l.update(1, 0, 1.0, 2, 1, false);  // a′ = 1 is exploratory in state 2
   EXPECT_EQ(l.activeTraces(), 0u);
   // Q-learning bootstraps from the best next action, not the chosen one.
-  TdParams q;
+  TdConfig q;
   q.algorithm = TdAlgorithm::QLearning;
   q.alpha = 1.0;
   q.gamma = 1.0;
@@ -240,12 +240,12 @@ TEST(Policy, EpsilonGreedySoftmaxAndRandomTies) {
   Rng rng(9);
   const std::vector<double> q{0.0, 2.0, 1.0};
   int counts[3] = {0, 0, 0};
-  const PolicyParams eps{PolicyKind::EpsilonGreedy, 0.3, 1.0};
+  const PolicyConfig eps{PolicyKind::EpsilonGreedy, 0.3, 1.0};
   for (int i = 0; i < 30000; ++i) ++counts[selectAction(q, eps, rng)];
   EXPECT_NEAR(counts[1] / 30000.0, 0.7 + 0.1, 0.01);  // greedy, plus its share of exploration
   EXPECT_NEAR(counts[0] / 30000.0, 0.1, 0.01);
   int soft[3] = {0, 0, 0};
-  const PolicyParams softmax{PolicyKind::Softmax, 0.0, 1.0};
+  const PolicyConfig softmax{PolicyKind::Softmax, 0.0, 1.0};
   for (int i = 0; i < 30000; ++i) ++soft[selectAction(q, softmax, rng)];
   const double z = 1 + std::exp(2.0) + std::exp(1.0);
   EXPECT_NEAR(soft[1] / 30000.0, std::exp(2.0) / z, 0.01);

@@ -1,16 +1,18 @@
 #pragma once
 /// Reading YAML configuration with errors a user can act on: every problem names
 /// file:line:column, the key path and what was expected; unknown keys are errors.
-#include <yaml-cpp/yaml.h>
-
+/// Reading also resolves: a key that is absent takes the caller's default, and that default
+/// is written into the document, so `emit()` of the root after reading is the complete
+/// configuration that was used (scenario.resolved.yaml). yaml-cpp stays out of this header.
 #include <initializer_list>
 #include <memory>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "sim/enum_names.hpp"
 
 namespace gnplab {
 
@@ -29,6 +31,13 @@ class ConfigNode {
   /// Parse text (tests, embedded documents) under a display name.
   static ConfigNode loadString(const std::string& text, const std::string& displayName);
 
+  /// The node as YAML text: after reading, every default is filled in.
+  std::string emit() const;
+  /// Replace (or add) a scalar value: a path made absolute, a command-line override.
+  void set(std::string_view key, const std::string& value) const;
+  /// Replace (or add) a list of numbers.
+  void set(std::string_view key, const std::vector<double>& values) const;
+
   /// True if the key is present (the key becomes known).
   bool has(std::string_view key) const;
   /// A nested mapping; an absent key gives an empty mapping.
@@ -43,6 +52,13 @@ class ConfigNode {
   std::string text(std::string_view key, const std::string& fallback) const;
   /// One of the allowed strings.
   std::string choice(std::string_view key, const std::string& fallback, std::initializer_list<std::string_view> allowed) const;
+  /// One of an enumeration's names (its `{enum, name}` table).
+  template <class E, std::size_t N>
+  E choice(std::string_view key, E fallback, const std::array<EnumName<E>, N>& table) const {
+    const std::string name = text(key, std::string(enumName(table, fallback)));
+    if (const auto value = parseEnum(table, name)) return *value;
+    fail(key, "expected " + enumNames(table) + ", got '" + name + "'");
+  }
   /// A key that must be present: throws naming it if it is absent.
   void require(std::string_view key) const;
 
@@ -55,10 +71,10 @@ class ConfigNode {
   /// Every key of this mapping with its value (all become known): for free-form mappings.
   std::vector<std::pair<std::string, ConfigNode>> entries() const;
 
-  bool isMap() const { return m_node.IsMap(); }
-  bool isSequence() const { return m_node.IsSequence(); }
-  bool isScalar() const { return m_node.IsScalar(); }
-  bool isDefined() const { return m_node.IsDefined(); }
+  bool isMap() const;
+  bool isSequence() const;
+  bool isScalar() const;
+  bool isDefined() const;
   /// This node as a number within [min, max].
   double asNumber(double min, double max) const;
   /// This node as a string.
@@ -79,14 +95,15 @@ class ConfigNode {
   std::string pathOf(std::string_view key) const;
 
  private:
-  ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path);
-  YAML::Node value(std::string_view key) const;
-  YAML::Node scalar(std::string_view key, const char* expected) const;
+  struct Node;  // the yaml-cpp node and the keys read from it
+  ConfigNode(std::shared_ptr<Node> node, std::shared_ptr<const std::string> file, std::string path);
+  ConfigNode at(std::string_view key) const;
+  template <class T>
+  void fillDefault(std::string_view key, const T& fallback) const;
 
-  YAML::Node m_node;
+  std::shared_ptr<Node> m_node;
   std::shared_ptr<const std::string> m_file;
   std::string m_path;
-  mutable std::set<std::string, std::less<>> m_known;
 };
 
 }  // namespace gnplab

@@ -1,4 +1,4 @@
-#include "tools/gnplab/atomic_file.hpp"
+#include "tools/scenario/atomic_file.hpp"
 
 #include <unistd.h>
 

@@ -12,18 +12,19 @@
 #include <string>
 #include <vector>
 
+#include "controllers/artefact.hpp"
 #include "controllers/fuzzy_rl_controller.hpp"
 
 namespace gnplab {
 
 inline constexpr int kQTableFormatVersion = 1;
 
-/// The controller's table as YAML text (numbers round-trip exactly).
-std::string qTableYaml(const FuzzyRlController& controller);
+/// A learned table as YAML text (numbers round-trip exactly).
+std::string qTableYaml(const QTableArtefact& table);
 
-/// Read a table for a controller with these parameters: the states and actions must match.
-/// Throws ConfigError (file:line:column) on a missing file, a wrong format or version, or a
-/// mismatch.
-std::vector<double> readQTable(const std::string& path, const FuzzyRlParams& params);
+/// Read a table for a controller with these parameters: the algorithm, state variable, states
+/// and actions must match. Throws ConfigError (file:line:column) on a missing file, a wrong
+/// format or version, or a mismatch.
+std::vector<double> readQTable(const std::string& path, const FuzzyRlConfig& params);
 
 }  // namespace gnplab

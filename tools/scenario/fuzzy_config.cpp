@@ -1,4 +1,4 @@
-#include "tools/gnplab/fuzzy_config.hpp"
+#include "tools/scenario/fuzzy_config.hpp"
 
 #include <stdexcept>
 
@@ -8,14 +8,7 @@ namespace {
 
 constexpr double kHuge = 1e12;
 
-MembershipShape readShape(const ConfigNode& n) {
-  const std::string s = n.choice("shape", "triangle", {"triangle", "trapezoid", "left_shoulder", "right_shoulder", "gaussian"});
-  if (s == "trapezoid") return MembershipShape::Trapezoid;
-  if (s == "left_shoulder") return MembershipShape::LeftShoulder;
-  if (s == "right_shoulder") return MembershipShape::RightShoulder;
-  if (s == "gaussian") return MembershipShape::Gaussian;
-  return MembershipShape::Triangle;
-}
+MembershipShape readShape(const ConfigNode& n) { return n.choice("shape", MembershipShape::Triangle, kMembershipShapeNames); }
 
 LinguisticVariable readVariableNode(const ConfigNode& n) {
   if (!n.isMap()) n.failHere("expected a mapping with name, range and terms");
@@ -157,7 +150,7 @@ FuzzyRule parseRule(const ConfigNode& item, const std::vector<LinguisticVariable
 LinguisticVariable readLinguisticVariable(const ConfigNode& node) { return readVariableNode(node); }
 
 FuzzySystem readFuzzySystem(const ConfigNode& node, const std::string& name) {
-  const FuzzyAnd andMethod = node.choice("and", "min", {"min", "product"}) == "product" ? FuzzyAnd::Product : FuzzyAnd::Minimum;
+  const FuzzyAnd andMethod = node.choice("and", FuzzyAnd::Minimum, kFuzzyAndNames);
   std::vector<LinguisticVariable> inputs;
   for (const ConfigNode& v : node.sequence("inputs")) inputs.push_back(readVariableNode(v));
   if (inputs.empty() || inputs.size() > FuzzySystem::kMaxInputs) node.fail("inputs", "expected a list of 1 to 3 input variables");

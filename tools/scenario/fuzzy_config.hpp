@@ -4,7 +4,7 @@
 #include <string>
 
 #include "controllers/fuzzy/fuzzy_system.hpp"
-#include "tools/gnplab/config_node.hpp"
+#include "tools/scenario/config_node.hpp"
 
 namespace gnplab {
 

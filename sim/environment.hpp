@@ -1,0 +1,24 @@
+#pragma once
+/// Environments: the start states a task runs its episodes from, each with its own length
+/// (SPEC §6: four environments of 200 steps, fitness summed).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/field.hpp"
+#include "sim/world_state.hpp"
+
+namespace gnplab {
+
+struct Environment {
+  std::string name;   ///< used in output file names and tables
+  StartState start;
+  long steps = 1000;  ///< the episode's step limit
+};
+
+/// `count` start states drawn from `seed`: robot anywhere on the pitch with its square inside,
+/// any heading, at rest; the ball at rest anywhere inside, at least 20 cm from the robot. Names
+/// are "random1", "random2", …; the same seed always gives the same environments.
+std::vector<Environment> randomEnvironments(const Field& field, int count, std::uint64_t seed, long steps);
+
+}  // namespace gnplab

@@ -1,0 +1,32 @@
+#pragma once
+/// Test helpers: shipped scenarios and their controllers, typed.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "tools/scenario/scenario.hpp"
+
+namespace gnplab::test {
+
+/// A scenario shipped in scenarios/.
+inline Scenario shippedScenario(const std::string& name, const ScenarioOverrides& overrides = {}) {
+  return loadScenario(std::string(GNPLAB_SOURCE_DIR) + "/scenarios/" + name, overrides);
+}
+
+/// The scenario's controller as its concrete type; throws if it is another kind.
+template <class C>
+std::unique_ptr<C> makeControllerAs(const Scenario& s) {
+  std::unique_ptr<Controller> c = s.controller.make();
+  auto* typed = dynamic_cast<C*>(c.get());
+  if (typed == nullptr) throw std::logic_error("the scenario's controller is a " + s.controller.type);
+  c.release();
+  return std::unique_ptr<C>(typed);
+}
+
+/// The start state of the scenario's first environment.
+inline const StartState& firstStart(const Scenario& s) { return s.task.environments.front().start; }
+inline long firstSteps(const Scenario& s) { return s.task.environments.front().steps; }
+
+}  // namespace gnplab::test

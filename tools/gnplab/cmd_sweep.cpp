@@ -1,0 +1,49 @@
+/// gnplab sweep SCENARIO.yaml... --out DIR
+#include <iostream>
+#include <optional>
+
+#include "tools/gnplab/commands.hpp"
+#include "tools/gnplab/sweep.hpp"
+
+namespace gnplab::cli {
+
+void addSweepCommand(CLI::App& app, int& status) {
+  struct Options {
+    SweepConfig config;
+    std::filesystem::path out;
+    std::optional<std::string> backend;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("sweep", "many seeds (and backends) in parallel: mean and spread");
+  cmd->add_option("scenarios", o->config.scenarioPaths, "scenario files")->required();
+  cmd->add_option("--out", o->out, "output folder")->required();
+  cmd->add_option("--seeds", o->config.seeds, "seeds per scenario and backend (default 10)")->check(CLI::Range(1, 100'000));
+  cmd->add_option("--first-seed", o->config.firstSeed, "the first seed (default 1)");
+  cmd->add_option("--backend", o->backend, "backends to run (default: each scenario's own)")
+      ->check(CLI::IsMember({"kinematic", "box2d", "both"}));
+  cmd->add_option("--steps", o->config.steps, "override run.steps and every environment's steps")->check(CLI::Range(1L, 100'000'000L));
+  cmd->add_option("--threads", o->config.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 256));
+  cmd->add_flag("--quiet", o->config.quiet, "print nothing but errors");
+  cmd->footer(R"(Runs every scenario for several seeds (and backends) in parallel and writes into DIR:
+  sweep.csv      one row per run: scenario, backend, seed and every metric (also late_ and,
+                 with held-out tests, test_)
+  sweep.json     per scenario and backend: mean, sample standard deviation and count of each metric
+  windows_ball_angle.png/.csv   the per-window mean |angle from ball|, averaged over seeds
+Results are the same whatever the thread count: every run is a pure function of its
+scenario, backend and seed.)");
+  cmd->callback([o, &status] {
+    if (o->backend) {
+      o->config.backends = *o->backend == "both" ? std::vector<Backend>{Backend::Kinematic, Backend::Box2D}
+                                                 : std::vector<Backend>{*parseBackend(*o->backend)};
+    }
+    const SweepResult result = runSweep(o->config);
+    auto written = writeSweepOutputs(result, o->out);
+    status = drawPicturesAfterNumbers([&] { return writeSweepPictures(result, o->out); }, o->out, written);
+    if (!o->config.quiet) {
+      std::cout << sweepTable(result);
+      for (const auto& path : written) std::cout << path.string() << '\n';
+    }
+  });
+}
+
+}  // namespace gnplab::cli

@@ -1,0 +1,32 @@
+#pragma once
+/// The gnplab commands: one file each (cmd_*.cpp). Each adds its subcommand to the CLI11 app
+/// and, when it is chosen, sets the exit status through `status`.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+namespace gnplab::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;  ///< the run itself failed (I/O, physics, pictures)
+inline constexpr int kExitUsage = 2;    ///< bad command line or invalid input file
+
+/// A bad command line or input discovered after parsing (exit status 2).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void addRunCommand(CLI::App& app, int& status);
+void addValidateCommand(CLI::App& app, int& status);
+void addRenderCommand(CLI::App& app, int& status);
+void addSweepCommand(CLI::App& app, int& status);
+void addExportFllCommand(CLI::App& app, int& status);
+
+/// Draw pictures after the numbers are written: a drawing failure is reported, keeps the
+/// numbers and gives exit status 1.
+int drawPicturesAfterNumbers(const std::function<std::vector<std::filesystem::path>()>& draw,
+                             const std::filesystem::path& out, std::vector<std::filesystem::path>& written);
+
+}  // namespace gnplab::cli

@@ -1,0 +1,275 @@
+#include "tools/scenario/config_node.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <type_traits>
+
+#include "sim/number_text.hpp"
+
+namespace gnplab {
+
+struct ConfigNode::Node {
+  YAML::Node yaml;
+  std::set<std::string, std::less<>> known;  ///< keys read so far (finish() rejects the rest)
+};
+
+namespace {
+
+std::string formatMark(const std::string& file, const YAML::Mark& mark) {
+  if (mark.is_null()) return file;
+  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(std::shared_ptr<Node> node, std::shared_ptr<const std::string> file, std::string path)
+    : m_node(std::move(node)), m_file(std::move(file)), m_path(std::move(path)) {}
+
+bool ConfigNode::isMap() const { return m_node->yaml.IsMap(); }
+bool ConfigNode::isSequence() const { return m_node->yaml.IsSequence(); }
+bool ConfigNode::isScalar() const { return m_node->yaml.IsScalar(); }
+bool ConfigNode::isDefined() const { return m_node->yaml.IsDefined(); }
+
+std::string ConfigNode::emit() const {
+  YAML::Emitter out;
+  out << m_node->yaml;
+  return std::string(out.c_str()) + "\n";
+}
+
+void ConfigNode::set(std::string_view key, const std::string& value) const {
+  m_node->known.emplace(key);
+  m_node->yaml[std::string(key)] = value;
+}
+
+void ConfigNode::set(std::string_view key, const std::vector<double>& values) const {
+  m_node->known.emplace(key);
+  YAML::Node list(YAML::NodeType::Sequence);
+  list.SetStyle(YAML::EmitterStyle::Flow);
+  for (double v : values) {
+    std::string text;
+    appendNumber(text, v);
+    list.push_back(text);
+  }
+  m_node->yaml[std::string(key)] = list;
+}
+
+template <class T>
+void ConfigNode::fillDefault(std::string_view key, const T& fallback) const {
+  if constexpr (std::is_same_v<T, double>) {
+    std::string text;  // the shortest text that reads back to the same double ("0.05", not "0.050000000000000003")
+    appendNumber(text, fallback);
+    m_node->yaml[std::string(key)] = text;
+  } else {
+    m_node->yaml[std::string(key)] = fallback;
+  }
+}
+
+ConfigNode ConfigNode::loadString(const std::string& text, const std::string& displayName) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(formatMark(displayName, e.mark) + ": error: not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(displayName + ":1:1: error: expected a mapping of keys at the top level");
+  return ConfigNode(std::make_shared<Node>(Node{root, {}}), std::make_shared<const std::string>(displayName), "");
+}
+
+ConfigNode ConfigNode::loadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": error: cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(path + ": error: cannot read file");
+  return loadString(text.str(), path);
+}
+
+std::string ConfigNode::pathOf(std::string_view key) const {
+  return m_path.empty() ? std::string(key) : m_path + "." + std::string(key);
+}
+
+namespace {
+
+/// The value of a key without inserting it (a non-const operator[] would add a null).
+YAML::Node lookup(const YAML::Node& map, std::string_view key) { return map[std::string(key)]; }
+
+}  // namespace
+
+ConfigNode ConfigNode::at(std::string_view key) const {
+  m_node->known.emplace(key);
+  return ConfigNode(std::make_shared<Node>(Node{lookup(m_node->yaml, key), {}}), m_file, pathOf(key));
+}
+
+std::string ConfigNode::location(std::string_view key) const {
+  const YAML::Node v = m_node->yaml.IsMap() ? lookup(m_node->yaml, key) : YAML::Node();
+  if (v.IsDefined() && !v.IsNull() && !v.Mark().is_null()) return formatMark(*m_file, v.Mark());
+  if (v.IsDefined() && m_node->yaml.IsMap()) {  // "key:" with no value: point at the key itself
+    for (const auto& kv : m_node->yaml) {
+      if (kv.first.Scalar() == key && !kv.first.Mark().is_null()) return formatMark(*m_file, kv.first.Mark());
+    }
+  }
+  return formatMark(*m_file, m_node->yaml.Mark());
+}
+
+void ConfigNode::fail(std::string_view key, const std::string& problem) const {
+  throw ConfigError(location(key) + ": error: " + pathOf(key) + ": " + problem);
+}
+
+bool ConfigNode::has(std::string_view key) const { return at(key).isDefined(); }
+
+void ConfigNode::require(std::string_view key) const {
+  if (!has(key)) fail(key, "required key is missing");
+}
+
+ConfigNode ConfigNode::map(std::string_view key) const {
+  ConfigNode v = at(key);
+  if (!v.isDefined()) {  // an absent mapping is an empty one, added so that its defaults are recorded
+    fillDefault(key, YAML::Node(YAML::NodeType::Map));
+    return at(key);
+  }
+  if (!v.isMap()) fail(key, "expected a mapping of keys");
+  return v;
+}
+
+namespace {
+
+YAML::Node scalarOf(const ConfigNode& parent, std::string_view key, const YAML::Node& v, const char* expected) {
+  if (v.IsDefined() && !v.IsScalar()) parent.fail(key, std::string("expected ") + expected);
+  return v;
+}
+
+}  // namespace
+
+double ConfigNode::number(std::string_view key, double fallback, double min, double max) const {
+  const YAML::Node v = scalarOf(*this, key, at(key).m_node->yaml, "a number");
+  if (!v.IsDefined()) {
+    fillDefault(key, fallback);
+    return fallback;
+  }
+  double x = 0.0;
+  if (!YAML::convert<double>::decode(v, x)) fail(key, "expected a number, got '" + v.Scalar() + "'");
+  if (!(x >= min && x <= max)) {
+    fail(key, "expected a number in [" + formatNumber(min) + ", " + formatNumber(max) + "], got " + v.Scalar());
+  }
+  return x;
+}
+
+long long ConfigNode::integer(std::string_view key, long long fallback, long long min, long long max) const {
+  const YAML::Node v = scalarOf(*this, key, at(key).m_node->yaml, "an integer");
+  if (!v.IsDefined()) {
+    fillDefault(key, fallback);
+    return fallback;
+  }
+  long long x = 0;
+  if (!YAML::convert<long long>::decode(v, x)) fail(key, "expected an integer, got '" + v.Scalar() + "'");
+  if (x < min || x > max) {
+    fail(key, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + v.Scalar());
+  }
+  return x;
+}
+
+bool ConfigNode::flag(std::string_view key, bool fallback) const {
+  const YAML::Node v = scalarOf(*this, key, at(key).m_node->yaml, "true or false");
+  if (!v.IsDefined()) {
+    fillDefault(key, fallback);
+    return fallback;
+  }
+  bool x = false;
+  if (!YAML::convert<bool>::decode(v, x)) fail(key, "expected true or false, got '" + v.Scalar() + "'");
+  return x;
+}
+
+std::string ConfigNode::text(std::string_view key, const std::string& fallback) const {
+  const YAML::Node v = scalarOf(*this, key, at(key).m_node->yaml, "a string");
+  if (v.IsDefined()) return v.Scalar();
+  fillDefault(key, fallback);
+  return fallback;
+}
+
+std::string ConfigNode::choice(std::string_view key, const std::string& fallback,
+                               std::initializer_list<std::string_view> allowed) const {
+  const std::string x = text(key, fallback);
+  std::string list;
+  for (std::string_view a : allowed) {
+    if (a == x) return x;
+    list += (list.empty() ? "" : ", ") + std::string(a);
+  }
+  fail(key, "expected one of " + list + ", got '" + x + "'");
+}
+
+std::vector<ConfigNode> ConfigNode::sequence(std::string_view key) const {
+  const ConfigNode v = at(key);
+  if (!v.isDefined()) return {};
+  if (!v.isSequence()) fail(key, "expected a list");
+  return v.items();
+}
+
+std::vector<ConfigNode> ConfigNode::items() const {
+  if (!isSequence()) failHere("expected a list");
+  std::vector<ConfigNode> out;
+  const YAML::Node& node = m_node->yaml;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    out.push_back(ConfigNode(std::make_shared<Node>(Node{node[i], {}}), m_file, m_path + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+ConfigNode ConfigNode::child(std::string_view key) const { return at(key); }
+
+std::vector<std::pair<std::string, ConfigNode>> ConfigNode::entries() const {
+  std::vector<std::pair<std::string, ConfigNode>> out;
+  if (!isMap()) return out;
+  for (const auto& kv : m_node->yaml) {
+    const std::string key = kv.first.Scalar();
+    m_node->known.insert(key);
+    out.emplace_back(key, ConfigNode(std::make_shared<Node>(Node{kv.second, {}}), m_file, pathOf(key)));
+  }
+  return out;
+}
+
+void ConfigNode::failHere(const std::string& problem) const {
+  throw ConfigError(formatMark(*m_file, m_node->yaml.Mark()) + ": error: " + (m_path.empty() ? "document" : m_path) + ": " +
+                    problem);
+}
+
+double ConfigNode::asNumber(double min, double max) const {
+  const YAML::Node& node = m_node->yaml;
+  double x = 0.0;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, x)) {
+    failHere("expected a number" + (node.IsScalar() ? ", got '" + node.Scalar() + "'" : std::string()));
+  }
+  if (!(x >= min && x <= max)) {
+    failHere("expected a number in [" + formatNumber(min) + ", " + formatNumber(max) + "], got " + node.Scalar());
+  }
+  return x;
+}
+
+std::string ConfigNode::asText() const {
+  if (!isScalar()) failHere("expected a string");
+  return m_node->yaml.Scalar();
+}
+
+void ConfigNode::finish() const {
+  if (!isMap()) return;
+  const auto& known = m_node->known;
+  for (const auto& kv : m_node->yaml) {
+    const std::string key = kv.first.Scalar();
+    if (known.count(key) != 0) continue;
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw ConfigError(formatMark(*m_file, kv.first.Mark()) + ": error: " + pathOf(key) + ": unknown key" +
+                      (list.empty() ? std::string(" (this mapping takes no keys)") : " (expected one of: " + list + ")"));
+  }
+}
+
+}  // namespace gnplab

@@ -1,0 +1,146 @@
+#include "tools/scenario/controller_registry.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "controllers/chase_controller.hpp"
+#include "controllers/constant_controller.hpp"
+#include "controllers/fuzzy_controller.hpp"
+#include "controllers/fuzzy_rl_controller.hpp"
+#include "tools/scenario/config_node.hpp"
+#include "tools/scenario/fuzzy_config.hpp"
+#include "tools/scenario/q_table_file.hpp"
+
+namespace gnplab {
+
+namespace {
+
+constexpr double kHuge = 1e9;
+
+/// A recipe that copies `config` into every new controller.
+template <class C, class Config>
+ControllerConfig recipe(std::string_view type, Config config) {
+  auto shared = std::make_shared<const Config>(std::move(config));
+  return {std::string(type), [shared] { return std::make_unique<C>(*shared); }};
+}
+
+ControllerConfig readConstant(const ConfigNode& n, const ControllerContext&) {
+  ConstantConfig c;
+  c.leftWheel = n.number("left_wheel", c.leftWheel, -kHuge, kHuge);
+  c.rightWheel = n.number("right_wheel", c.rightWheel, -kHuge, kHuge);
+  return recipe<ConstantController>("constant", c);
+}
+
+ControllerConfig readChase(const ConfigNode& n, const ControllerContext& ctx) {
+  const Field& f = ctx.field;
+  ChaseConfig c;
+  c.gain = n.number("gain", c.gain, 0.0, 100.0);
+  c.maxTurnDeg = n.number("max_turn_deg", c.maxTurnDeg, 0.0, 180.0);
+  c.speed = n.number("speed", c.speed, -f.maxWheelSpeed, f.maxWheelSpeed);
+  c.wheelSeparationCm = f.wheelSeparationCm;
+  return recipe<ChaseController>("chase", c);
+}
+
+WiredFuzzySystem readWiredFuzzySystem(const ConfigNode& parent, std::string_view key) {
+  parent.require(key);
+  const ConfigNode n = parent.map(key);
+  FuzzySystem system = readFuzzySystem(n, std::string(key));
+  try {
+    return WiredFuzzySystem(std::move(system));
+  } catch (const std::invalid_argument& e) {
+    n.fail("inputs", e.what());
+  }
+}
+
+ControllerConfig readFuzzy(const ConfigNode& n, const ControllerContext& ctx) {
+  const Field& f = ctx.field;
+  FuzzyControllerConfig c;
+  c.wheelSeparationCm = f.wheelSeparationCm;
+  c.steering = readWiredFuzzySystem(n, "steering");
+  if (n.has("speed")) c.speed = readWiredFuzzySystem(n, "speed");
+  c.constantSpeed = n.number("constant_speed", c.constantSpeed, -f.maxWheelSpeed, f.maxWheelSpeed);
+  return recipe<FuzzyController>("fuzzy", std::move(c));
+}
+
+ControllerConfig readFuzzyRl(const ConfigNode& n, const ControllerContext& ctx) {
+  const Field& f = ctx.field;
+  FuzzyRlConfig p;
+  p.wheelSeparationCm = f.wheelSeparationCm;
+  p.mode = n.choice("mode", p.mode, kFuzzyRlModeNames);
+  n.require("state");
+  const ConfigNode stateNode = n.map("state");
+  p.state = readLinguisticVariable(stateNode);
+  try {
+    p.source = requireObservationSource(p.state->name(), "the state variable");
+  } catch (const std::invalid_argument& e) {
+    stateNode.fail("name", e.what());
+  }
+  if (n.has("actions_deg")) {
+    p.actionsDeg.clear();
+    for (const ConfigNode& a : n.sequence("actions_deg")) p.actionsDeg.push_back(a.asNumber(-180, 180));
+    if (p.actionsDeg.empty()) n.fail("actions_deg", "expected at least one action");
+  } else {
+    n.set("actions_deg", p.actionsDeg);
+  }
+  p.speed = n.number("speed", p.speed, -f.maxWheelSpeed, f.maxWheelSpeed);
+  p.td.algorithm = n.choice("algorithm", p.td.algorithm, kTdAlgorithmNames);
+  p.td.alpha = n.number("alpha", p.td.alpha, 0.0, 1.0);
+  p.td.gamma = n.number("gamma", p.td.gamma, 0.0, 1.0);
+  p.td.lambda = n.number("lambda", p.td.lambda, 0.0, 1.0);
+  p.td.traces = n.choice("traces", p.td.traces, kTraceKindNames);
+  p.policy.kind = n.choice("policy", p.policy.kind, kPolicyNames);
+  p.policy.epsilon = n.number("epsilon", p.policy.epsilon, 0.0, 1.0);
+  p.policy.temperature = n.number("temperature", p.policy.temperature, 1e-6, 1e6);
+  p.learn = n.flag("learn", p.learn);
+  if (n.has("q_table")) {
+    const std::filesystem::path file = n.text("q_table", "");
+    const std::string path = (file.is_absolute() ? file : std::filesystem::path(ctx.sourcePath).parent_path() / file).string();
+    try {
+      p.initialTable = readQTable(path, p);
+    } catch (const ConfigError& e) {
+      n.fail("q_table", std::string("cannot use the trained table: ") + e.what());
+    }
+    // The resolved scenario must load from anywhere: the table by its absolute path.
+    n.set("q_table", std::filesystem::absolute(path).lexically_normal().string());
+  }
+  return recipe<FuzzyRlController>("fuzzy_rl", std::move(p));
+}
+
+}  // namespace
+
+ControllerRegistry ControllerRegistry::builtin() {
+  ControllerRegistry r;
+  r.add({"constant", "fixed wheel speeds (calibration)", readConstant});
+  r.add({"chase", "proportional turn towards the ball at a fixed speed", readChase});
+  r.add({"fuzzy", "fuzzy steering and speed systems (Algorithm 1)", readFuzzy});
+  r.add({"fuzzy_rl", "RL over a fuzzified input: 2a fuzzified_input, 2b fuzzy_rl", readFuzzyRl});
+  return r;
+}
+
+void ControllerRegistry::add(ControllerKind kind) {
+  for (const ControllerKind& k : m_kinds) {
+    if (k.name == kind.name) throw std::invalid_argument("controller kind '" + std::string(kind.name) + "' is registered twice");
+  }
+  m_kinds.push_back(std::move(kind));
+}
+
+ControllerConfig ControllerRegistry::read(const ConfigNode& node, const ControllerContext& context,
+                                          std::string_view defaultType) const {
+  const std::string type = node.text("type", std::string(defaultType));
+  for (const ControllerKind& kind : m_kinds) {
+    if (kind.name != type) continue;
+    ControllerConfig config = kind.read(node, context);
+    node.finish();
+    return config;
+  }
+  std::string names;
+  for (const ControllerKind& kind : m_kinds) names += (names.empty() ? "" : ", ") + std::string(kind.name);
+  node.fail("type", "unknown controller type '" + type + "' (expected one of: " + names + ")");
+}
+
+const ControllerRegistry& builtinControllers() {
+  static const ControllerRegistry registry = ControllerRegistry::builtin();
+  return registry;
+}
+
+}  // namespace gnplab

@@ -1,0 +1,92 @@
+#include "tools/scenario/q_table_file.hpp"
+
+#include "sim/number_text.hpp"
+#include "tools/scenario/config_node.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+namespace gnplab {
+
+namespace {
+
+/// The shortest text that reads back to the same double, as a plain YAML scalar.
+std::string numberText(double v) {
+  std::string s;
+  appendNumber(s, v);
+  return s;
+}
+
+}  // namespace
+
+std::string qTableYaml(const QTableArtefact& t) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << "gnplab-q-table";
+  out << YAML::Key << "version" << YAML::Value << kQTableFormatVersion;
+  out << YAML::Key << "algorithm" << YAML::Value << t.algorithm;
+  out << YAML::Key << "state_variable" << YAML::Value << t.stateVariable;
+  out << YAML::Key << "states" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const std::string& s : t.states) out << YAML::DoubleQuoted << s;
+  out << YAML::EndSeq;
+  out << YAML::Key << "actions_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (double a : t.actionsDeg) out << numberText(a);
+  out << YAML::EndSeq;
+  out << YAML::Key << "q" << YAML::Comment("one row per state, one value per action") << YAML::Value << YAML::BeginSeq;
+  const std::size_t actions = t.actionsDeg.size();
+  for (std::size_t s = 0; s < t.states.size(); ++s) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (std::size_t a = 0; a < actions; ++a) out << numberText(t.q[s * actions + a]);
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::vector<double> readQTable(const std::string& path, const FuzzyRlConfig& params) {
+  const ConfigNode root = ConfigNode::loadFile(path);
+  root.require("format");
+  if (root.text("format", "") != "gnplab-q-table") root.fail("format", "expected 'gnplab-q-table'");
+  root.require("version");
+  if (root.integer("version", 0, 0, 1000) != kQTableFormatVersion) {
+    root.fail("version", "this gnplab reads Q-table version " + std::to_string(kQTableFormatVersion));
+  }
+  root.require("algorithm");
+  const std::string algorithm = root.text("algorithm", "");
+  if (algorithm != tdAlgorithmName(params.td.algorithm)) {
+    root.fail("algorithm", "the table was learned by '" + algorithm + "', the controller uses '" +
+                               std::string(tdAlgorithmName(params.td.algorithm)) + "'");
+  }
+  root.require("state_variable");
+  const std::string variable = root.text("state_variable", "");
+  if (variable != params.state->name()) {
+    root.fail("state_variable", "the table's states fuzzify '" + variable + "', the controller's '" + params.state->name() + "'");
+  }
+  const std::vector<ConfigNode> states = root.sequence("states");
+  if (states.size() != static_cast<std::size_t>(params.state->size())) {
+    root.fail("states", "the table has " + std::to_string(states.size()) + " states, the controller's state variable has " +
+                            std::to_string(params.state->size()) + " terms");
+  }
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (states[i].asText() != params.state->terms()[i].name) {
+      states[i].failHere("state '" + states[i].asText() + "' does not match the controller's term '" +
+                         params.state->terms()[i].name + "'");
+    }
+  }
+  const std::vector<ConfigNode> actions = root.sequence("actions_deg");
+  if (actions.size() != params.actionsDeg.size()) root.fail("actions_deg", "the number of actions differs from the controller's");
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    if (actions[i].asNumber(-360, 360) != params.actionsDeg[i]) actions[i].failHere("differs from the controller's action");
+  }
+  std::vector<double> q;
+  const std::vector<ConfigNode> rows = root.sequence("q");
+  if (rows.size() != states.size()) root.fail("q", "expected one row per state");
+  for (const ConfigNode& row : rows) {
+    const std::vector<ConfigNode> values = row.items();
+    if (values.size() != actions.size()) row.failHere("expected one value per action");
+    for (const ConfigNode& v : values) q.push_back(v.asNumber(-1e300, 1e300));
+  }
+  root.finish();
+  return q;
+}
+
+}  // namespace gnplab

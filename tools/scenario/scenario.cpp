@@ -1,0 +1,276 @@
+#include "tools/scenario/scenario.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+
+#include "tools/scenario/config_node.hpp"
+#include "tools/scenario/fuzzy_config.hpp"
+#include "tools/scenario/version.hpp"
+
+namespace gnplab {
+
+namespace {
+
+constexpr double kHuge = 1e9;
+
+Field readField(const ConfigNode& n) {
+  Field f;
+  f.widthCm = n.number("width_cm", f.widthCm, 20.0, 10000.0);
+  f.heightCm = n.number("height_cm", f.heightCm, 20.0, 10000.0);
+  f.robotSizeCm = n.number("robot_size_cm", f.robotSizeCm, 1.0, 50.0);
+  f.ballDiameterCm = n.number("ball_diameter_cm", f.ballDiameterCm, 0.5, 50.0);
+  f.wheelSeparationCm = n.number("wheel_separation_cm", f.wheelSeparationCm, 0.5, f.robotSizeCm);
+  f.maxWheelSpeed = n.number("max_wheel_speed", f.maxWheelSpeed, 0.01, 100.0);
+  if (f.robotSizeCm * 2 > std::min(f.widthCm, f.heightCm)) n.fail("robot_size_cm", "the robot does not fit the pitch");
+  n.finish();
+  return f;
+}
+
+KinematicConfig readKinematic(const ConfigNode& n) {
+  KinematicConfig k;
+  k.motion = n.choice("motion", k.motion, kKinematicMotionNames);
+  k.ballDamping = n.number("ball_damping", k.ballDamping, 0.0, 1.0);
+  k.kickFactor = n.number("kick_factor", k.kickFactor, 0.0, 10.0);
+  k.ballRestitution = n.number("ball_restitution", k.ballRestitution, 0.0, 1.0);
+  k.ballStopSpeed = n.number("ball_stop_speed", k.ballStopSpeed, 0.0, 10.0);
+  n.finish();
+  return k;
+}
+
+Box2DConfig readBox2D(const ConfigNode& n) {
+  Box2DConfig b;
+  b.cmPerUnit = n.number("cm_per_unit", b.cmPerUnit, 2.0, 20.0);  // Box2D wants moving bodies of 0.1–10 units
+  b.stepSeconds = n.number("step_seconds", b.stepSeconds, 1e-4, 1.0);
+  b.subSteps = static_cast<int>(n.integer("sub_steps", b.subSteps, 1, 100));
+  b.velocityIterations = static_cast<int>(n.integer("velocity_iterations", b.velocityIterations, 1, 100));
+  b.positionIterations = static_cast<int>(n.integer("position_iterations", b.positionIterations, 1, 100));
+  b.robotMassKg = n.number("robot_mass_kg", b.robotMassKg, 1e-3, 100.0);
+  b.ballMassKg = n.number("ball_mass_kg", b.ballMassKg, 1e-4, 100.0);
+  b.wheelMaxForceN = n.number("wheel_max_force_n", b.wheelMaxForceN, 1e-3, 1000.0);
+  b.tyreFriction = n.number("tyre_friction", b.tyreFriction, 0.0, 10.0);
+  b.ballLinearDamping = n.number("ball_linear_damping", b.ballLinearDamping, 0.0, 100.0);
+  b.ballRestitution = n.number("ball_restitution", b.ballRestitution, 0.0, 1.0);
+  b.robotRestitution = n.number("robot_restitution", b.robotRestitution, 0.0, 1.0);
+  b.contactFriction = n.number("contact_friction", b.contactFriction, 0.0, 10.0);
+  n.finish();
+  return b;
+}
+
+WorldConfig readWorld(const ConfigNode& n, const ConfigNode& fieldNode) {
+  WorldConfig w;
+  w.backend = n.choice("backend", w.backend, kBackendNames);
+  w.kinematic = readKinematic(n.map("kinematic"));
+  w.box2d = readBox2D(n.map("box2d"));
+  n.finish();
+  w.field = readField(fieldNode);
+  return w;
+}
+
+/// The robot and ball of a start state (the keys `robot` and `ball` of n).
+StartState readStartState(const ConfigNode& n, const Field& f) {
+  StartState s;
+  const ConfigNode robot = n.map("robot");
+  const double rm = f.robotHalfCm();
+  s.robotPosition.x() = robot.number("x", s.robotPosition.x(), rm, f.widthCm - rm);
+  s.robotPosition.y() = robot.number("y", s.robotPosition.y(), rm, f.heightCm - rm);
+  s.robotHeadingDeg = robot.number("heading_deg", s.robotHeadingDeg, -360.0, 360.0);
+  s.robotSpeed = robot.number("speed", s.robotSpeed, -f.maxWheelSpeed, f.maxWheelSpeed);
+  robot.finish();
+  const ConfigNode ball = n.map("ball");
+  const double br = f.ballRadiusCm();
+  s.ballPosition.x() = ball.number("x", s.ballPosition.x(), br, f.widthCm - br);
+  s.ballPosition.y() = ball.number("y", s.ballPosition.y(), br, f.heightCm - br);
+  s.ballVelocity.x() = ball.number("vx", s.ballVelocity.x(), -30.0, 30.0);
+  s.ballVelocity.y() = ball.number("vy", s.ballVelocity.y(), -30.0, 30.0);
+  ball.finish();
+  return s;
+}
+
+constexpr long kMaxSteps = 100'000'000;
+
+/// A name that can be part of a file name.
+void checkEnvironmentName(const ConfigNode& n, const std::string& name) {
+  const bool ok = !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+  if (!ok) n.fail("name", "expected 1 to 64 letters, digits, '_' or '-' (it names output files)");
+}
+
+/// One environment: {name, robot, ball, steps}.
+Environment readEnvironment(const ConfigNode& n, const Field& f, const std::string& fallbackName, long defaultSteps,
+                            const ScenarioOverrides& overrides) {
+  Environment e;
+  e.name = n.text("name", fallbackName);
+  checkEnvironmentName(n, e.name);
+  e.start = readStartState(n, f);
+  if (overrides.steps) n.set("steps", std::to_string(*overrides.steps));
+  e.steps = n.integer("steps", defaultSteps, 1, kMaxSteps);
+  n.finish();
+  return e;
+}
+
+std::vector<Environment> readEnvironmentList(const ConfigNode& task, std::string_view key, const Field& f,
+                                             std::string_view prefix, long defaultSteps, const ScenarioOverrides& overrides) {
+  std::vector<Environment> out;
+  const std::vector<ConfigNode> items = task.sequence(key);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (!items[i].isMap()) items[i].failHere("expected a mapping {name, robot, ball, steps}");
+    out.push_back(readEnvironment(items[i], f, std::string(prefix) + std::to_string(i + 1), defaultSteps, overrides));
+  }
+  if (task.has(key) && out.empty()) task.fail(key, "expected at least one environment");
+  return out;
+}
+
+TerminationRule readTermination(const ConfigNode& task) {
+  TerminationRule rule;
+  for (const ConfigNode& item : task.sequence("termination")) {
+    if (!item.isMap()) item.failHere("expected a mapping {rule, distance_cm}");
+    TerminationCondition c;
+    item.require("rule");
+    c.kind = item.choice("rule", c.kind, kTerminationNames);
+    if (c.kind == TerminationKind::TooFarFromBall) c.distanceCm = 150.0;
+    c.distanceCm = item.number("distance_cm", c.distanceCm, 0.0, 1e6);
+    item.finish();
+    rule.any.push_back(c);
+  }
+  return rule;
+}
+
+/// The task of a version-2 file (the environments come from `start` when it has none).
+TaskConfig readTask(const ConfigNode& root, int version, const Field& f, long defaultSteps, const ScenarioOverrides& overrides) {
+  TaskConfig t;
+  const ConfigNode task = root.map("task");
+  t.reward.kind = task.choice("reward", RewardKind::None, kRewardNames);
+  if (version < 2) {
+    for (const char* key : {"environments", "termination", "test_environments", "random_test_environments"}) {
+      if (task.has(key)) task.fail(key, "needs scenario format version 2 (write 'version: 2')");
+    }
+  }
+  t.termination = readTermination(task);
+  t.environments = readEnvironmentList(task, "environments", f, "env", defaultSteps, overrides);
+  if (t.environments.empty()) {
+    Environment e;
+    e.name = "start";
+    const ConfigNode start = root.map("start");
+    e.start = readStartState(start, f);
+    start.finish();
+    e.steps = defaultSteps;
+    t.environments.push_back(e);
+  } else if (root.has("start")) {
+    root.fail("start", "give either start or task.environments, not both");
+  }
+  t.testEnvironments = readEnvironmentList(task, "test_environments", f, "test", defaultSteps, overrides);
+  if (task.has("random_test_environments")) {
+    const ConfigNode r = task.map("random_test_environments");
+    const int count = static_cast<int>(r.integer("count", 10, 1, 10'000));
+    const auto seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
+    if (overrides.steps) r.set("steps", std::to_string(*overrides.steps));
+    const long steps = r.integer("steps", defaultSteps, 1, kMaxSteps);
+    r.finish();
+    for (Environment& e : randomEnvironments(f, count, seed, steps)) t.testEnvironments.push_back(std::move(e));
+  }
+  task.finish();
+  const auto unique = [&](const std::vector<Environment>& list, std::string_view key) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        if (list[i].name == list[j].name) task.fail(key, "two environments are named '" + list[i].name + "'");
+      }
+    }
+  };
+  unique(t.environments, "environments");
+  unique(t.testEnvironments, "test_environments");
+  return t;
+}
+
+MetricsConfig readMetrics(const ConfigNode& n) {
+  MetricsConfig m;
+  m.wallCloseCm = n.number("wall_close_cm", m.wallCloseCm, 0.0, kHuge);
+  m.speedTolerance = n.number("speed_tolerance", m.speedTolerance, 0.0, kHuge);
+  m.windowSteps = n.integer("window_steps", m.windowSteps, 0, std::numeric_limits<long>::max());
+  m.lateFromStep = n.integer("late_from_step", m.lateFromStep, 0, std::numeric_limits<long>::max());
+  m.reachDistanceCm = n.number("reach_distance_cm", m.reachDistanceCm, 0.0, 1e6);
+  n.finish();
+  return m;
+}
+
+OutputConfig readOutput(const ConfigNode& n) {
+  OutputConfig o;
+  o.summaryJson = n.flag("summary_json", o.summaryJson);
+  o.traceCsv = n.flag("trace_csv", o.traceCsv);
+  o.tracePng = n.flag("trace_png", o.tracePng);
+  o.windowPlot = n.flag("window_plot", o.windowPlot);
+  n.finish();
+  return o;
+}
+
+RenderConfig readRender(const ConfigNode& n) {
+  RenderConfig r;
+  TraceImageConfig& t = r.trace;
+  t.pxPerCm = n.number("px_per_cm", t.pxPerCm, 0.5, 100.0);
+  t.widthPx = static_cast<int>(n.integer("width_px", 0, 0, OffscreenContext::kMaxSide));
+  if (t.widthPx > 0 && t.widthPx < 200) n.fail("width_px", "expected 0 (use px_per_cm) or at least 200 pixels");
+  t.dotRadiusPx = n.number("dot_radius_px", t.dotRadiusPx, 0.25, 50.0);
+  t.dotEvery = static_cast<int>(n.integer("dot_every", t.dotEvery, 1, 1'000'000));
+  t.grid = n.flag("grid", t.grid);
+  t.startMarkers = n.flag("start_markers", t.startMarkers);
+  t.finalPose = n.flag("final_pose", t.finalPose);
+  r.plot.widthPx = static_cast<int>(n.integer("plot_width_px", r.plot.widthPx, 200, OffscreenContext::kMaxSide));
+  r.plot.heightPx = static_cast<int>(n.integer("plot_height_px", r.plot.heightPx, 150, OffscreenContext::kMaxSide));
+  n.finish();
+  return r;
+}
+
+Scenario readScenario(const ConfigNode& root, const std::string& source, const ScenarioOverrides& overrides,
+                      const ControllerRegistry& registry) {
+  Scenario s;
+  s.sourcePath = source;
+  root.require("version");
+  const long long version = root.integer("version", kScenarioFormatVersion, 0, 1000);
+  if (version < 1 || version > kScenarioFormatVersion) {
+    root.fail("version", "this gnplab reads scenario format versions 1 to " + std::to_string(kScenarioFormatVersion) +
+                             ", the file has version " + std::to_string(version));
+  }
+  s.formatVersion = static_cast<int>(version);
+  // Overrides go into the document, so that they are checked like the keys they replace and
+  // appear in the resolved scenario.
+  const ConfigNode run = root.map("run");
+  if (overrides.seed) run.set("seed", std::to_string(*overrides.seed));
+  if (overrides.steps) run.set("steps", std::to_string(*overrides.steps));
+  if (overrides.backend) root.map("world").set("backend", std::string(backendName(*overrides.backend)));
+
+  s.name = root.text("name", std::filesystem::path(source).stem().string());
+  s.description = root.text("description", "");
+  s.world = readWorld(root.map("world"), root.map("field"));
+  const long steps = run.integer("steps", 1000, 1, kMaxSteps);
+  s.seed = static_cast<std::uint64_t>(run.integer("seed", static_cast<long long>(s.seed), 0, std::numeric_limits<long long>::max()));
+  run.finish();
+  s.task = readTask(root, s.formatVersion, s.world.field, steps, overrides);
+  s.controller = registry.read(root.map("controller"), ControllerContext{registry, s.world.field, source});
+  s.metrics = readMetrics(root.map("metrics"));
+  s.output = readOutput(root.map("output"));
+  s.render = readRender(root.map("render"));
+  root.finish();
+  s.resolvedYaml = "# gnplab " + std::string(kGnplabVersion) + ": " + source +
+                   " with every default filled in; gnplab run this file to repeat the run\n" + root.emit();
+  return s;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides, const ControllerRegistry& registry) {
+  return readScenario(ConfigNode::loadFile(path), path, overrides, registry);
+}
+
+Scenario parseScenario(const std::string& text, const std::string& displayName, const ScenarioOverrides& overrides,
+                       const ControllerRegistry& registry) {
+  return readScenario(ConfigNode::loadString(text, displayName), displayName, overrides, registry);
+}
+
+long totalSteps(const TaskConfig& task) {
+  long n = 0;
+  for (const Environment& e : task.environments) n += e.steps;
+  return n;
+}
+
+}  // namespace gnplab

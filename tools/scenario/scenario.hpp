@@ -1,0 +1,80 @@
+#pragma once
+/// A scenario: one experiment described in YAML. Format version 2 adds the task (several
+/// environments, a termination rule, held-out test environments); version 1 files load
+/// unchanged. Every number the thesis leaves open has its default here and in the README.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/plot.hpp"
+#include "render/trace_image.hpp"
+#include "sim/environment.hpp"
+#include "sim/metrics.hpp"
+#include "sim/reward.hpp"
+#include "sim/termination.hpp"
+#include "sim/world_factory.hpp"
+#include "tools/scenario/config_node.hpp"
+#include "tools/scenario/controller_registry.hpp"
+
+namespace gnplab {
+
+inline constexpr int kScenarioFormatVersion = 2;  ///< the newest format; 1 still loads
+
+/// What a run writes into its output folder.
+struct OutputConfig {
+  bool summaryJson = true;  ///< summary.json
+  bool traceCsv = true;     ///< trace.csv (one per environment)
+  bool tracePng = true;     ///< trace.png
+  bool windowPlot = true;   ///< windows_ball_angle.png and .csv, when windows are on
+};
+
+/// How pictures are drawn.
+struct RenderConfig {
+  TraceImageConfig trace;  ///< trace.png (the caption is filled in by the run)
+  PlotConfig plot;         ///< every plot's size
+};
+
+/// The task: what the robot is asked to do, from where, and how it is measured (Gymnasium's
+/// env, pagmo's problem).
+struct TaskConfig {
+  std::vector<Environment> environments;      ///< the episodes of a run, in order (at least one)
+  RewardFunction reward;                      ///< what online learners learn from
+  TerminationRule termination;                ///< ends an episode early (terminated); none: never
+  std::vector<Environment> testEnvironments;  ///< held out: only measured, never learned from
+};
+
+struct Scenario {
+  std::string sourcePath;   ///< the file it was read from
+  int formatVersion = kScenarioFormatVersion;
+  std::string name;         ///< defaults to the file's stem
+  std::string description;
+  WorldConfig world;
+  ControllerConfig controller;
+  TaskConfig task;
+  std::uint64_t seed = 1;
+  MetricsConfig metrics;
+  OutputConfig output;
+  RenderConfig render;
+  std::string resolvedYaml;  ///< the file with every default filled in (scenario.resolved.yaml)
+};
+
+/// Command-line settings that take precedence over the file. They are written into the
+/// document before it is read, so they obey the same rules as the keys they replace.
+struct ScenarioOverrides {
+  std::optional<std::uint64_t> seed;  ///< run.seed
+  std::optional<Backend> backend;     ///< world.backend
+  std::optional<long> steps;          ///< run.steps and every environment's steps
+};
+
+/// Read and validate a scenario file; throws ConfigError (file:line:column, key, expectation).
+Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides = {},
+                      const ControllerRegistry& registry = builtinControllers());
+/// The same from text, under a display name (tests).
+Scenario parseScenario(const std::string& text, const std::string& displayName, const ScenarioOverrides& overrides = {},
+                       const ControllerRegistry& registry = builtinControllers());
+
+/// The total number of steps of the task's environments.
+long totalSteps(const TaskConfig& task);
+
+}  // namespace gnplab
