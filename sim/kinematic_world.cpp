@@ -10,7 +10,7 @@ namespace gnplab {
 namespace {
 
 constexpr double kSqrt2 = 1.4142135623730951;
-constexpr int kMaxBallSubSteps = 64;  // a 50 cm/step ball against the 7.5 cm robot needs 45
+constexpr int kMaxBallSubSteps = 64;  // a 30 cm/step ball against a parked robot needs 20
 
 /// How far a disc reaches into a square: depth > 0 is an overlap, and `normal` (unit, world
 /// frame) points from the square towards the disc.
@@ -64,6 +64,9 @@ void KinematicWorld::reset(const StartState& start) {
   m_state.robot.leftWheel = m_state.robot.rightWheel = start.robotSpeed;
   m_state.ball.position = start.ballPosition;
   m_state.ball.velocity = start.ballVelocity;
+  const double heading = degToRad(m_state.robot.headingDeg);
+  m_cos = std::cos(heading);
+  m_sin = std::sin(heading);
 }
 
 void KinematicWorld::placeBall(const Eigen::Vector2d& positionCm, const Eigen::Vector2d& velocityCmPerStep) {
@@ -75,24 +78,21 @@ void KinematicWorld::placeBall(const Eigen::Vector2d& positionCm, const Eigen::V
 void KinematicWorld::step(const WheelCommand& command) {
   const WheelCommand wheels = saturateWheels(command, m_field.maxWheelSpeed);
   RobotState& r = m_state.robot;
-  const double heading0 = degToRad(r.headingDeg);
-  const Pose from{r.position, std::cos(heading0), std::sin(heading0)};
-  moveRobot(wheels);
-  const double heading1 = degToRad(r.headingDeg);
-  const Pose to{r.position, std::cos(heading1), std::sin(heading1)};
+  const Pose from{r.position, m_cos, m_sin};
+  moveRobot(wheels);  // the new heading's cosine and sine are m_cos, m_sin
+  const Pose to{r.position, m_cos, m_sin};
   moveBall(from, to);
-
-  const bool touching = keepRobotInside(r.position, heading1);
+  const bool touching = keepRobotInside(r.position);  // again: a squeezed ball may have pushed it
   if (touching && !m_state.touchingWall) ++m_state.wallCollisions;
   m_state.touchingWall = touching;
   r.speed = (r.position - from.position).dot(Eigen::Vector2d(to.cos, to.sin));  // what it travelled
   ++m_state.step;
 }
 
-bool KinematicWorld::keepRobotInside(Eigen::Vector2d& position, double headingRad) const {
+bool KinematicWorld::keepRobotInside(Eigen::Vector2d& position) const {
   // Half the extent of the rotated square along each axis: its corners stay inside.
   const double h = m_field.robotHalfCm();
-  const double ex = h * (std::abs(std::cos(headingRad)) + std::abs(std::sin(headingRad)));
+  const double ex = h * (std::abs(m_cos) + std::abs(m_sin));
   const double ey = ex;  // a square's extent is the same along both axes
   position.x() = std::clamp(position.x(), ex, m_field.widthCm - ex);
   position.y() = std::clamp(position.y(), ey, m_field.heightCm - ey);
@@ -107,37 +107,45 @@ void KinematicWorld::moveRobot(const WheelCommand& wheels) {
   const double theta0 = degToRad(r.headingDeg);
   const double dTheta = degToRad(drive.turnDeg);
   const double theta1 = theta0 + dTheta;
+  const double cos0 = m_cos, sin0 = m_sin;
+  m_cos = std::cos(theta1);
+  m_sin = std::sin(theta1);
   if (m_params.motion == KinematicMotion::Arc && std::abs(dTheta) > 1e-12) {
     const double radius = drive.speed / dTheta;  // R = (L/2)(v_r + v_l)/(v_r − v_l)
-    r.position.x() += radius * (std::sin(theta1) - std::sin(theta0));
-    r.position.y() -= radius * (std::cos(theta1) - std::cos(theta0));
+    r.position.x() += radius * (m_sin - sin0);
+    r.position.y() -= radius * (m_cos - cos0);
+  } else if (m_params.motion == KinematicMotion::Arc) {
+    r.position += drive.speed * Eigen::Vector2d(cos0, sin0);
   } else {
-    const double theta = m_params.motion == KinematicMotion::Arc ? theta0 : theta1;
-    r.position.x() += drive.speed * std::cos(theta);
-    r.position.y() += drive.speed * std::sin(theta);
+    r.position += drive.speed * Eigen::Vector2d(m_cos, m_sin);
   }
   r.headingDeg = wrapDeg360(radToDeg(theta1));
+  m_turnRad = dTheta;
   r.leftWheel = wheels.left;
   r.rightWheel = wheels.right;
-  keepRobotInside(r.position, theta1);
+  keepRobotInside(r.position);
 }
 
-void KinematicWorld::keepBallInside() {
+bool KinematicWorld::keepBallInside() {
   // The wall stops the ball at contact and reflects its normal velocity (restitution).
   BallState& b = m_state.ball;
   const double rb = m_field.ballRadiusCm();
   const double hi[2] = {m_field.widthCm - rb, m_field.heightCm - rb};
+  bool stopped = false;
   for (int axis = 0; axis < 2; ++axis) {
     double& p = b.position[axis];
     double& v = b.velocity[axis];
     if (p < rb) {
       p = rb;
       v = std::abs(v) * m_params.ballRestitution;
+      stopped = true;
     } else if (p > hi[axis]) {
       p = hi[axis];
       v = -std::abs(v) * m_params.ballRestitution;
+      stopped = true;
     }
   }
+  return stopped;
 }
 
 void KinematicWorld::moveBall(const Pose& from, const Pose& to) {
@@ -146,30 +154,37 @@ void KinematicWorld::moveBall(const Pose& from, const Pose& to) {
   const double rb = m_field.ballRadiusCm();
   const double half = m_field.robotHalfCm();
   const Eigen::Vector2d disp = to.position - from.position;
-  const double dTheta = std::atan2(from.cos * to.sin - from.sin * to.cos, from.cos * to.cos + from.sin * to.sin);
+  const double dTheta = m_turnRad;
 
-  // Broad phase: the ball can touch the robot this step only if the gap between the ball and
-  // the robot's circumcircle is smaller than their combined motion. Else one plain move.
-  const double motion = b.velocity.norm() + disp.norm() + half * kSqrt2 * std::abs(dTheta);
-  const double gap = (b.position - from.position).norm() - (half * kSqrt2 + rb);
-  if (gap > motion) {
+  // Broad phase: the ball can touch the robot this step only if its distance from the robot's
+  // circumcircle is less than their combined motion (bounded here by the 1-norms, without a
+  // square root). Else one plain move.
+  const double turnSweep = half * kSqrt2 * std::abs(dTheta);
+  const double motionBound = std::abs(b.velocity.x()) + std::abs(b.velocity.y()) + std::abs(disp.x()) +
+                             std::abs(disp.y()) + turnSweep;
+  const double reach = motionBound + half * kSqrt2 + rb;
+  if ((b.position - from.position).squaredNorm() > reach * reach) {
     b.position += b.velocity;
     keepBallInside();
   } else {
-    // Sub-steps of at most half a ball radius of relative motion: the ball cannot tunnel.
-    const int k = std::clamp(static_cast<int>(std::ceil(motion / (0.5 * rb))), 1, kMaxBallSubSteps);
+    const double motion = b.velocity.norm() + disp.norm() + turnSweep;
+    // Sub-steps of at most one ball radius of relative motion: a contact is seen before the
+    // ball centre is a radius deep, far from the square's middle (h + r), so it is pushed out
+    // on the side it came from and cannot tunnel.
+    const int k = std::clamp(static_cast<int>(std::ceil(motion / rb)), 1, kMaxBallSubSteps);
     const double fraction = 1.0 / k;
-    const double cosStep = std::cos(dTheta * fraction), sinStep = std::sin(dTheta * fraction);
     Pose pose = from;
     Eigen::Vector2d pushedBack{0.0, 0.0};  // how far squeezes pushed the robot back
     for (int i = 1; i <= k; ++i) {
       if (i == k) {
         pose.cos = to.cos;
         pose.sin = to.sin;
-      } else {
-        const double c = pose.cos * cosStep - pose.sin * sinStep;
-        pose.sin = pose.sin * cosStep + pose.cos * sinStep;
-        pose.cos = c;
+      } else {  // the heading in between: (cos, sin) interpolated and normalised (no trigonometry)
+        const double c = from.cos + (to.cos - from.cos) * (i * fraction);
+        const double s = from.sin + (to.sin - from.sin) * (i * fraction);
+        const double norm = 1.0 / std::sqrt(c * c + s * s);
+        pose.cos = c * norm;
+        pose.sin = s * norm;
       }
       pose.position = from.position + disp * (i * fraction) + pushedBack;
       b.position += b.velocity * fraction;
@@ -186,8 +201,9 @@ void KinematicWorld::moveBall(const Pose& from, const Pose& to) {
         const double along = b.velocity.dot(c.normal);
         if (along < kick) b.velocity += (kick - along) * c.normal;
       }
-      keepBallInside();
-      // Squeezed against a wall: the ball stays, pinned, and pushes the robot back.
+      // Squeezed against a wall (only a ball a wall stopped can be): the ball stays, pinned,
+      // and pushes the robot back.
+      if (!keepBallInside()) continue;
       const Contact squeeze = discInSquare(b.position, rb, pose.position, pose.cos, pose.sin, half);
       if (squeeze.depth > 0.0) {
         pushedBack -= squeeze.normal * squeeze.depth;

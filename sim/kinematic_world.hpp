@@ -54,16 +54,21 @@ class KinematicWorld final : public World {
     Eigen::Vector2d position;
     double cos = 1.0, sin = 0.0;
   };
+  /// Move the robot's square as commanded, kept inside the pitch.
   void moveRobot(const WheelCommand& wheels);
+  /// Move the ball while the robot goes from `from` to `to` (a squeezed ball pushes it back).
   void moveBall(const Pose& from, const Pose& to);
   /// Keep the robot's square inside the pitch; true when it touches a wall.
-  bool keepRobotInside(Eigen::Vector2d& position, double headingRad) const;
-  /// Keep the ball's disc inside the pitch, bouncing off the walls.
-  void keepBallInside();
+  bool keepRobotInside(Eigen::Vector2d& position) const;
+  /// Keep the ball's disc inside the pitch, bouncing off the walls; true when a wall stopped it.
+  bool keepBallInside();
 
   Field m_field;
   KinematicConfig m_params;
   WorldState m_state;
+  double m_turnRad = 0.0;  ///< the heading change of the step being taken, rad
+  double m_cos = 1.0;      ///< cosine of the robot's heading
+  double m_sin = 0.0;      ///< sine of the robot's heading
 };
 
 }  // namespace gnplab
