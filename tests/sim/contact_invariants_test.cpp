@@ -144,6 +144,29 @@ TEST_P(ContactInvariants, ManySeededRandomRunsKeepBothBodiesApartAndInside) {
   }
 }
 
+TEST_P(ContactInvariants, PlaceBallMovesTheBallDuringAnEpisodeAndKeepsTheCounters) {
+  WorldConfig config;
+  config.backend = GetParam();
+  const auto world = makeWorld(config);
+  StartState s;
+  s.robotPosition = {110, 176.25};  // flat against Wall 1
+  s.robotHeadingDeg = 90;
+  world->reset(s);
+  world->step({1.0, 1.0});  // pressing into Wall 1: one collision
+  const long collisions = world->state().wallCollisions;
+  const long step = world->state().step;
+  EXPECT_EQ(collisions, 1);
+  world->placeBall({50, 20}, {0.0, 1.0});
+  EXPECT_EQ(world->state().ball.position, Eigen::Vector2d(50, 20));
+  EXPECT_EQ(world->state().wallCollisions, collisions);
+  EXPECT_EQ(world->state().step, step);
+  world->step({0.0, 0.0});
+  EXPECT_NEAR(world->state().ball.position.x(), 50.0, 1e-3);
+  EXPECT_GT(world->state().ball.position.y(), 20.5) << "it rolls on from where it was put";
+  world->placeBall({-40, 500}, {0.0, 0.0});  // outside: clamped into the pitch
+  EXPECT_EQ(world->state().ball.position, Eigen::Vector2d(1.5, 178.5));
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, ContactInvariants, ::testing::Values(Backend::Kinematic, Backend::Box2D),
                          [](const auto& param) { return std::string(backendName(param.param)); });
 

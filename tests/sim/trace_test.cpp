@@ -1,4 +1,5 @@
 #include "sim/trace.hpp"
+#include "sim/csv.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,6 +40,13 @@ TEST(TraceCsv, BadInputNamesTheLineAndColumn) {
   EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8\n1,1,x,3,4,5,6,7,8\n"), "t.csv:3: column 'robot_y': expected a number, got 'x'");
   EXPECT_EQ(error(header + "0,1,2\n"), "t.csv:2: expected 9 columns, found 3");
   EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8,9\n"), "t.csv:2: expected 9 columns, found more");
+}
+
+TEST(Csv, FieldsThatNeedItAreQuoted) {
+  EXPECT_EQ(csvField("plain_name"), "plain_name");
+  EXPECT_EQ(csvField("a,b"), "\"a,b\"");
+  EXPECT_EQ(csvField("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csvField("two\nlines"), "\"two\nlines\"");
 }
 
 }  // namespace gnplab
