@@ -1,5 +1,5 @@
 #pragma once
-/// Test helpers: shipped scenarios and their controllers, typed.
+/// Test helpers: a scenario's controller, typed, and its first environment.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -9,11 +9,6 @@
 #include "tools/scenario/scenario.hpp"
 
 namespace gnplab::test {
-
-/// A scenario shipped in scenarios/.
-inline Scenario shippedScenario(const std::string& name, const ScenarioOverrides& overrides = {}) {
-  return loadScenario(std::string(GNPLAB_SOURCE_DIR) + "/scenarios/" + name, overrides);
-}
 
 /// The scenario's controller as its concrete type; throws if it is another kind.
 template <class C>

@@ -99,13 +99,6 @@ Json spanJson(const SpanMetrics& m) {
   return j;
 }
 
-bool hasTests(const RunResult& r) {
-  for (const EpisodeResult& e : r.episodes) {
-    if (e.test) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 std::string summaryJson(const Scenario& scenario, const RunResult& result) {
@@ -123,7 +116,7 @@ std::string summaryJson(const Scenario& scenario, const RunResult& result) {
   j["steps_per_second"] = result.wallTimeS > 0 ? static_cast<double>(result.steps) / result.wallTimeS : 0.0;
   j["metrics"] = metricsJson(result.meanTotal(false));
   j["late_metrics"] = metricsJson(result.meanLate());
-  if (hasTests(result)) j["test_metrics"] = metricsJson(result.meanTotal(true));
+  if (!scenario.task.testEnvironments.empty()) j["test_metrics"] = metricsJson(result.meanTotal(true));
   Json episodes = Json::array();
   for (const EpisodeResult& e : result.episodes) {
     Json ej = {{"environment", e.environment}, {"test", e.test}, {"steps", e.end.steps}, {"terminated", e.end.terminated}};
