@@ -130,12 +130,9 @@ void Box2DWorld::step(const WheelCommand& command) {
     const double sum = mass * (dl + dr) / (2.0 * dt);
     const double diff = inertia * (dr - dl) / (2.0 * a * a * dt);
     // The two motors share one budget, as a drive with a torque limit does: the turning part is
-    // kept first and the driving part gets what is left, so a saturated robot still steers.
-    const double turn = std::clamp(0.5 * diff, -maxForce, maxForce);
-    const double room = maxForce - std::abs(turn);
-    const double drive = std::clamp(0.5 * sum, -room, room);
-    const double fr = drive + turn;
-    const double fl = drive - turn;
+    // kept first, so a saturated robot still steers.
+    const WheelCommand force = limitKeepingTurn(0.5 * sum, 0.5 * diff, maxForce);
+    const double fl = force.left, fr = force.right;
     robot.ApplyForce(f32(fl) * forward, pl, true);
     robot.ApplyForce(f32(fr) * forward, pr, true);
     // The tyres remove sideways slip up to their grip, μ·m·g over the sub-step.

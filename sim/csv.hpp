@@ -1,7 +1,10 @@
 #pragma once
 /// CSV text fields (RFC 4180): a field with a comma, quote, CR or LF is quoted, quotes doubled.
+#include <cmath>
 #include <string>
 #include <string_view>
+
+#include "sim/number_text.hpp"
 
 namespace gnplab {
 
@@ -13,6 +16,12 @@ inline std::string csvField(std::string_view text) {
     out += c;
   }
   return out + "\"";
+}
+
+/// Append ",v": the shortest round-trip number, or an empty field for NaN (no value).
+inline void appendCsvNumber(std::string& out, double v) {
+  out += ',';
+  if (!std::isnan(v)) appendNumber(out, v);
 }
 
 }  // namespace gnplab

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/observation.hpp"
+#include "sim/termination.hpp"
 #include "sim/world_state.hpp"
 
 namespace gnplab {
@@ -16,7 +17,7 @@ struct MetricsConfig {
   double speedTolerance = 0.25; ///< |speed − table speed| counted as desired, cm/step [ours]: half the table's spacing
   long windowSteps = 0;         ///< window length for per-window metrics, steps; 0 = no windows
   long lateFromStep = 0;        ///< first step of the "late" span (after learning); 0 = the second half
-  double reachDistanceCm = 7.0; ///< the ball counts as reached within this centre distance, cm [ours]: corner contact 6.8 cm
+  double reachDistanceCm = kReachDistanceCm; ///< the ball counts as reached within this centre distance, cm
 };
 
 /// Metrics over a span of steps, each sampled on the observation after the step.

@@ -10,6 +10,12 @@
 
 namespace gnplab {
 
+/// The ball counts as reached within this centre distance, cm [ours]: a little beyond corner
+/// contact (3.75·√2 + 1.5 = 6.8 cm). The default of ball_reached and of the reach metric.
+inline constexpr double kReachDistanceCm = 7.0;
+/// The default distance of too_far_from_ball, cm [ours].
+inline constexpr double kTooFarFromBallCm = 150.0;
+
 enum class TerminationKind {
   BallReached,     ///< the ball is within `distanceCm` of the robot centre
   TooFarFromBall,  ///< the ball is farther than `distanceCm` from the robot centre
@@ -17,9 +23,14 @@ enum class TerminationKind {
 inline constexpr std::array<EnumName<TerminationKind>, 2> kTerminationNames{
     {{TerminationKind::BallReached, "ball_reached"}, {TerminationKind::TooFarFromBall, "too_far_from_ball"}}};
 
+/// The default distance of a rule, cm.
+constexpr double defaultTerminationDistanceCm(TerminationKind kind) {
+  return kind == TerminationKind::BallReached ? kReachDistanceCm : kTooFarFromBallCm;
+}
+
 struct TerminationCondition {
   TerminationKind kind = TerminationKind::BallReached;
-  double distanceCm = 7.0;  ///< cm; ball_reached default: a little beyond corner contact (3.75·√2 + 1.5 = 6.8)
+  double distanceCm = kReachDistanceCm;  ///< cm
 
   constexpr bool holds(const Observation& o) const {
     return kind == TerminationKind::BallReached ? o.ballDistanceCm <= distanceCm : o.ballDistanceCm > distanceCm;

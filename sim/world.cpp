@@ -7,17 +7,19 @@
 
 namespace gnplab {
 
+WheelCommand limitKeepingTurn(double common, double turn, double limit) {
+  const double t = std::clamp(turn, -limit, limit);
+  const double room = limit - std::abs(t);
+  const double c = std::clamp(common, -room, room);
+  return {c - t, c + t};
+}
+
 WheelCommand saturateWheels(const WheelCommand& command, double limit) {
   if (!isFinite(command)) {
     throw std::invalid_argument("wheel command is not finite (left = " + std::to_string(command.left) +
                                 ", right = " + std::to_string(command.right) + " cm/step)");
   }
-  // A motor pair with a shared budget: the turn (half the wheel difference) is kept first and
-  // the common speed gets what is left, so a saturated command still turns as asked.
-  const double turn = std::clamp(0.5 * (command.right - command.left), -limit, limit);
-  const double room = limit - std::abs(turn);
-  const double speed = std::clamp(0.5 * (command.right + command.left), -room, room);
-  return {speed - turn, speed + turn};
+  return limitKeepingTurn(0.5 * (command.right + command.left), 0.5 * (command.right - command.left), limit);
 }
 
 }  // namespace gnplab

@@ -30,6 +30,11 @@ class World {
   virtual std::string_view backendName() const = 0;
 };
 
+/// The left/right pair {common − turn, common + turn}, limited to ±limit as a motor pair with one
+/// budget: the turn (half the difference) is kept first and the common part gets what is left.
+/// For wheel speeds and motor forces alike.
+WheelCommand limitKeepingTurn(double common, double turn, double limit);
+
 /// Saturate wheel speeds to ±limit keeping the turn (a shared motor budget: the wheel
 /// difference is kept, the common speed reduced); throws std::invalid_argument on NaN or infinity.
 WheelCommand saturateWheels(const WheelCommand& command, double limit);

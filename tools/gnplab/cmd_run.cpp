@@ -37,8 +37,8 @@ int run(const RunOptions& o) {
   const int status = drawPicturesAfterNumbers([&] { return writeRunPictures(scenario, result, o.out); }, o.out, written);
   if (!o.quiet) {
     const MetricValues m = result.meanTotal(false);
-    std::fprintf(stderr, "gnplab: %ld steps in %.3f s (%.0f steps/s):", result.steps, result.wallTimeS,
-                 result.wallTimeS > 0 ? static_cast<double>(result.steps) / result.wallTimeS : 0.0);
+    std::fprintf(stderr, "gnplab: %ld steps in %.3f s (%.0f steps/s):", result.steps(), result.wallTimeS,
+                 result.wallTimeS > 0 ? static_cast<double>(result.steps()) / result.wallTimeS : 0.0);
     for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
       std::fprintf(stderr, "%s %s %.4g", i ? "," : "", std::string(kSpanMetrics[i].name).c_str(), m[i]);
     }

@@ -53,23 +53,20 @@ RunResult runScenario(const Scenario& scenario) {
     result.episodes.push_back(runEpisodeOf(*world, *controller, env, scenario, true, deriveSeed(scenario.seed, {index++})));
   }
   result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const EpisodeResult& e : result.episodes) result.steps += e.end.steps;
   result.artefacts = controller->artefacts();
   return result;
 }
 
-MetricValues RunResult::meanTotal(bool test) const {
-  std::vector<MetricValues> spans;
-  for (const EpisodeResult& e : episodes) {
-    if (e.test == test) spans.push_back(metricValues(e.total));
-  }
-  return meanMetrics(spans);
+long RunResult::steps() const {
+  long n = 0;
+  for (const EpisodeResult& e : episodes) n += e.end.steps;
+  return n;
 }
 
-MetricValues RunResult::meanLate() const {
+MetricValues RunResult::mean(bool test, SpanMetrics EpisodeResult::*span) const {
   std::vector<MetricValues> spans;
   for (const EpisodeResult& e : episodes) {
-    if (!e.test) spans.push_back(metricValues(e.late));
+    if (e.test == test) spans.push_back(metricValues(e.*span));
   }
   return meanMetrics(spans);
 }
@@ -111,9 +108,9 @@ std::string summaryJson(const Scenario& scenario, const RunResult& result) {
   j["controller"] = scenario.controller.type;
   j["reward"] = rewardName(scenario.task.reward.kind);
   j["seed"] = scenario.seed;
-  j["steps"] = result.steps;
+  j["steps"] = result.steps();
   j["wall_time_s"] = result.wallTimeS;
-  j["steps_per_second"] = result.wallTimeS > 0 ? static_cast<double>(result.steps) / result.wallTimeS : 0.0;
+  j["steps_per_second"] = result.wallTimeS > 0 ? static_cast<double>(result.steps()) / result.wallTimeS : 0.0;
   j["metrics"] = metricsJson(result.meanTotal(false));
   j["late_metrics"] = metricsJson(result.meanLate());
   if (!scenario.task.testEnvironments.empty()) j["test_metrics"] = metricsJson(result.meanTotal(true));
@@ -143,10 +140,7 @@ std::string windowsCsv(const RunResult& result) {
     if (e.test) continue;
     for (const SpanMetrics& w : e.windows) {
       out += csvField(e.environment) + "," + std::to_string(w.startStep) + "," + std::to_string(w.steps);
-      for (double v : metricValues(w)) {
-        out += ',';
-        if (!std::isnan(v)) appendNumber(out, v);
-      }
+      for (double v : metricValues(w)) appendCsvNumber(out, v);
       out += '\n';
     }
   }

@@ -28,11 +28,15 @@ struct RunResult {
   std::vector<EpisodeResult> episodes;  ///< the environments in order, then the test environments
   std::vector<Artefact> artefacts;      ///< what the controller learned (after every episode)
   double wallTimeS = 0.0;               ///< time of the episodes themselves, s
-  long steps = 0;                       ///< world steps simulated
 
+  /// World steps simulated.
+  long steps() const;
   /// The mean of each metric over the training (test = false) or test episodes.
-  MetricValues meanTotal(bool test) const;
-  MetricValues meanLate() const;  ///< over the training episodes
+  MetricValues meanTotal(bool test) const { return mean(test, &EpisodeResult::total); }
+  MetricValues meanLate() const { return mean(false, &EpisodeResult::late); }  ///< over the training episodes
+
+ private:
+  MetricValues mean(bool test, SpanMetrics EpisodeResult::*span) const;
 };
 
 /// Run the scenario on its backend with a fresh controller. Learning carries over from one

@@ -145,11 +145,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-void appendValue(std::string& out, double v) {
-  out += ',';
-  if (!std::isnan(v)) appendNumber(out, v);
-}
-
 Json statsJson(const std::array<MeanSd, kSpanMetrics.size()>& stats) {
   Json j = Json::object();
   for (std::size_t i = 0; i < stats.size(); ++i) {
@@ -178,14 +173,14 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
   csv += ",wall_time_s\n";
   for (const SweepRun& r : result.runs) {
     csv += csvField(r.scenario) + "," + std::string(backendName(r.backend)) + "," + std::to_string(r.seed);
-    for (double v : r.total) appendValue(csv, v);
-    for (double v : r.late) appendValue(csv, v);
+    for (double v : r.total) appendCsvNumber(csv, v);
+    for (double v : r.late) appendCsvNumber(csv, v);
     if (anyTest) {
       for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
-        appendValue(csv, r.test ? (*r.test)[i] : std::numeric_limits<double>::quiet_NaN());
+        appendCsvNumber(csv, r.test ? (*r.test)[i] : std::numeric_limits<double>::quiet_NaN());
       }
     }
-    appendValue(csv, r.wallTimeS);
+    appendCsvNumber(csv, r.wallTimeS);
     csv += '\n';
   }
   Json json;
@@ -197,7 +192,7 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
   Json groups = Json::array();
   for (const SweepGroup& g : result.groups) {
     Json gj = {{"scenario", g.scenario}, {"backend", backendName(g.backend)}, {"seeds", g.runs.size()}};
-    gj["late_from_step"] = g.runs.empty() ? 0L : g.runs.front()->lateFromStep;
+    gj["late_from_step"] = g.runs.front()->lateFromStep;  // a group has at least one run
     gj["metrics"] = statsJson(g.total);
     gj["late_metrics"] = statsJson(g.late);
     if (g.hasTest) gj["test_metrics"] = statsJson(g.test);

@@ -55,20 +55,14 @@ void ConfigNode::set(std::string_view key, const std::vector<double>& values) co
   m_node->known.emplace(key);
   YAML::Node list(YAML::NodeType::Sequence);
   list.SetStyle(YAML::EmitterStyle::Flow);
-  for (double v : values) {
-    std::string text;
-    appendNumber(text, v);
-    list.push_back(text);
-  }
+  for (double v : values) list.push_back(numberText(v));
   m_node->yaml[std::string(key)] = list;
 }
 
 template <class T>
 void ConfigNode::fillDefault(std::string_view key, const T& fallback) const {
   if constexpr (std::is_same_v<T, double>) {
-    std::string text;  // the shortest text that reads back to the same double ("0.05", not "0.050000000000000003")
-    appendNumber(text, fallback);
-    m_node->yaml[std::string(key)] = text;
+    m_node->yaml[std::string(key)] = numberText(fallback);
   } else {
     m_node->yaml[std::string(key)] = fallback;
   }
@@ -194,17 +188,6 @@ std::string ConfigNode::text(std::string_view key, const std::string& fallback) 
   if (v.IsDefined()) return v.Scalar();
   fillDefault(key, fallback);
   return fallback;
-}
-
-std::string ConfigNode::choice(std::string_view key, const std::string& fallback,
-                               std::initializer_list<std::string_view> allowed) const {
-  const std::string x = text(key, fallback);
-  std::string list;
-  for (std::string_view a : allowed) {
-    if (a == x) return x;
-    list += (list.empty() ? "" : ", ") + std::string(a);
-  }
-  fail(key, "expected one of " + list + ", got '" + x + "'");
 }
 
 std::vector<ConfigNode> ConfigNode::sequence(std::string_view key) const {

@@ -4,7 +4,6 @@
 /// Reading also resolves: a key that is absent takes the caller's default, and that default
 /// is written into the document, so `emit()` of the root after reading is the complete
 /// configuration that was used (scenario.resolved.yaml). yaml-cpp stays out of this header.
-#include <initializer_list>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -50,8 +49,6 @@ class ConfigNode {
   bool flag(std::string_view key, bool fallback) const;
   /// A string.
   std::string text(std::string_view key, const std::string& fallback) const;
-  /// One of the allowed strings.
-  std::string choice(std::string_view key, const std::string& fallback, std::initializer_list<std::string_view> allowed) const;
   /// One of an enumeration's names (its `{enum, name}` table).
   template <class E, std::size_t N>
   E choice(std::string_view key, E fallback, const std::array<EnumName<E>, N>& table) const {

@@ -7,17 +7,6 @@
 
 namespace gnplab {
 
-namespace {
-
-/// The shortest text that reads back to the same double, as a plain YAML scalar.
-std::string numberText(double v) {
-  std::string s;
-  appendNumber(s, v);
-  return s;
-}
-
-}  // namespace
-
 std::string qTableYaml(const QTableArtefact& t) {
   YAML::Emitter out;
   out << YAML::BeginMap;

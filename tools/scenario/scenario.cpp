@@ -129,8 +129,7 @@ TerminationRule readTermination(const ConfigNode& task) {
     TerminationCondition c;
     item.require("rule");
     c.kind = item.choice("rule", c.kind, kTerminationNames);
-    if (c.kind == TerminationKind::TooFarFromBall) c.distanceCm = 150.0;
-    c.distanceCm = item.number("distance_cm", c.distanceCm, 0.0, 1e6);
+    c.distanceCm = item.number("distance_cm", defaultTerminationDistanceCm(c.kind), 0.0, 1e6);
     item.finish();
     rule.any.push_back(c);
   }
