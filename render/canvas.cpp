@@ -85,6 +85,13 @@ void Canvas::disc(Eigen::Vector2d centre, double radius, Rgba c) {
     vertex(centre.x() + radius * std::cos(t), centre.y() + radius * std::sin(t));
   }
   glEnd();
+  // llvmpipe bins every primitive until a flush: a trail of 10^5 dots would hold ~100 MB of
+  // scene memory. Flushing every few thousand dots bounds it at a few MB (measured: 10 M-step
+  // run's peak RSS 164 → 97 MB).
+  if (++m_primitivesSinceFlush == kFlushEvery) {
+    glFlush();
+    m_primitivesSinceFlush = 0;
+  }
 }
 
 void Canvas::ring(Eigen::Vector2d centre, double radius, double width, Rgba c) {

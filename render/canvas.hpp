@@ -60,6 +60,8 @@ class Canvas {
   std::unique_lock<std::mutex> m_lock;
   int m_width;
   int m_height;
+  static constexpr int kFlushEvery = 1024;
+  int m_primitivesSinceFlush = 0;
 };
 
 }  // namespace gnplab

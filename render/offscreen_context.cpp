@@ -62,3 +62,12 @@ const char* OffscreenContext::rendererName() {
 }
 
 }  // namespace gnplab
+
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer reads this at exit, so a sanitizer build of any gnplab program is usable as it
+// is, with no LSAN_OPTIONS. (It lives here because this file is linked into every program that
+// can create an OSMesa context.) Mesa's OSMesa keeps its framebuffers in a process-wide list
+// that OSMesaDestroyContext never frees (Mesa 22.3, even after unbinding): not gnplab's leak.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
+#endif

@@ -2,7 +2,9 @@
 
 #include "sim/number_text.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <istream>
 #include <stdexcept>
 
@@ -12,28 +14,33 @@ namespace {
 
 constexpr std::string_view kColumns[] = {"step", "robot_x", "robot_y", "heading_deg", "speed",
                                          "left_wheel", "right_wheel", "ball_x", "ball_y"};
+constexpr double kMaxTraceStep = 1e12;
+constexpr double kMaxTraceValue = 1e6;
 
 }  // namespace
+
+void appendTraceCsvRow(std::string& out, const TraceRow& r) {
+  char step[24];
+  out.append(step, std::to_chars(step, step + sizeof step, r.step).ptr);
+  for (double v : {r.robotX, r.robotY, r.headingDeg, r.speed, r.leftWheel, r.rightWheel, r.ballX, r.ballY}) {
+    out += ',';
+    appendNumber(out, v);
+  }
+  out += '\n';
+}
 
 std::string traceToCsv(const Trace& trace) {
   std::string out;
   out.reserve(64 * (trace.rows.size() + 1));
   out += kTraceCsvHeader;
   out += '\n';
-  for (const TraceRow& r : trace.rows) {
-    out += std::to_string(r.step);
-    for (double v : {r.robotX, r.robotY, r.headingDeg, r.speed, r.leftWheel, r.rightWheel, r.ballX, r.ballY}) {
-      out += ',';
-      appendNumber(out, v);
-    }
-    out += '\n';
-  }
+  for (const TraceRow& r : trace.rows) appendTraceCsvRow(out, r);
   return out;
 }
 
 Trace parseTraceCsv(std::istream& in, std::string_view sourceName) {
   const auto fail = [&](long line, const std::string& what) {
-    throw std::runtime_error(std::string(sourceName) + ":" + std::to_string(line) + ": " + what);
+    throw std::runtime_error(std::string(sourceName) + ":" + std::to_string(line) + ": error: " + what);
   };
   Trace trace;
   std::string line;
@@ -54,12 +61,22 @@ Trace parseTraceCsv(std::istream& in, std::string_view sourceName) {
       while (fieldEnd < end && *fieldEnd != ',') ++fieldEnd;
       const auto res = std::from_chars(p, fieldEnd, values[col]);
       if (res.ec != std::errc{} || res.ptr != fieldEnd) {
-        fail(lineNo, "column '" + std::string(kColumns[col]) + "': expected a number, got '" + std::string(p, fieldEnd) + "'");
+        fail(lineNo, "column '" + std::string(kColumns[col]) + "': expected a number, got '" + std::string(p, std::min<std::size_t>(static_cast<std::size_t>(fieldEnd - p), 40)) + "'");
       }
       if (col < 8 && fieldEnd == end) fail(lineNo, "expected 9 columns, found " + std::to_string(col + 1));
       p = fieldEnd + 1;
     }
     if (p <= end) fail(lineNo, "expected 9 columns, found more");
+    // A step is a whole number; every value is finite and within the bounds of any pitch
+    // gnplab simulates, so that what is drawn is what the file says.
+    if (!(values[0] >= 0 && values[0] <= kMaxTraceStep && values[0] == std::floor(values[0]))) {
+      fail(lineNo, "column 'step': expected a whole number in [0, 1e12], got '" + line.substr(0, std::min<std::size_t>(line.find(','), 40)) + "'");
+    }
+    for (int col = 1; col < 9; ++col) {
+      if (!(std::abs(values[col]) <= kMaxTraceValue)) {
+        fail(lineNo, "column '" + std::string(kColumns[col]) + "': expected a finite number within ±1e6");
+      }
+    }
     trace.rows.push_back({static_cast<long>(values[0]), values[1], values[2], values[3], values[4], values[5], values[6],
                           values[7], values[8]});
   }

@@ -20,17 +20,15 @@ add_executable(gnplab_tests
   render/trace_image_test.cpp
   tools/cli_test.cpp
   tools/fuzzy_config_test.cpp
+  tools/hardening_test.cpp
   tools/q_table_file_test.cpp
   tools/scenario_test.cpp
 )
 target_link_libraries(gnplab_tests PRIVATE gnplab_cli GTest::gtest_main PkgConfig::FUZZYLITE gnplab_warnings)
 target_compile_definitions(gnplab_tests PRIVATE GNPLAB_EXE="$<TARGET_FILE:gnplab>" GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gnplab_tests gnplab)
-set(GNPLAB_TEST_ENV "")
-if(GNPLAB_SANITIZE)
-  set(GNPLAB_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
-endif()
-gtest_discover_tests(gnplab_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${GNPLAB_TEST_ENV}")
+# Sanitizer builds carry their own LeakSanitizer suppressions (render/offscreen_context.cpp).
+gtest_discover_tests(gnplab_tests DISCOVERY_TIMEOUT 60)
 
 # The allocation-counting test replaces global operator new, so it has an executable of its
 # own (the replacement must not reach OSMesa/LLVM in the main suite). Sanitizer builds replace

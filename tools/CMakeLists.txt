@@ -5,6 +5,8 @@ add_library(gnplab_scenario
   scenario/config_node.cpp
   scenario/controller_registry.cpp
   scenario/fuzzy_config.cpp
+  scenario/input_file.cpp
+  scenario/output_folder.cpp
   scenario/q_table_file.cpp
   scenario/scenario.cpp
 )

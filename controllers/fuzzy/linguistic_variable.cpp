@@ -47,9 +47,12 @@ int LinguisticVariable::strongestTerm(double x, std::span<double> out) const {
 }
 
 std::optional<double> LinguisticVariable::uncoveredPoint() const {
+  // The breakpoints of the piecewise-linear shapes, the midpoints between them, and a uniform
+  // grid: a Gaussian is positive everywhere only in exact arithmetic (sigma 0.001 gives degree
+  // 0 beyond |x − c| ≈ 0.04), so it is sampled like any other shape.
+  constexpr int kGridIntervals = 4096;
   std::vector<double> points{m_min, m_max};
   for (const FuzzyTerm& t : m_terms) {
-    if (t.membership.shape == MembershipShape::Gaussian) return std::nullopt;  // positive everywhere
     for (int i = 0; i < shapeArity(t.membership.shape); ++i) {
       const double p = t.membership.p[static_cast<std::size_t>(i)];
       if (p > m_min && p < m_max) points.push_back(p);
@@ -58,6 +61,7 @@ std::optional<double> LinguisticVariable::uncoveredPoint() const {
   std::sort(points.begin(), points.end());
   const std::size_t n = points.size();
   for (std::size_t i = 0; i + 1 < n; ++i) points.push_back(0.5 * (points[i] + points[i + 1]));
+  for (int i = 1; i < kGridIntervals; ++i) points.push_back(m_min + (m_max - m_min) * i / kGridIntervals);
   for (double x : points) {
     const bool covered = std::any_of(m_terms.begin(), m_terms.end(), [x](const FuzzyTerm& t) { return t.membership.degree(x) > 0.0; });
     if (!covered) return x;

@@ -1,6 +1,8 @@
 #include "controllers/rl/td_learner.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace gnplab {
@@ -17,6 +19,14 @@ void TdLearner::setTable(std::vector<double> q) {
   m_q = std::move(q);
 }
 
+std::string TdLearner::divergenceMessage(int s, int a, double delta) const {
+  std::ostringstream out;
+  out << "TD learning diverged: the TD error is " << delta << " in state " << s << ", action " << a << " (" << tdAlgorithmName(m_params.algorithm)
+      << ", alpha " << m_params.alpha << ", gamma " << m_params.gamma << ", lambda " << m_params.lambda
+      << "); lower alpha, gamma or lambda";
+  return out.str();
+}
+
 double TdLearner::update(int s, int a, double reward, int sNext, int aNext, bool terminated) {
   const TdAlgorithm alg = m_params.algorithm;
   const bool offPolicy = alg == TdAlgorithm::QLearning || alg == TdAlgorithm::WatkinsQLambda;
@@ -26,6 +36,7 @@ double TdLearner::update(int s, int a, double reward, int sNext, int aNext, bool
   double target = reward;
   if (!terminated) target += m_params.gamma * (offPolicy ? best : next[static_cast<std::size_t>(aNext)]);
   const double delta = target - m_q[index(s, a)];
+  if (!(std::abs(delta) <= kDivergedMagnitude)) throw LearningDiverged(divergenceMessage(s, a, delta));
   const bool lambda = alg == TdAlgorithm::SarsaLambda || alg == TdAlgorithm::WatkinsQLambda;
   if (!lambda) {
     m_q[index(s, a)] += m_params.alpha * delta;
@@ -44,6 +55,7 @@ TdLambdaValues::TdLambdaValues(int states, double alpha, double gamma, double la
 double TdLambdaValues::update(int s, double reward, int sNext, bool terminated) {
   const double target = reward + (terminated ? 0.0 : m_gamma * m_v[static_cast<std::size_t>(sNext)]);
   const double delta = target - m_v[static_cast<std::size_t>(s)];
+  if (!(std::abs(delta) <= kDivergedMagnitude)) throw LearningDiverged("TD(lambda) prediction diverged in state " + std::to_string(s));
   m_traces.visit(static_cast<std::size_t>(s));
   m_traces.applyAndDecay(m_v, m_alpha * delta, m_gamma * m_lambda);
   if (terminated) m_traces.clear();

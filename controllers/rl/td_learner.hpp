@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -34,6 +36,17 @@ struct TdConfig {
   double traceCutoff = 1e-8;  ///< traces below this are dropped
 };
 
+/// Learning produced a non-finite or runaway value (|δ| > kDivergedMagnitude): the run stops
+/// rather than continue with, or save, a table of NaN. what() names the state, the action and
+/// the parameters.
+class LearningDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A TD error beyond this is divergence, not learning: rewards are O(1), no sane table comes near.
+inline constexpr double kDivergedMagnitude = 1e100;
+
 class TdLearner {
  public:
   TdLearner(int states, int actions, const TdConfig& params, double initialQ = 0.0);
@@ -41,7 +54,7 @@ class TdLearner {
   /// Start an episode: every trace to zero.
   void beginEpisode() { m_traces.clear(); }
   /// Learn from one step (Watkins's Q(λ) cuts the traces when a′ is not a greedy action of s′).
-  /// Returns the TD error δ.
+  /// Returns the TD error δ; throws LearningDiverged when it is not finite or runs away.
   double update(int s, int a, double reward, int sNext, int aNext, bool terminated);
 
   std::span<const double> row(int s) const { return {m_q.data() + static_cast<std::size_t>(s) * m_actions, static_cast<std::size_t>(m_actions)}; }
@@ -55,6 +68,7 @@ class TdLearner {
   std::size_t activeTraces() const { return m_traces.activeCount(); }
 
  private:
+  std::string divergenceMessage(int s, int a, double delta) const;
   std::size_t index(int s, int a) const { return static_cast<std::size_t>(s) * static_cast<std::size_t>(m_actions) + static_cast<std::size_t>(a); }
 
   int m_states, m_actions;

@@ -35,11 +35,19 @@ TEST(TraceCsv, BadInputNamesTheLineAndColumn) {
     return std::string();
   };
   const std::string header = std::string(kTraceCsvHeader) + "\n";
-  EXPECT_EQ(error(""), "t.csv:1: empty file, expected the trace header '" + std::string(kTraceCsvHeader) + "'");
-  EXPECT_NE(error("a,b\n").find("t.csv:1: expected the trace header"), std::string::npos);
-  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8\n1,1,x,3,4,5,6,7,8\n"), "t.csv:3: column 'robot_y': expected a number, got 'x'");
-  EXPECT_EQ(error(header + "0,1,2\n"), "t.csv:2: expected 9 columns, found 3");
-  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8,9\n"), "t.csv:2: expected 9 columns, found more");
+  EXPECT_EQ(error(""), "t.csv:1: error: empty file, expected the trace header '" + std::string(kTraceCsvHeader) + "'");
+  EXPECT_NE(error("a,b\n").find("t.csv:1: error: expected the trace header"), std::string::npos);
+  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8\n1,1,x,3,4,5,6,7,8\n"), "t.csv:3: error: column 'robot_y': expected a number, got 'x'");
+  EXPECT_EQ(error(header + "0,1,2\n"), "t.csv:2: error: expected 9 columns, found 3");
+  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8,9\n"), "t.csv:2: error: expected 9 columns, found more");
+  // What cannot be drawn as written is refused: non-finite or absurd values, a step that is no
+  // whole number (the issue-9 cases that once drew a picture with points silently missing).
+  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8\n1,nan,2,3,4,5,6,7,8\n"), "t.csv:3: error: column 'robot_x': expected a finite number within ±1e6");
+  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,inf\n"), "t.csv:2: error: column 'ball_y': expected a finite number within ±1e6");
+  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,1e300,8\n"), "t.csv:2: error: column 'ball_x': expected a finite number within ±1e6");
+  EXPECT_EQ(error(header + "nan,1,2,3,4,5,6,7,8\n"), "t.csv:2: error: column 'step': expected a whole number in [0, 1e12], got 'nan'");
+  EXPECT_EQ(error(header + "2.5,1,2,3,4,5,6,7,8\n"), "t.csv:2: error: column 'step': expected a whole number in [0, 1e12], got '2.5'");
+  EXPECT_EQ(error(header + "-1,1,2,3,4,5,6,7,8\n"), "t.csv:2: error: column 'step': expected a whole number in [0, 1e12], got '-1'");
 }
 
 TEST(Csv, FieldsThatNeedItAreQuoted) {
@@ -47,6 +55,21 @@ TEST(Csv, FieldsThatNeedItAreQuoted) {
   EXPECT_EQ(csvField("a,b"), "\"a,b\"");
   EXPECT_EQ(csvField("say \"hi\""), "\"say \"\"hi\"\"\"");
   EXPECT_EQ(csvField("two\nlines"), "\"two\nlines\"");
+}
+
+TEST(TraceRecorder, ALongEpisodeKeepsABoundedTraceWithItsLastStep) {
+  WorldState s;
+  TraceRecorder small(100, 1000);
+  for (long t = 0; t <= 100; ++t) small.record((s.step = t, s), WheelCommand{});
+  EXPECT_EQ(small.take().rows.size(), 101u) << "short episodes keep every step";
+  TraceRecorder big(1'000'003, 1000);
+  for (long t = 0; t <= 1'000'003; ++t) big.record((s.step = t, s), WheelCommand{});
+  const Trace kept = big.take();
+  EXPECT_LE(kept.rows.size(), 1002u);
+  EXPECT_EQ(kept.stride, 1001);
+  EXPECT_EQ(kept.rows.front().step, 0);
+  EXPECT_EQ(kept.rows[1].step, kept.stride);
+  EXPECT_EQ(kept.rows.back().step, 1'000'003) << "the final pose is drawn";
 }
 
 }  // namespace gnplab

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,59 +11,13 @@
 
 #include <fl/Headers.h>
 
-#include "render/png.hpp"
 #include "sim/trace.hpp"
+#include "tests/support/cli_support.hpp"
 
 namespace fs = std::filesystem;
+using namespace gnplab::test;
 
 namespace {
-
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result runGnplab(const std::string& args) {
-  const std::string cmd = std::string(GNPLAB_EXE) + " " + args + " 2>&1";
-  Result r;
-  std::FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int raw = pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
-
-gnplab::Image readPng(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return gnplab::decodePng(bytes);
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("gnplab_cli_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  fs::path write(const std::string& name, const std::string& text) {
-    std::ofstream(dir / name) << text;
-    return dir / name;
-  }
-  fs::path dir;
-};
 
 const std::string kScenarios = GNPLAB_SOURCE_DIR "/scenarios/";
 
@@ -242,7 +194,7 @@ TEST_F(Cli, RenderRedrawsSavedTracesIntoOneImage) {
   const fs::path badCsv = write("bad.csv", "step,x\n");
   const Result bad = runGnplab("render " + badCsv.string() + " --out " + (dir / "x.png").string());
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.output.find("bad.csv:1: expected the trace header"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("bad.csv:1: error: expected the trace header"), std::string::npos) << bad.output;
 }
 
 TEST_F(Cli, ExportFllWritesFilesFuzzyliteLoads) {
@@ -300,7 +252,7 @@ TEST_F(Cli, AVersion2TaskRunsItsEnvironmentsTerminatesAndMeasuresHeldOutTests) {
 TEST_F(Cli, TheResolvedScenarioRepeatsTheRunExactly) {
   for (const std::string& source : {kScenarios + "sec3_3_fuzzy_rl.yaml", write("four.yaml", kTaskScenario).string()}) {
     const fs::path first = dir / "first", again = dir / "again";
-    ASSERT_EQ(runGnplab("run " + source + " --out " + first.string() + " --steps 400 --seed 3 --backend box2d --quiet").status, 0);
+    ASSERT_EQ(runGnplab("run " + source + " --out " + first.string() + " --steps 1100 --seed 3 --backend box2d --quiet").status, 0);
     // Run the resolved file from elsewhere: every default, override and path is in it.
     ASSERT_EQ(runGnplab("run " + (first / "scenario.resolved.yaml").string() + " --out " + again.string() + " --quiet").status, 0);
     for (const auto& entry : fs::directory_iterator(first)) {

@@ -108,7 +108,7 @@ TEST(Sweep, ResultsDoNotDependOnTheThreadCount) {
   options.scenarioPaths = {kScenario};
   options.backends = {Backend::Kinematic, Backend::Box2D};
   options.seeds = 4;
-  options.steps = 300;
+  options.steps = 1100;  // past the scenario's late_from_step (1001)
   options.quiet = true;
   options.threads = 1;
   const SweepResult one = runSweep(options);

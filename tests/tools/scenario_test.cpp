@@ -127,7 +127,7 @@ TEST(Scenario, SyntaxErrorsAndMissingFiles) {
     (void)loadScenario("/nonexistent/scenario.yaml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/scenario.yaml: error: cannot open file");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/scenario.yaml: error: cannot open file: No such file or directory");
   }
 }
 
@@ -328,6 +328,32 @@ controller:
   ASSERT_EQ(a.artefacts.size(), 1u);
   EXPECT_EQ(a.artefacts[0].name, "inner.inner.q_table");
   EXPECT_THROW((void)parseScenario(yaml, "nested.yaml"), ConfigError) << "the builtin registry has no 'scaled'";
+}
+
+TEST(ConfigNode, EchoedTextIsEscapedAndTruncated) {
+  EXPECT_EQ(messageText("plain"), "plain");
+  EXPECT_EQ(messageText("a\x01" "b\x1b[31m"), "a\\x01b\\x1b[31m");
+  EXPECT_EQ(messageText("\xff\xfe ok"), "\\xff\\xfe ok");
+  EXPECT_EQ(messageText("caf\xc3\xa9 90\xc2\xb0"), "caf\xc3\xa9 90\xc2\xb0") << "valid UTF-8 stays";
+  EXPECT_EQ(messageText(std::string(1000, 'k'), 10), "kkkkkkkkkk... (1000 bytes)");
+}
+
+TEST(Scenario, TheResolvedScenarioIsValidatedDefaultsIncluded) {
+  const auto errorOf = [](const std::string& text) {
+    try {
+      (void)parseScenario(text, "s.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(errorOf("version: 1\nfield: {width_cm: 50, height_cm: 40}\n"),
+            "s.yaml:1:1: error: start.robot.x: the default 110 is outside [3.75, 46.25] given the other settings; set start.robot.x");
+  EXPECT_NE(errorOf("version: 1\nfield: {robot_size_cm: 3}\n").find("field.wheel_separation_cm: the default 6.8 is outside"),
+            std::string::npos);
+  EXPECT_NE(errorOf("version: 1\nrun: {steps: 100}\nmetrics: {late_from_step: 1000}\n").find("late span would be empty"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("version: 1\nrun: {steps: 100}\nmetrics: {late_from_step: 100}\n"), "") << "the last step is a span of one";
 }
 
 }  // namespace gnplab

@@ -8,6 +8,7 @@
 #include "render/trace_image.hpp"
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/pictures.hpp"
+#include "tools/scenario/input_file.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace gnplab::cli {
@@ -43,12 +44,13 @@ int render(const RenderOptions& o) {
   std::vector<Trace> loaded;
   loaded.reserve(o.traces.size());
   for (const std::string& path : o.traces) {
-    std::ifstream in(path);
-    if (!in) throw UsageError(path + ": cannot open file");
     try {
+      checkInputFile(path, std::numeric_limits<std::uintmax_t>::max());
+      std::ifstream in(path);
+      if (!in) throw std::runtime_error(path + ": error: cannot open file");
       loaded.push_back(parseTraceCsv(in, path));
     } catch (const std::runtime_error& e) {
-      throw UsageError(e.what());
+      throw ConfigError(e.what());  // already located: path:line: error: ...
     }
     std::erase_if(loaded.back().rows, [&](const TraceRow& r) { return r.step < o.from || r.step > o.to; });
     if (loaded.back().rows.empty()) throw UsageError(path + ": no steps between --from and --to");

@@ -6,6 +6,7 @@
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/pictures.hpp"
 #include "tools/gnplab/run_scenario.hpp"
+#include "tools/scenario/output_folder.hpp"
 
 namespace gnplab::cli {
 
@@ -27,14 +28,21 @@ int run(const RunOptions& o) {
   if (o.backend) overrides.backend = parseBackend(*o.backend);
   const Scenario scenario = loadScenario(o.scenario, overrides);  // nothing is written before this succeeds
   if (!o.quiet) {
+    for (const std::string& w : scenario.warnings) std::cerr << w << '\n';
     std::cerr << "gnplab: running " << scenario.name << " (" << backendName(scenario.world.backend) << ", "
               << scenario.controller.type << ", " << scenario.task.environments.size() << " environment(s), "
               << totalSteps(scenario.task) << " steps, " << scenario.task.testEnvironments.size() << " test(s), seed "
               << scenario.seed << ")\n";
   }
-  const RunResult result = runScenario(scenario);
-  auto written = writeRunOutputs(scenario, result, o.out);
-  const int status = drawPicturesAfterNumbers([&] { return writeRunPictures(scenario, result, o.out); }, o.out, written);
+  OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
+  RunRecording recording;
+  recording.keepTraces = scenario.output.tracePng;
+  if (scenario.output.traceCsv) recording.traceFolder = folder.staging();
+  const RunResult result = runScenario(scenario, recording);
+  auto written = writeRunOutputs(scenario, result, folder.staging());
+  const int status =
+      drawPicturesAfterNumbers([&] { return writeRunPictures(scenario, result, folder.staging()); }, o.out, written);
+  written = folder.commit(written);
   if (!o.quiet) {
     const MetricValues m = result.meanTotal(false);
     std::fprintf(stderr, "gnplab: %ld steps in %.3f s (%.0f steps/s):", result.steps(), result.wallTimeS,
@@ -58,7 +66,7 @@ void addRunCommand(CLI::App& app, int& status) {
   cmd->add_option("--seed", options->seed, "override run.seed");
   cmd->add_option("--backend", options->backend, "override world.backend")->check(CLI::IsMember({"kinematic", "box2d"}));
   cmd->add_option("--steps", options->steps, "override run.steps and every environment's steps")
-      ->check(CLI::Range(1L, 100'000'000L));
+      ->check(CLI::Range(1L, kMaxSteps));
   cmd->add_flag("--quiet", options->quiet, "print nothing but errors");
   cmd->footer(R"(Runs the scenario's environments in order (learning carries over), then its held-out test
 environments (measured, never learned from), and writes into DIR:
@@ -70,8 +78,11 @@ environments (measured, never learned from), and writes into DIR:
   windows.csv             per-window metrics, when metrics.window_steps > 0
   windows_ball_angle.png/.csv   plot of mean |angle from ball| per window, and its data
   q_table.yaml            the learned table, when the controller learns
-Every file is written under a temporary name and renamed. If the pictures cannot be drawn,
-the numeric outputs are still written, the error is reported and the exit status is 1.)");
+DIR is replaced as a whole: the outputs are written into a staging folder beside it and swapped
+into place at the end, so DIR holds one run's complete outputs, never a mixture, and a failed
+or interrupted run leaves the earlier outputs as they were. DIR must be new, empty, or an
+earlier gnplab output folder. If the pictures cannot be drawn, the numeric outputs are still
+written, the error is reported and the exit status is 1.)");
   cmd->callback([options, &status] { status = run(*options); });
 }
 

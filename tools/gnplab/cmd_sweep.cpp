@@ -4,6 +4,7 @@
 
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/sweep.hpp"
+#include "tools/scenario/output_folder.hpp"
 
 namespace gnplab::cli {
 
@@ -18,10 +19,10 @@ void addSweepCommand(CLI::App& app, int& status) {
   cmd->add_option("scenarios", o->config.scenarioPaths, "scenario files")->required();
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_option("--seeds", o->config.seeds, "seeds per scenario and backend (default 10)")->check(CLI::Range(1, 100'000));
-  cmd->add_option("--first-seed", o->config.firstSeed, "the first seed (default 1)");
+  cmd->add_option("--first-seed", o->config.firstSeed, "the first seed (default 1)")->check(CLI::Range(std::uint64_t{0}, kMaxSeed));
   cmd->add_option("--backend", o->backend, "backends to run (default: each scenario's own)")
       ->check(CLI::IsMember({"kinematic", "box2d", "both"}));
-  cmd->add_option("--steps", o->config.steps, "override run.steps and every environment's steps")->check(CLI::Range(1L, 100'000'000L));
+  cmd->add_option("--steps", o->config.steps, "override run.steps and every environment's steps")->check(CLI::Range(1L, kMaxSteps));
   cmd->add_option("--threads", o->config.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", o->config.quiet, "print nothing but errors");
   cmd->footer(R"(Runs every scenario for several seeds (and backends) in parallel and writes into DIR:
@@ -36,9 +37,15 @@ scenario, backend and seed.)");
       o->config.backends = *o->backend == "both" ? std::vector<Backend>{Backend::Kinematic, Backend::Box2D}
                                                  : std::vector<Backend>{*parseBackend(*o->backend)};
     }
+    if (o->config.seeds > 1 && o->config.firstSeed > kMaxSeed - static_cast<std::uint64_t>(o->config.seeds - 1)) {
+      throw UsageError("sweep: --first-seed " + std::to_string(o->config.firstSeed) + " with --seeds " +
+                       std::to_string(o->config.seeds) + " passes the largest seed, " + std::to_string(kMaxSeed));
+    }
+    OutputFolder folder(o->out);
     const SweepResult result = runSweep(o->config);
-    auto written = writeSweepOutputs(result, o->out);
-    status = drawPicturesAfterNumbers([&] { return writeSweepPictures(result, o->out); }, o->out, written);
+    auto written = writeSweepOutputs(result, folder.staging());
+    status = drawPicturesAfterNumbers([&] { return writeSweepPictures(result, folder.staging()); }, o->out, written);
+    written = folder.commit(written);
     if (!o->config.quiet) {
       std::cout << sweepTable(result);
       for (const auto& path : written) std::cout << path.string() << '\n';

@@ -4,6 +4,7 @@
 #include "render/render_error.hpp"
 #include "tools/gnplab/commands.hpp"
 #include "tools/scenario/config_node.hpp"
+#include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/version.hpp"
 
 namespace gnplab::cli {
@@ -47,6 +48,9 @@ int main(int argc, char** argv) {
     std::cerr << "gnplab: error: " << e.what() << '\n';
     return kExitUsage;
   } catch (const gnplab::ConfigError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitUsage;
+  } catch (const gnplab::OutputRefused& e) {
     std::cerr << e.what() << '\n';
     return kExitUsage;
   } catch (const std::exception& e) {

@@ -1,6 +1,10 @@
 #include "tools/gnplab/run_scenario.hpp"
 
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "sim/csv.hpp"
@@ -14,44 +18,118 @@ namespace gnplab {
 
 namespace {
 
+/// A trace streamed to a CSV file while the episode runs: rows are gathered in a fixed block
+/// and written a block at a time, so memory stays bounded however long the episode, and the
+/// step loop neither allocates nor does I/O but once per block.
+class TraceCsvFile {
+ public:
+  static constexpr std::size_t kBlockRows = 1 << 15;
+
+  explicit TraceCsvFile(const std::filesystem::path& path) : m_path(path), m_file(std::fopen(path.c_str(), "wb")) {
+    if (m_file == nullptr) fail("create");
+    m_rows.reserve(kBlockRows);
+    m_text.reserve(kBlockRows * 200);
+    m_text.assign(kTraceCsvHeader).push_back('\n');
+  }
+  ~TraceCsvFile() {
+    if (m_file != nullptr) std::fclose(m_file);
+  }
+  TraceCsvFile(const TraceCsvFile&) = delete;
+  TraceCsvFile& operator=(const TraceCsvFile&) = delete;
+
+  void add(const TraceRow& row) {
+    m_rows.push_back(row);
+    if (m_rows.size() == kBlockRows) writeBlock();
+  }
+  /// Write what is left and close; throws naming the file on any error.
+  void close() {
+    writeBlock();
+    std::FILE* f = std::exchange(m_file, nullptr);
+    if (std::fclose(f) != 0) fail("write");
+  }
+
+ private:
+  void writeBlock() {
+    for (const TraceRow& r : m_rows) appendTraceCsvRow(m_text, r);
+    m_rows.clear();
+    if (std::fwrite(m_text.data(), 1, m_text.size(), m_file) != m_text.size()) fail("write");
+    m_text.clear();
+  }
+  [[noreturn]] void fail(const char* what) const {
+    throw std::runtime_error(m_path.string() + ": cannot " + what + ": " + std::strerror(errno));
+  }
+
+  std::filesystem::path m_path;
+  std::FILE* m_file;
+  std::vector<TraceRow> m_rows;
+  std::string m_text;
+};
+
 EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environment& env, const Scenario& scenario,
-                           bool test, std::uint64_t seed) {
+                           bool test, std::uint64_t seed, const std::filesystem::path& traceCsv, bool keepTrace) {
   world.reset(env.start);
   controller.reset(seed);
-  TraceRecorder trace(env.steps);
+  std::optional<TraceCsvFile> csv;
+  if (!traceCsv.empty()) csv.emplace(traceCsv);
+  TraceRecorder trace(keepTrace ? env.steps : 0);
   MetricsAccumulator metrics(scenario.metrics, env.steps);
-  trace.start(world.state());
+  const auto record = [&](const WorldState& state, const WheelCommand& command) {
+    const TraceRow row = traceRow(state, command);
+    if (csv) csv->add(row);
+    if (keepTrace) trace.add(row);
+  };
+  record(world.state(), WheelCommand{});
   const RewardFunction reward = test ? RewardFunction{} : scenario.task.reward;
   EpisodeResult out;
   out.environment = env.name;
   out.test = test;
-  out.end = runEpisode(world, controller, env.steps, reward, scenario.task.termination, [&](const StepView& v) {
-    trace.record(v.state, v.command);
-    metrics.add(v.after, v.state);
-  });
+  try {
+    out.end = runEpisode(world, controller, env.steps, reward, scenario.task.termination, [&](const StepView& v) {
+      record(v.state, v.command);
+      metrics.add(v.after, v.state);
+    });
+  } catch (const std::exception& e) {
+    throw std::runtime_error((test ? "test environment '" : "environment '") + env.name + "', step " +
+                             std::to_string(world.state().step) + ": " + e.what());
+  }
+  if (csv) csv->close();
   metrics.finish();
-  out.trace = trace.take();
+  if (keepTrace) out.trace = trace.take();
   out.total = metrics.total();
   out.late = metrics.late();
   out.windows = metrics.windows();
   return out;
 }
 
+/// The file name of an episode's trace: trace.csv for a run of one episode.
+std::string traceFileName(const Scenario& scenario, const Environment& env, bool test) {
+  if (scenario.task.environments.size() + scenario.task.testEnvironments.size() == 1) return "trace.csv";
+  return (test ? "test_trace_" : "trace_") + env.name + ".csv";
+}
+
 }  // namespace
 
-RunResult runScenario(const Scenario& scenario) {
+RunResult runScenario(const Scenario& scenario, const RunRecording& recording) {
   const std::unique_ptr<World> world = makeWorld(scenario.world);
   const std::unique_ptr<Controller> controller = scenario.controller.make();
   RunResult result;
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t index = 0;
-  for (const Environment& env : scenario.task.environments) {
-    // Episode k of the run draws from its own stream of the run seed.
-    result.episodes.push_back(runEpisodeOf(*world, *controller, env, scenario, false, deriveSeed(scenario.seed, {index++})));
-  }
-  for (const Environment& env : scenario.task.testEnvironments) {
-    result.episodes.push_back(runEpisodeOf(*world, *controller, env, scenario, true, deriveSeed(scenario.seed, {index++})));
-  }
+  const auto runAll = [&](const std::vector<Environment>& environments, bool test) {
+    for (const Environment& env : environments) {
+      std::filesystem::path csv;
+      if (!recording.traceFolder.empty()) {
+        const std::string name = traceFileName(scenario, env, test);
+        csv = recording.traceFolder / name;
+        result.traceFiles.push_back(csv);
+      }
+      // Episode k of the run draws from its own stream of the run seed.
+      result.episodes.push_back(
+          runEpisodeOf(*world, *controller, env, scenario, test, deriveSeed(scenario.seed, {index++}), csv, recording.keepTraces));
+    }
+  };
+  runAll(scenario.task.environments, false);
+  runAll(scenario.task.testEnvironments, true);
   result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.artefacts = controller->artefacts();
   return result;
@@ -147,25 +225,14 @@ std::string windowsCsv(const RunResult& result) {
   return out;
 }
 
-std::string traceFileName(const RunResult& result, const EpisodeResult& episode) {
-  if (result.episodes.size() == 1) return "trace.csv";
-  return (episode.test ? "test_trace_" : "trace_") + episode.environment + ".csv";
-}
-
 std::vector<std::filesystem::path> writeRunOutputs(const Scenario& scenario, const RunResult& result,
                                                    const std::filesystem::path& outDir) {
-  std::error_code ec;
-  std::filesystem::create_directories(outDir, ec);
-  if (ec) throw std::runtime_error(outDir.string() + ": cannot create the output folder: " + ec.message());
-  std::vector<std::filesystem::path> written;
+  std::vector<std::filesystem::path> written = result.traceFiles;
   const auto write = [&](const std::string& name, const std::string& content) {
     writeFileAtomically(outDir / name, content);
     written.push_back(outDir / name);
   };
   write("scenario.resolved.yaml", scenario.resolvedYaml);
-  if (scenario.output.traceCsv) {
-    for (const EpisodeResult& e : result.episodes) write(traceFileName(result, e), traceToCsv(e.trace));
-  }
   if (scenario.metrics.windowSteps > 0) write("windows.csv", windowsCsv(result));
   for (const Artefact& a : result.artefacts) {
     write(a.name + ".yaml", std::visit([](const auto& content) { return qTableYaml(content); }, a.content));

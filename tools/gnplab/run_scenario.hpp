@@ -18,7 +18,7 @@ struct EpisodeResult {
   std::string environment;  ///< the environment's name
   bool test = false;        ///< a held-out test episode (measured, not learned from)
   EpisodeEnd end;           ///< steps run, and whether the termination rule ended it
-  Trace trace;
+  Trace trace;  ///< for pictures: every step, or every k-th of a long episode (see TraceRecorder)
   SpanMetrics total;
   SpanMetrics late;                  ///< from metrics.late_from_step on
   std::vector<SpanMetrics> windows;  ///< when metrics.window_steps > 0
@@ -27,6 +27,7 @@ struct EpisodeResult {
 struct RunResult {
   std::vector<EpisodeResult> episodes;  ///< the environments in order, then the test environments
   std::vector<Artefact> artefacts;      ///< what the controller learned (after every episode)
+  std::vector<std::filesystem::path> traceFiles;  ///< the trace CSV files streamed during the run
   double wallTimeS = 0.0;               ///< time of the episodes themselves, s
 
   /// World steps simulated.
@@ -39,19 +40,25 @@ struct RunResult {
   MetricValues mean(bool test, SpanMetrics EpisodeResult::*span) const;
 };
 
+/// What a run keeps of its steps besides the metrics.
+struct RunRecording {
+  bool keepTraces = true;              ///< each episode's (bounded) trace in EpisodeResult::trace
+  std::filesystem::path traceFolder;   ///< stream every step of each episode as CSV into this folder
+};
+
 /// Run the scenario on its backend with a fresh controller. Learning carries over from one
-/// environment to the next; test episodes do not learn.
-RunResult runScenario(const Scenario& scenario);
+/// environment to the next; test episodes do not learn. Memory does not grow with the number
+/// of steps. An error names the environment and the step (learning that diverged, a file that
+/// cannot be written).
+RunResult runScenario(const Scenario& scenario, const RunRecording& recording = {});
 
 /// summary.json text.
 std::string summaryJson(const Scenario& scenario, const RunResult& result);
 /// The per-window metrics of the training episodes as CSV.
 std::string windowsCsv(const RunResult& result);
-/// The file name of an episode's trace: trace.csv for a run of one episode.
-std::string traceFileName(const RunResult& result, const EpisodeResult& episode);
 
-/// Write the outputs the scenario asks for into `outDir` (created if needed), each
-/// atomically, and scenario.resolved.yaml. Returns the files written.
+/// Write the numeric outputs the scenario asks for into `outDir` (an OutputFolder's staging
+/// folder), and scenario.resolved.yaml. Returns the files written, the streamed traces first.
 std::vector<std::filesystem::path> writeRunOutputs(const Scenario& scenario, const RunResult& result,
                                                    const std::filesystem::path& outDir);
 

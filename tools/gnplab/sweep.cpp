@@ -92,7 +92,7 @@ SweepResult runSweep(const SweepConfig& options) {
       Scenario s = scenarios[job.scenario];
       s.world.backend = job.backend;
       s.seed = job.seed;
-      const RunResult r = runScenario(s);
+      const RunResult r = runScenario(s, RunRecording{.keepTraces = false, .traceFolder = {}});
       SweepRun& out = result.runs[static_cast<std::size_t>(i)];
       out.scenarioIndex = job.scenario;
       out.scenario = s.name;

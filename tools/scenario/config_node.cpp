@@ -9,12 +9,51 @@
 #include <type_traits>
 
 #include "sim/number_text.hpp"
+#include "tools/scenario/input_file.hpp"
 
 namespace gnplab {
+
+namespace {
+
+/// The length of the valid UTF-8 sequence at the start of `s`, or 0.
+std::size_t utf8SequenceLength(std::string_view s) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+  const unsigned char b = byte(0);
+  const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xe ? 3 : (b >> 3) == 0x1e ? 4 : 0;
+  if (n == 0 || n > s.size()) return 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if ((byte(i) >> 6) != 0x2) return 0;
+  }
+  return n;
+}
+
+}  // namespace
+
+std::string messageText(std::string_view text, std::size_t maxChars) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  const std::string_view shown = text.substr(0, maxChars);
+  for (std::size_t i = 0; i < shown.size();) {
+    const auto byte = static_cast<unsigned char>(shown[i]);
+    const std::size_t n = utf8SequenceLength(shown.substr(i));
+    if (n == 0 || byte < 0x20 || byte == 0x7f) {  // a control byte or no valid UTF-8: \xNN
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 15];
+      ++i;
+    } else {
+      out.append(shown.substr(i, n));
+      i += n;
+    }
+  }
+  if (text.size() > maxChars) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
 
 struct ConfigNode::Node {
   YAML::Node yaml;
   std::set<std::string, std::less<>> known;  ///< keys read so far (finish() rejects the rest)
+  std::string origin;  ///< where the nearest enclosing node written in the file is (a default mapping has no place)
 };
 
 namespace {
@@ -68,24 +107,61 @@ void ConfigNode::fillDefault(std::string_view key, const T& fallback) const {
   }
 }
 
-ConfigNode ConfigNode::loadString(const std::string& text, const std::string& displayName) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(formatMark(displayName, e.mark) + ": error: not valid YAML: " + e.msg);
+namespace {
+
+/// yaml-cpp's message for a document nested deeper than its parser allows.
+constexpr std::string_view kYamlDepthMessage = "bad file";
+
+/// Every mapping of the document has each key once: yaml-cpp keeps duplicates and lets the
+/// first win, which would hide the second from every check.
+void checkUniqueKeys(const YAML::Node& node, const std::string& file) {
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) checkUniqueKeys(item, file);
+  } else if (node.IsMap()) {
+    std::vector<YAML::Node> keys;
+    for (const auto& kv : node) {
+      for (const YAML::Node& earlier : keys) {
+        if (earlier.IsScalar() && kv.first.IsScalar() && earlier.Scalar() == kv.first.Scalar()) {
+          throw ConfigError(formatMark(file, kv.first.Mark()) + ": error: duplicate key '" + messageText(kv.first.Scalar()) + "'" +
+                            " (first given at line " + std::to_string(earlier.Mark().line + 1) + ")");
+        }
+      }
+      keys.push_back(kv.first);
+      checkUniqueKeys(kv.second, file);
+    }
   }
+}
+
+}  // namespace
+
+ConfigNode ConfigNode::loadString(const std::string& text, const std::string& displayName) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    const std::string why = e.msg == kYamlDepthMessage ? "nested too deeply (yaml-cpp reads about 500 levels)" : e.msg;
+    throw ConfigError(formatMark(displayName, e.mark) + ": error: not valid YAML: " + why);
+  }
+  if (documents.empty() || documents[0].IsNull()) throw ConfigError(displayName + ":1:1: error: empty file, expected a mapping of keys");
+  if (documents.size() > 1) {
+    throw ConfigError(formatMark(displayName, documents[1].Mark()) +
+                      ": error: a second YAML document starts here; the file must be one document, wholly read "
+                      "(remove '---' or '...', and check that the first key is not indented)");
+  }
+  const YAML::Node& root = documents[0];
   if (!root.IsMap()) throw ConfigError(displayName + ":1:1: error: expected a mapping of keys at the top level");
-  return ConfigNode(std::make_shared<Node>(Node{root, {}}), std::make_shared<const std::string>(displayName), "");
+  checkUniqueKeys(root, displayName);
+  return ConfigNode(std::make_shared<Node>(Node{root, {}, displayName + ":1:1"}), std::make_shared<const std::string>(displayName), "");
 }
 
 ConfigNode ConfigNode::loadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": error: cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(path + ": error: cannot read file");
-  return loadString(text.str(), path);
+  std::string text;
+  try {
+    text = readInputFile(path);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+  return loadString(text, path);
 }
 
 std::string ConfigNode::pathOf(std::string_view key) const {
@@ -101,7 +177,7 @@ YAML::Node lookup(const YAML::Node& map, std::string_view key) { return map[std:
 
 ConfigNode ConfigNode::at(std::string_view key) const {
   m_node->known.emplace(key);
-  return ConfigNode(std::make_shared<Node>(Node{lookup(m_node->yaml, key), {}}), m_file, pathOf(key));
+  return ConfigNode(std::make_shared<Node>(Node{lookup(m_node->yaml, key), {}, here()}), m_file, pathOf(key));
 }
 
 std::string ConfigNode::location(std::string_view key) const {
@@ -112,7 +188,12 @@ std::string ConfigNode::location(std::string_view key) const {
       if (kv.first.Scalar() == key && !kv.first.Mark().is_null()) return formatMark(*m_file, kv.first.Mark());
     }
   }
-  return formatMark(*m_file, m_node->yaml.Mark());
+  return here();
+}
+
+std::string ConfigNode::here() const {
+  const YAML::Mark mark = m_node->yaml.IsDefined() ? m_node->yaml.Mark() : YAML::Mark::null_mark();
+  return mark.is_null() ? m_node->origin : formatMark(*m_file, mark);
 }
 
 void ConfigNode::fail(std::string_view key, const std::string& problem) const {
@@ -147,13 +228,19 @@ YAML::Node scalarOf(const ConfigNode& parent, std::string_view key, const YAML::
 double ConfigNode::number(std::string_view key, double fallback, double min, double max) const {
   const YAML::Node v = scalarOf(*this, key, at(key).m_node->yaml, "a number");
   if (!v.IsDefined()) {
+    // The resolved scenario is validated, not only what was written: a default that other keys
+    // put out of range (a start outside a smaller pitch) is an error too.
+    if (!(fallback >= min && fallback <= max)) {
+      fail(key, "the default " + formatNumber(fallback) + " is outside [" + formatNumber(min) + ", " + formatNumber(max) +
+                    "] given the other settings; set " + pathOf(key));
+    }
     fillDefault(key, fallback);
     return fallback;
   }
   double x = 0.0;
-  if (!YAML::convert<double>::decode(v, x)) fail(key, "expected a number, got '" + v.Scalar() + "'");
+  if (!YAML::convert<double>::decode(v, x)) fail(key, "expected a number, got '" + messageText(v.Scalar()) + "'");
   if (!(x >= min && x <= max)) {
-    fail(key, "expected a number in [" + formatNumber(min) + ", " + formatNumber(max) + "], got " + v.Scalar());
+    fail(key, "expected a number in [" + formatNumber(min) + ", " + formatNumber(max) + "], got " + messageText(v.Scalar()));
   }
   return x;
 }
@@ -161,13 +248,17 @@ double ConfigNode::number(std::string_view key, double fallback, double min, dou
 long long ConfigNode::integer(std::string_view key, long long fallback, long long min, long long max) const {
   const YAML::Node v = scalarOf(*this, key, at(key).m_node->yaml, "an integer");
   if (!v.IsDefined()) {
+    if (fallback < min || fallback > max) {
+      fail(key, "the default " + std::to_string(fallback) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) +
+                    "] given the other settings; set " + pathOf(key));
+    }
     fillDefault(key, fallback);
     return fallback;
   }
   long long x = 0;
-  if (!YAML::convert<long long>::decode(v, x)) fail(key, "expected an integer, got '" + v.Scalar() + "'");
+  if (!YAML::convert<long long>::decode(v, x)) fail(key, "expected an integer, got '" + messageText(v.Scalar()) + "'");
   if (x < min || x > max) {
-    fail(key, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + v.Scalar());
+    fail(key, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + messageText(v.Scalar()));
   }
   return x;
 }
@@ -179,7 +270,7 @@ bool ConfigNode::flag(std::string_view key, bool fallback) const {
     return fallback;
   }
   bool x = false;
-  if (!YAML::convert<bool>::decode(v, x)) fail(key, "expected true or false, got '" + v.Scalar() + "'");
+  if (!YAML::convert<bool>::decode(v, x)) fail(key, "expected true or false, got '" + messageText(v.Scalar()) + "'");
   return x;
 }
 
@@ -202,7 +293,7 @@ std::vector<ConfigNode> ConfigNode::items() const {
   std::vector<ConfigNode> out;
   const YAML::Node& node = m_node->yaml;
   for (std::size_t i = 0; i < node.size(); ++i) {
-    out.push_back(ConfigNode(std::make_shared<Node>(Node{node[i], {}}), m_file, m_path + "[" + std::to_string(i) + "]"));
+    out.push_back(ConfigNode(std::make_shared<Node>(Node{node[i], {}, here()}), m_file, m_path + "[" + std::to_string(i) + "]"));
   }
   return out;
 }
@@ -215,13 +306,13 @@ std::vector<std::pair<std::string, ConfigNode>> ConfigNode::entries() const {
   for (const auto& kv : m_node->yaml) {
     const std::string key = kv.first.Scalar();
     m_node->known.insert(key);
-    out.emplace_back(key, ConfigNode(std::make_shared<Node>(Node{kv.second, {}}), m_file, pathOf(key)));
+    out.emplace_back(key, ConfigNode(std::make_shared<Node>(Node{kv.second, {}, here()}), m_file, pathOf(key)));
   }
   return out;
 }
 
 void ConfigNode::failHere(const std::string& problem) const {
-  throw ConfigError(formatMark(*m_file, m_node->yaml.Mark()) + ": error: " + (m_path.empty() ? "document" : m_path) + ": " +
+  throw ConfigError(here() + ": error: " + (m_path.empty() ? "document" : m_path) + ": " +
                     problem);
 }
 
@@ -229,10 +320,10 @@ double ConfigNode::asNumber(double min, double max) const {
   const YAML::Node& node = m_node->yaml;
   double x = 0.0;
   if (!node.IsScalar() || !YAML::convert<double>::decode(node, x)) {
-    failHere("expected a number" + (node.IsScalar() ? ", got '" + node.Scalar() + "'" : std::string()));
+    failHere("expected a number" + (node.IsScalar() ? ", got '" + messageText(node.Scalar()) + "'" : std::string()));
   }
   if (!(x >= min && x <= max)) {
-    failHere("expected a number in [" + formatNumber(min) + ", " + formatNumber(max) + "], got " + node.Scalar());
+    failHere("expected a number in [" + formatNumber(min) + ", " + formatNumber(max) + "], got " + messageText(node.Scalar()));
   }
   return x;
 }
@@ -250,7 +341,7 @@ void ConfigNode::finish() const {
     if (known.count(key) != 0) continue;
     std::string list;
     for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-    throw ConfigError(formatMark(*m_file, kv.first.Mark()) + ": error: " + pathOf(key) + ": unknown key" +
+    throw ConfigError(formatMark(*m_file, kv.first.Mark()) + ": error: " + pathOf(messageText(key)) + ": unknown key" +
                       (list.empty() ? std::string(" (this mapping takes no keys)") : " (expected one of: " + list + ")"));
   }
 }

@@ -21,6 +21,11 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Text from a file made safe to echo in a message: control bytes and bytes that are not valid
+/// UTF-8 as \xNN, and at most
+/// `maxChars` characters, then "... (N bytes)".
+std::string messageText(std::string_view text, std::size_t maxChars = 80);
+
 /// A mapping in a YAML document. Every key read is remembered as known; finish() rejects
 /// the rest. Absent optional keys take the caller's default.
 class ConfigNode {
@@ -54,7 +59,7 @@ class ConfigNode {
   E choice(std::string_view key, E fallback, const std::array<EnumName<E>, N>& table) const {
     const std::string name = text(key, std::string(enumName(table, fallback)));
     if (const auto value = parseEnum(table, name)) return *value;
-    fail(key, "expected " + enumNames(table) + ", got '" + name + "'");
+    fail(key, "expected " + enumNames(table) + ", got '" + messageText(name) + "'");
   }
   /// A key that must be present: throws naming it if it is absent.
   void require(std::string_view key) const;
@@ -95,6 +100,8 @@ class ConfigNode {
   struct Node;  // the yaml-cpp node and the keys read from it
   ConfigNode(std::shared_ptr<Node> node, std::shared_ptr<const std::string> file, std::string path);
   ConfigNode at(std::string_view key) const;
+  /// "file:line:column" of this node, or of the nearest enclosing node that the file contains.
+  std::string here() const;
   template <class T>
   void fillDefault(std::string_view key, const T& fallback) const;
 

@@ -1,5 +1,7 @@
 #include "tools/scenario/fuzzy_config.hpp"
 
+#include "sim/number_text.hpp"
+
 #include <stdexcept>
 
 namespace gnplab {
@@ -45,7 +47,7 @@ LinguisticVariable readVariableNode(const ConfigNode& n) {
   n.finish();
   LinguisticVariable v(name, lo, hi, std::move(terms));
   if (const auto x = v.uncoveredPoint()) {
-    n.fail("terms", "the terms leave part of the range uncovered: every term has degree 0 at " + std::to_string(*x));
+    n.fail("terms", "the terms leave part of the range uncovered: every term has degree 0 at " + numberText(*x));
   }
   return v;
 }

@@ -23,6 +23,7 @@ Field readField(const ConfigNode& n) {
   f.wheelSeparationCm = n.number("wheel_separation_cm", f.wheelSeparationCm, 0.5, f.robotSizeCm);
   f.maxWheelSpeed = n.number("max_wheel_speed", f.maxWheelSpeed, 0.01, 100.0);
   if (f.robotSizeCm * 2 > std::min(f.widthCm, f.heightCm)) n.fail("robot_size_cm", "the robot does not fit the pitch");
+  if (f.ballDiameterCm * 2 > std::min(f.widthCm, f.heightCm)) n.fail("ball_diameter_cm", "the ball does not fit the pitch");
   n.finish();
   return f;
 }
@@ -86,8 +87,6 @@ StartState readStartState(const ConfigNode& n, const Field& f) {
   ball.finish();
   return s;
 }
-
-constexpr long kMaxSteps = 100'000'000;
 
 /// A name that can be part of a file name.
 void checkEnvironmentName(const ConfigNode& n, const std::string& name) {
@@ -182,12 +181,33 @@ TaskConfig readTask(const ConfigNode& root, int version, const Field& f, long de
   return t;
 }
 
-MetricsConfig readMetrics(const ConfigNode& n) {
+/// The most windows an episode may have: windows are kept in memory for the plots.
+constexpr long kMaxWindows = 100'000;
+
+MetricsConfig readMetrics(const ConfigNode& n, const TaskConfig& task, bool stepsOverridden, std::vector<std::string>& warnings) {
   MetricsConfig m;
   m.wallCloseCm = n.number("wall_close_cm", m.wallCloseCm, 0.0, kHuge);
   m.speedTolerance = n.number("speed_tolerance", m.speedTolerance, 0.0, kHuge);
-  m.windowSteps = n.integer("window_steps", m.windowSteps, 0, std::numeric_limits<long>::max());
-  m.lateFromStep = n.integer("late_from_step", m.lateFromStep, 0, std::numeric_limits<long>::max());
+  long shortest = kMaxSteps, longest = 1;
+  for (const Environment& e : task.environments) {
+    shortest = std::min(shortest, e.steps);
+    longest = std::max(longest, e.steps);
+  }
+  m.windowSteps = n.integer("window_steps", m.windowSteps, 0, kMaxSteps);
+  if (m.windowSteps > longest) {
+    warnings.push_back(n.location("window_steps") + ": warning: metrics.window_steps: " + std::to_string(m.windowSteps) +
+                       " is longer than every training environment (the longest has " + std::to_string(longest) +
+                       " steps): there are no windows to report or plot");
+  }
+  if (m.windowSteps > 0 && longest / m.windowSteps > kMaxWindows) {
+    n.fail("window_steps", "gives " + std::to_string(longest / m.windowSteps) + " windows over " + std::to_string(longest) +
+                               " steps; at most " + std::to_string(kMaxWindows) + " (choose a longer window)");
+  }
+  m.lateFromStep = n.integer("late_from_step", m.lateFromStep, 0, kMaxSteps);
+  if (m.lateFromStep > shortest) {
+    n.fail("late_from_step", "is after the last step of a training environment (the shortest has " + std::to_string(shortest) +
+                                 " steps" + (stepsOverridden ? ", set by --steps" : "") + "): its late span would be empty");
+  }
   m.reachDistanceCm = n.number("reach_distance_cm", m.reachDistanceCm, 0.0, 1e6);
   n.finish();
   return m;
@@ -242,13 +262,22 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
   s.description = root.text("description", "");
   s.world = readWorld(root.map("world"), root.map("field"));
   const long steps = run.integer("steps", 1000, 1, kMaxSteps);
-  s.seed = static_cast<std::uint64_t>(run.integer("seed", static_cast<long long>(s.seed), 0, std::numeric_limits<long long>::max()));
+  s.seed = static_cast<std::uint64_t>(run.integer("seed", static_cast<long long>(s.seed), 0, static_cast<long long>(kMaxSeed)));
   run.finish();
   s.task = readTask(root, s.formatVersion, s.world.field, steps, overrides);
   s.controller = registry.read(root.map("controller"), ControllerContext{registry, s.world.field, source});
-  s.metrics = readMetrics(root.map("metrics"));
+  s.metrics = readMetrics(root.map("metrics"), s.task, overrides.steps.has_value(), s.warnings);
   s.output = readOutput(root.map("output"));
   s.render = readRender(root.map("render"));
+  if (s.output.tracePng) {
+    const TraceImageLayout layout(s.world.field, s.render.trace, static_cast<int>(s.task.environments.size()));
+    if (std::max(layout.width(), layout.height()) > OffscreenContext::kMaxSide) {
+      s.warnings.push_back(root.map("render").location("px_per_cm") + ": warning: render.px_per_cm: the trace image would be " +
+                           std::to_string(layout.width()) + " x " + std::to_string(layout.height()) +
+                           " px, beyond the off-screen renderer's limit of " + std::to_string(OffscreenContext::kMaxSide) +
+                           " px, so trace.png cannot be drawn (lower render.px_per_cm, or set render.width_px)");
+    }
+  }
   root.finish();
   s.resolvedYaml = "# gnplab " + std::string(kGnplabVersion) + ": " + source +
                    " with every default filled in; gnplab run this file to repeat the run\n" + root.emit();

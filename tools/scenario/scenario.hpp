@@ -3,6 +3,7 @@
 /// environments, a termination rule, held-out test environments); version 1 files load
 /// unchanged. Every number the thesis leaves open has its default here and in the README.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,7 +58,13 @@ struct Scenario {
   OutputConfig output;
   RenderConfig render;
   std::string resolvedYaml;  ///< the file with every default filled in (scenario.resolved.yaml)
+  std::vector<std::string> warnings;  ///< valid but will not do all it asks ("file:line:col: warning: ...")
 };
+
+/// The largest seed (run.seed, --seed, --first-seed): YAML integers are signed 64-bit.
+inline constexpr std::uint64_t kMaxSeed = static_cast<std::uint64_t>(std::numeric_limits<long long>::max());
+/// The most steps an episode may have (run.steps, an environment's steps, --steps).
+inline constexpr long kMaxSteps = 100'000'000;
 
 /// Command-line settings that take precedence over the file. They are written into the
 /// document before it is read, so they obey the same rules as the keys they replace.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "controllers/rl/policy.hpp"
 #include "sim/random.hpp"
@@ -254,6 +255,28 @@ TEST(Policy, EpsilonGreedySoftmaxAndRandomTies) {
   const std::vector<double> flat{1.0, 1.0, 1.0};
   for (int i = 0; i < 30000; ++i) ++ties[greedyAction(flat, rng)];
   for (int t : ties) EXPECT_NEAR(t / 30000.0, 1.0 / 3.0, 0.01);
+}
+
+TEST(TdLearner, DivergenceStopsLearningNamingTheStateAndParameters) {
+  TdConfig params;
+  params.alpha = params.gamma = params.lambda = 1.0;
+  const auto messageOf = [&](double nextQ) {
+    TdLearner learner(2, 2, params);
+    learner.setTable({0.0, 0.0, nextQ, 0.0});  // state 1, action 0 has run away
+    try {
+      learner.update(0, 1, 1.0, 1, 0, false);
+    } catch (const LearningDiverged& e) {
+      EXPECT_EQ(learner.q(0, 1), 0.0) << "the refused update is not applied";
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(messageOf(1e6), "") << "large is not divergence";
+  for (double runaway : {1e150, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    const std::string message = messageOf(runaway);
+    EXPECT_NE(message.find("TD learning diverged"), std::string::npos) << runaway;
+    EXPECT_NE(message.find("in state 0, action 1 (sarsa_lambda, alpha 1, gamma 1, lambda 1)"), std::string::npos) << message;
+  }
 }
 
 }  // namespace gnplab

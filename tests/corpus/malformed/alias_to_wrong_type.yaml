@@ -1,0 +1,3 @@
+version: 1
+x: &a [1, 2]
+run: *a

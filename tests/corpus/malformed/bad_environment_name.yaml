@@ -1,0 +1,4 @@
+version: 2
+task:
+  environments:
+    - {name: "../escape"}

@@ -1,0 +1,2 @@
+version: 1
+run[31m: {steps: 10}

@@ -1,0 +1,3 @@
+version: 1
+...
+run: {steps: 10}

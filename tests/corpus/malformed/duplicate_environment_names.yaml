@@ -1,0 +1,5 @@
+version: 2
+task:
+  environments:
+    - {name: a}
+    - {name: a}

@@ -1,0 +1,2 @@
+version: 1
+run: {steps: -5}

@@ -1,0 +1,2 @@
+version: 1
+field: {robot_size_cm: 3}

@@ -1,0 +1,72 @@
+#pragma once
+// Running the gnplab executable from tests: exit status and output, and a fixture with a
+// fresh temporary folder per test.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/png.hpp"
+
+namespace gnplab::test {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;      ///< exit status; -1 if killed by a signal (a crash) or by the time limit
+  std::string output;   ///< stdout and stderr
+};
+
+/// Run `gnplab ARGS` through the shell, killed after `timeoutS` seconds (a hang fails).
+inline Result runGnplab(const std::string& args, int timeoutS = 120) {
+  const std::string cmd = "timeout -s KILL " + std::to_string(timeoutS) + " " + std::string(GNPLAB_EXE) + " " + args + " 2>&1";
+  Result r;
+  std::FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) && WEXITSTATUS(raw) < 124 ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+inline Image readPng(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return decodePng(bytes);
+}
+
+inline std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A fresh temporary folder for each test, removed afterwards.
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("gnplab_cli_" + std::to_string(::getpid()) + "_" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return dir / name;
+  }
+  fs::path dir;
+};
+
+}  // namespace gnplab::test

@@ -1,0 +1,190 @@
+// What a careless or hostile user does (issue 9): malformed files, inputs that are not files,
+// outputs that must survive failed, concurrent and killed runs, and learning that diverges.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <regex>
+#include <string>
+
+#include "tests/support/cli_support.hpp"
+
+using namespace gnplab::test;
+
+namespace {
+
+const fs::path kCorpus = GNPLAB_SOURCE_DIR "/tests/corpus/malformed";
+const std::string kFuzzyRl = GNPLAB_SOURCE_DIR "/scenarios/sec3_3_fuzzy_rl.yaml";
+
+/// A PID that no process has: a child that has exited and been reaped.
+pid_t deadPid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  ::waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+/// The files in a folder, hidden ones included.
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+// Every file of the corpus is refused with exit status 2 and a message that starts with the
+// file, line and column, within the time limit, and nothing is written.
+TEST_F(Cli, EveryMalformedCorpusFileIsRefusedWithALocatedError) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(kCorpus)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    const fs::path out = dir / "out";
+    const Result r = runGnplab("run " + path + " --out " + out.string(), 30);
+    EXPECT_EQ(r.status, 2) << path << "\n" << r.output;
+    const std::regex located("^" + std::regex_replace(path, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                             R"(:[0-9]+:[0-9]+: error: \S)");
+    EXPECT_TRUE(std::regex_search(r.output, located)) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << path;
+    EXPECT_EQ(listing(dir), std::vector<std::string>{}) << path << ": a staging folder was left";
+  }
+  EXPECT_GE(files, 50);
+}
+
+TEST_F(Cli, WhatIsNotARegularFileIsNamedNotRead) {
+  const fs::path fifo = dir / "fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_directory(dir / "folder.yaml");
+  for (const auto& [input, says] : std::vector<std::pair<std::string, std::string>>{
+           {(dir / "folder.yaml").string(), "is a directory"},
+           {fifo.string(), "is not a regular file"},
+           {"/dev/zero", "is not a regular file"}}) {
+    const Result r = runGnplab("validate " + input, 10);  // a read of /dev/zero or a FIFO would never end
+    EXPECT_EQ(r.status, 2) << input << "\n" << r.output;
+    EXPECT_NE(r.output.find(input + ": error: " + says), std::string::npos) << r.output;
+  }
+  // A Q-table path that is a FIFO, and a trace that is a folder.
+  const fs::path scenario = write("s.yaml", readFile(kFuzzyRl) + "\n");
+  std::string text = readFile(scenario);
+  text.replace(text.find("  algorithm: sarsa_lambda"), 0, "  q_table: fifo.yaml\n");
+  write("s.yaml", text);
+  const Result table = runGnplab("validate " + scenario.string(), 10);
+  EXPECT_EQ(table.status, 2) << table.output;
+  EXPECT_NE(table.output.find("fifo.yaml: error: is not a regular file"), std::string::npos) << table.output;
+  const Result trace = runGnplab("render " + (dir / "folder.yaml").string() + " --out " + (dir / "x.png").string(), 10);
+  EXPECT_EQ(trace.status, 2);
+  EXPECT_NE(trace.output.find("is a directory"), std::string::npos) << trace.output;
+}
+
+TEST_F(Cli, ARunThatFailsLeavesTheEarlierOutputsByteForByte) {
+  const fs::path out = dir / "o";
+  ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + out.string() + " --steps 1100 --quiet").status, 0);
+  const std::string summary = readFile(out / "summary.json"), trace = readFile(out / "trace.csv");
+  // Learning that diverges fails the run at the step where it happens (exit 1)...
+  std::string text = readFile(kFuzzyRl);
+  for (const char* key : {"alpha: 0.1", "gamma: 0.7", "lambda: 0.5"}) {
+    const std::string k(key);
+    text.replace(text.find(k), k.size(), k.substr(0, k.find(':')) + ": 1");
+  }
+  const Result diverged = runGnplab("run " + write("diverge.yaml", text).string() + " --out " + out.string());
+  EXPECT_EQ(diverged.status, 1) << diverged.output;
+  EXPECT_NE(diverged.output.find("environment 'start', step "), std::string::npos) << diverged.output;
+  EXPECT_NE(diverged.output.find("TD learning diverged"), std::string::npos) << diverged.output;
+  EXPECT_NE(diverged.output.find("alpha 1, gamma 1, lambda 1"), std::string::npos) << diverged.output;
+  // ... and the earlier run's outputs are untouched, with nothing left beside them.
+  EXPECT_EQ(readFile(out / "summary.json"), summary);
+  EXPECT_EQ(readFile(out / "trace.csv"), trace);
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"diverge.yaml", "o"}));
+  // A later run replaces the whole set, whatever a user put in its way inside the folder.
+  fs::remove(out / "windows.csv");
+  fs::create_directory(out / "windows.csv");
+  ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + out.string() + " --steps 1100 --seed 2 --backend box2d --quiet").status, 0);
+  EXPECT_TRUE(fs::is_regular_file(out / "windows.csv"));
+  EXPECT_NE(readFile(out / "summary.json").find("\"backend\": \"box2d\""), std::string::npos);
+}
+
+TEST_F(Cli, ConcurrentRunsIntoOneFolderLeaveOneCompleteSet) {
+  const fs::path out = dir / "shared";
+  std::string commands;
+  for (int seed = 1; seed <= 4; ++seed) {
+    commands += std::string(GNPLAB_EXE) + " run " + kFuzzyRl + " --out " + out.string() + " --steps 1100 --quiet --seed " +
+                std::to_string(seed) + " & ";
+  }
+  ASSERT_EQ(std::system((commands + "wait").c_str()), 0);
+  // Whichever run finished last, every file in the folder is from that run.
+  const std::string resolved = readFile(out / "scenario.resolved.yaml");
+  const std::smatch seed = [&] {
+    std::smatch m;
+    std::regex_search(resolved, m, std::regex(R"(seed: ([0-9]+))"));
+    return m;
+  }();
+  ASSERT_EQ(seed.size(), 2u);
+  EXPECT_NE(readFile(out / "summary.json").find("\"seed\": " + seed[1].str()), std::string::npos);
+  const fs::path alone = dir / "alone";
+  ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + alone.string() + " --steps 1100 --quiet --seed " + seed[1].str()).status, 0);
+  for (const char* file : {"trace.csv", "windows.csv", "q_table.yaml"}) {
+    EXPECT_EQ(readFile(out / file), readFile(alone / file)) << file;
+  }
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"alone", "shared"}));
+}
+
+TEST_F(Cli, WhatKilledRunsLeftIsRemovedAndLiveRunsAreLeftAlone) {
+  const std::string dead = std::to_string(deadPid()), live = std::to_string(::getpid());
+  for (const std::string& name : {".o.staging-" + dead, ".o.staging-" + live, ".x.png.tmp-" + dead}) {
+    fs::create_directory(dir / name);
+    write(name + "/trace.csv", "half a trace");
+  }
+  ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + (dir / "o").string() + " --steps 1100 --quiet").status, 0);
+  ASSERT_EQ(runGnplab("render " + (dir / "o" / "trace.csv").string() + " --out " + (dir / "x.png").string()).status, 0);
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{".o.staging-" + live, "o", "x.png"}));
+}
+
+TEST_F(Cli, OnlyFoldersAndFilesGnplabWroteAreReplaced) {
+  fs::create_directory(dir / "foreign");
+  write("foreign/notes.txt", "mine");
+  const Result foreign = runGnplab("run " + kFuzzyRl + " --out " + (dir / "foreign").string() + " --steps 1100");
+  EXPECT_EQ(foreign.status, 2);
+  EXPECT_NE(foreign.output.find("holds files gnplab did not write"), std::string::npos) << foreign.output;
+  EXPECT_EQ(listing(dir / "foreign"), std::vector<std::string>{"notes.txt"});
+  const fs::path file = write("file", "mine");
+  EXPECT_EQ(runGnplab("run " + kFuzzyRl + " --out " + file.string() + " --steps 1100").status, 2);
+  EXPECT_EQ(readFile(file), "mine");
+  // An empty folder is fine; so is one gnplab wrote before.
+  fs::create_directory(dir / "empty");
+  ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + (dir / "empty").string() + " --steps 1100 --quiet").status, 0);
+  ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + (dir / "empty").string() + " --steps 1100 --quiet").status, 0);
+  // render never renames over something that is not a regular file (as root, /dev/full would go).
+  const fs::path fifo = dir / "fifo.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Result r = runGnplab("render " + (dir / "empty" / "trace.csv").string() + " --out " + fifo.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("is not a regular file"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_fifo(fifo));
+}
+
+TEST_F(Cli, SeedsAndCountsHaveOneRangeEverywhere) {
+  const std::string sweep = "sweep " + kFuzzyRl + " --out " + (dir / "s").string() + " --steps 1100 ";
+  EXPECT_EQ(runGnplab(sweep + "--first-seed 9223372036854775806 --seeds 3").status, 2);  // would pass 2^63 − 1
+  EXPECT_EQ(runGnplab(sweep + "--first-seed 18446744073709551615 --seeds 1").status, 2);  // run.seed's limit too
+  EXPECT_EQ(runGnplab(sweep + "--threads 100000 --seeds 1").status, 2);
+  EXPECT_EQ(runGnplab(sweep + "--seeds 2147483647").status, 2);
+  EXPECT_EQ(runGnplab("run " + kFuzzyRl + " --out " + (dir / "r").string() + " --seed 18446744073709551615").status, 2);
+  EXPECT_EQ(runGnplab("run " + kFuzzyRl + " --out " + (dir / "r").string() + " --steps 1000000000000").status, 2);
+  EXPECT_FALSE(fs::exists(dir / "s"));
+  EXPECT_FALSE(fs::exists(dir / "r"));
+}
+
+TEST_F(Cli, ValidateWarnsWhenPicturesCannotBeDrawn) {
+  const Result r = runGnplab("validate " + write("big.yaml", "version: 1\nrender: {px_per_cm: 100}\n").string());
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("big.yaml:2:21: warning: render.px_per_cm: the trace image would be"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ok, with warnings:"), std::string::npos) << r.output;
+  const Result off = runGnplab("validate " + write("off.yaml", "version: 1\nrender: {px_per_cm: 100}\noutput: {trace_png: false}\n").string());
+  EXPECT_EQ(off.output.find("warning"), std::string::npos) << off.output;
+}

@@ -1,0 +1,59 @@
+#include "tools/scenario/input_file.hpp"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+
+namespace gnplab {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& problem) {
+  throw std::runtime_error(path + ": error: " + problem);
+}
+
+std::string sizeText(std::uintmax_t bytes) {
+  return bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes) + " bytes";
+}
+
+void checkStat(const std::string& path, const struct stat& st, std::uintmax_t maxBytes) {
+  if (S_ISDIR(st.st_mode)) fail(path, "is a directory, expected a file");
+  if (!S_ISREG(st.st_mode)) fail(path, "is not a regular file (a device, FIFO or socket); give a file");
+  if (static_cast<std::uintmax_t>(st.st_size) > maxBytes) {
+    fail(path, "is " + sizeText(static_cast<std::uintmax_t>(st.st_size)) + ", more than the limit of " + sizeText(maxBytes));
+  }
+}
+
+}  // namespace
+
+void checkInputFile(const std::string& path, std::uintmax_t maxBytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) fail(path, std::string("cannot open file: ") + std::strerror(errno));
+  checkStat(path, st, maxBytes);
+}
+
+std::string readInputFile(const std::string& path, std::uintmax_t maxBytes) {
+  // Open first, then check what was opened (not the path again): a file swapped in between
+  // cannot slip past the checks. O_NONBLOCK-free fopen of a FIFO would block, so stat first too.
+  checkInputFile(path, maxBytes);
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) fail(path, std::string("cannot open file: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(::fileno(f.get()), &st) != 0) fail(path, std::string("cannot read file: ") + std::strerror(errno));
+  checkStat(path, st, maxBytes);
+  std::string text;
+  char buffer[1 << 16];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) {
+    text.append(buffer, n);
+    if (text.size() > maxBytes) fail(path, "grew past the limit of " + sizeText(maxBytes) + " while being read");
+  }
+  if (std::ferror(f.get())) fail(path, std::string("cannot read file: ") + std::strerror(errno));
+  return text;
+}
+
+}  // namespace gnplab

@@ -1,0 +1,103 @@
+#include "tools/scenario/output_folder.hpp"
+
+#include <fcntl.h>
+#include <stdio.h>  // renameat2 (glibc 2.28+)
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+#include "tools/scenario/atomic_file.hpp"
+#include "tools/scenario/version.hpp"
+
+namespace gnplab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Throws unless the target may be replaced by a gnplab output folder.
+void checkReplaceable(const fs::path& target) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(target, ec);
+  if (!fs::exists(st)) return;
+  if (!fs::is_directory(st)) {
+    throw OutputRefused(target.string() + ": error: exists and is not a folder; give a new or empty folder as --out");
+  }
+  // Folders written before the marker existed are known by the file every run or sweep writes.
+  for (const char* mark : {OutputFolder::kMarker, "scenario.resolved.yaml", "sweep.json"}) {
+    if (fs::exists(target / mark)) return;
+  }
+  if (fs::is_empty(target, ec)) return;
+  throw OutputRefused(target.string() +
+                            ": error: the folder holds files gnplab did not write; give a new or empty folder as --out "
+                            "(gnplab replaces its output folder as a whole)");
+}
+
+[[noreturn]] void fail(const fs::path& target, const std::string& what) {
+  throw std::runtime_error(target.string() + ": cannot " + what + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
+OutputFolder::OutputFolder(const fs::path& target) : m_target(fs::absolute(target).lexically_normal()) {
+  if (!m_target.has_filename()) m_target = m_target.parent_path();  // "out/" names the folder "out"
+  if (m_target == m_target.root_path()) throw OutputRefused(target.string() + ": error: cannot replace the root folder");
+  checkReplaceable(m_target);
+  const fs::path parent = m_target.parent_path();
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw std::runtime_error(parent.string() + ": cannot create the folder: " + ec.message());
+  const std::string prefix = hiddenName(m_target.filename().native());
+  removeStaleTemporaries(parent, prefix);
+  m_staging = parent / (prefix + temporarySuffix("staging"));
+  fs::remove_all(m_staging, ec);
+  if (!fs::create_directory(m_staging, ec)) {
+    throw std::runtime_error(m_staging.string() + ": cannot create the staging folder: " + ec.message());
+  }
+  std::ofstream(m_staging / kMarker) << "gnplab " << kGnplabVersion << " output folder; gnplab replaces it as a whole\n";
+}
+
+OutputFolder::~OutputFolder() {
+  std::error_code ignored;
+  if (!m_committed) fs::remove_all(m_staging, ignored);
+}
+
+void OutputFolder::moveWithoutExchange() {
+  const fs::path old = m_target.parent_path() / (hiddenName(m_target.filename().native()) + temporarySuffix("old"));
+  const bool hadTarget = std::rename(m_target.c_str(), old.c_str()) == 0;
+  if (!hadTarget && errno != ENOENT) fail(m_target, "move the earlier outputs aside");
+  if (std::rename(m_staging.c_str(), m_target.c_str()) != 0) {
+    if (hadTarget) std::rename(old.c_str(), m_target.c_str());
+    fail(m_target, "move the outputs into place");
+  }
+  std::error_code ignored;
+  fs::remove_all(old, ignored);
+}
+
+std::vector<fs::path> OutputFolder::commit(const std::vector<fs::path>& written) {
+  checkReplaceable(m_target);  // again: the target may have changed while we ran
+  // Try a plain rename (no target yet) and an exchange (a target exists) until one succeeds:
+  // another run may create or swap the target between the two.
+  for (int attempt = 0;; ++attempt) {
+    if (::renameat2(AT_FDCWD, m_staging.c_str(), AT_FDCWD, m_target.c_str(), RENAME_NOREPLACE) == 0) break;
+    if (errno == EINVAL || errno == ENOSYS) {  // a file system without renameat2: two renames
+      moveWithoutExchange();
+      break;
+    }
+    if (errno != EEXIST || attempt == 10) fail(m_target, "move the outputs into place");
+    if (::renameat2(AT_FDCWD, m_staging.c_str(), AT_FDCWD, m_target.c_str(), RENAME_EXCHANGE) == 0) {
+      std::error_code ignored;
+      fs::remove_all(m_staging, ignored);  // it holds the earlier outputs now
+      break;
+    }
+    if (errno != ENOENT) fail(m_target, "swap the outputs into place");
+  }
+  m_committed = true;
+  std::vector<fs::path> out;
+  out.reserve(written.size());
+  for (const fs::path& p : written) out.push_back(m_target / p.lexically_relative(m_staging));
+  return out;
+}
+
+}  // namespace gnplab

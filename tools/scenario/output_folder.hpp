@@ -1,0 +1,44 @@
+#pragma once
+/// A command's output folder, replaced as a set. Everything is written into a fresh staging
+/// folder beside the target (.NAME.staging-PID); commit() swaps it into place with one atomic
+/// rename (renameat2 RENAME_EXCHANGE) and removes the old content. So a reader sees either the
+/// earlier run's complete outputs or this run's, never a mixture; a failed or killed run leaves
+/// the earlier outputs untouched (what a killed run leaves behind is removed by the next run);
+/// and concurrent runs into one folder each leave a complete set (the last to finish wins).
+#include <filesystem>
+#include <vector>
+
+#include "tools/scenario/atomic_file.hpp"
+
+namespace gnplab {
+
+class OutputFolder {
+ public:
+  /// The name of the marker file that says a folder holds gnplab outputs.
+  static constexpr const char* kMarker = ".gnplab-output";
+
+  /// Checks that `target` may be replaced — absent, an empty folder, or a folder gnplab wrote
+  /// (it holds kMarker, or from before the marker scenario.resolved.yaml or sweep.json) — else
+  /// throws OutputRefused; creates the parent folders and the
+  /// staging folder, after removing staging folders of dead processes.
+  explicit OutputFolder(const std::filesystem::path& target);
+  ~OutputFolder();  ///< removes the staging folder unless committed
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  /// Where to write now.
+  const std::filesystem::path& staging() const { return m_staging; }
+  const std::filesystem::path& target() const { return m_target; }
+  /// Put the staging folder in place of the target; returns the written paths as they are now
+  /// (under the target).
+  std::vector<std::filesystem::path> commit(const std::vector<std::filesystem::path>& written);
+
+ private:
+  void moveWithoutExchange();
+
+  std::filesystem::path m_target;
+  std::filesystem::path m_staging;
+  bool m_committed = false;
+};
+
+}  // namespace gnplab
