@@ -47,6 +47,11 @@ if(NOT OSMESA_FOUND)
   gnplab_missing("OSMesa (off-screen Mesa)" libosmesa6-dev)
 endif()
 
+pkg_check_modules(GVC QUIET IMPORTED_TARGET libgvc)
+if(NOT GVC_FOUND)
+  gnplab_missing("Graphviz (libgvc, drawing GNP graphs)" libgraphviz-dev)
+endif()
+
 find_path(STB_INCLUDE_DIR stb/stb_easy_font.h PATHS /usr/include)
 if(NOT STB_INCLUDE_DIR)
   gnplab_missing("stb (stb_easy_font.h)" libstb-dev)

@@ -7,6 +7,10 @@ add_library(gnplab_controllers
   fuzzy/membership.cpp
   fuzzy_controller.cpp
   fuzzy_rl_controller.cpp
+  gnp/dot.cpp
+  gnp/gnp_controller.cpp
+  gnp/individual.cpp
+  gnp/node_library.cpp
   rl/eligibility_traces.cpp
   rl/policy.cpp
   rl/td_learner.cpp

@@ -4,6 +4,7 @@
 /// algorithm) plugs into a graph unchanged.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -32,6 +33,12 @@ class Controller {
   virtual std::string_view name() const = 0;
   /// What it learned so far, to be saved (a learning Fuzzy-RL: its Q-table); none by default.
   virtual std::vector<Artefact> artefacts() const { return {}; }
+  /// A controller made of parts (a GNP's nodes) reports which part set the last command, for
+  /// the node log: how many parts it has (0: none), the part in charge (−1: none yet) and
+  /// each part's name ("P7 turn_left").
+  virtual int partCount() const { return 0; }
+  virtual int partInCharge() const { return -1; }
+  virtual std::string partName(int /*part*/) const { return {}; }
   /// The fuzzy systems it evaluates (for export to fuzzylite); none by default.
   virtual std::vector<const FuzzySystem*> fuzzySystems() const { return {}; }
 };

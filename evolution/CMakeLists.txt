@@ -1,4 +1,8 @@
-# evolution: the search (DESIGN.md). GNP genome operators, selection and the parallel
-# evaluator arrive with the GNP issue; the layer and its OpenMP link exist from the start.
-add_library(gnplab_evolution INTERFACE)
-target_link_libraries(gnplab_evolution INTERFACE gnplab_controllers OpenMP::OpenMP_CXX)
+# evolution: the search (DESIGN.md), in pagmo2's split: the problem (task + fitness), the
+# algorithm (the GNP generation and its operators), the population, the batch evaluator.
+add_library(gnplab_evolution
+  gnp_evaluator.cpp
+  gnp_evolution.cpp
+  gnp_operators.cpp
+)
+target_link_libraries(gnplab_evolution PUBLIC gnplab_controllers OpenMP::OpenMP_CXX PRIVATE gnplab_warnings)

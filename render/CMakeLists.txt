@@ -2,10 +2,11 @@
 # It reads a Trace or a series; it never touches a world.
 add_library(gnplab_render
   canvas.cpp
+  graph_image.cpp
   offscreen_context.cpp
   plot.cpp
   png.cpp
   trace_image.cpp
 )
-target_link_libraries(gnplab_render PUBLIC gnplab_sim PRIVATE PkgConfig::OSMESA PNG::PNG gnplab_warnings)
+target_link_libraries(gnplab_render PUBLIC gnplab_sim PRIVATE PkgConfig::OSMESA PkgConfig::GVC PNG::PNG gnplab_warnings)
 target_include_directories(gnplab_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})

@@ -54,6 +54,16 @@ inline constexpr std::array<SpanMetricInfo, 6> kSpanMetrics{{
      true},
 }};
 
+/// The position of a metric in kSpanMetrics (a compile-time constant for the names above).
+constexpr std::size_t metricIndex(std::string_view name) {
+  for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
+    if (kSpanMetrics[i].name == name) return i;
+  }
+  return kSpanMetrics.size();
+}
+inline constexpr std::size_t kBallAngleMetric = metricIndex("mean_abs_ball_angle_deg");
+inline constexpr std::size_t kDesiredSpeedMetric = metricIndex("desired_speed_fraction");
+
 /// The values of kSpanMetrics for one span, or their mean over several.
 using MetricValues = std::array<double, kSpanMetrics.size()>;
 

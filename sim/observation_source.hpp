@@ -39,6 +39,14 @@ inline constexpr std::array<ObservationSourceInfo, 13> kObservationSources{{
     {ObservationSource::Wall4Distance, "wall4_distance_cm", 0, 220},
 }};
 
+/// The scenario name of a source.
+constexpr std::string_view observationSourceName(ObservationSource source) {
+  for (const auto& info : kObservationSources) {
+    if (info.source == source) return info.name;
+  }
+  return {};
+}
+
 /// The source with a scenario name.
 constexpr std::optional<ObservationSource> parseObservationSource(std::string_view name) {
   for (const auto& info : kObservationSources) {

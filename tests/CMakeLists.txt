@@ -14,7 +14,9 @@ add_executable(gnplab_tests
   controllers/fuzzy/membership_test.cpp
   controllers/fuzzy_pursuit_test.cpp
   controllers/fuzzy_rl_test.cpp
+  controllers/gnp/gnp_controller_test.cpp
   controllers/rl/td_learner_test.cpp
+  evolution/gnp_evolution_test.cpp
   render/plot_test.cpp
   render/png_test.cpp
   render/trace_image_test.cpp

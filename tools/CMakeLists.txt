@@ -5,6 +5,8 @@ add_library(gnplab_scenario
   scenario/config_node.cpp
   scenario/controller_registry.cpp
   scenario/fuzzy_config.cpp
+  scenario/gnp_config.cpp
+  scenario/gnp_individual_file.cpp
   scenario/input_file.cpp
   scenario/output_folder.cpp
   scenario/q_table_file.cpp
@@ -16,6 +18,7 @@ target_compile_definitions(gnplab_scenario PUBLIC GNPLAB_VERSION="${PROJECT_VERS
 
 # tools/gnplab: the gnplab command (CLI11), one file per command, and what the commands share.
 add_library(gnplab_cli
+  gnplab/evolution_run.cpp
   gnplab/pictures.cpp
   gnplab/run_scenario.cpp
   gnplab/sweep.cpp

@@ -145,7 +145,7 @@ TEST(Scenario, ControllerKeysDependOnItsType) {
   left.ballAngleDeg = -10.0;  // 10° to the left: turn left by gain·10 = 5°
   const WheelCommand t = s.controller.make()->act(left);
   EXPECT_NEAR(toDrive(t, 5.0).turnDeg, 5.0, 1e-12);
-  EXPECT_NE(errorOf("version: 1\ncontroller: {type: bogus}\n").find("controller.type: unknown controller type 'bogus' (expected one of: constant, chase, fuzzy, fuzzy_rl)"),
+  EXPECT_NE(errorOf("version: 1\ncontroller: {type: bogus}\n").find("controller.type: unknown controller type 'bogus' (expected one of: constant, chase, fuzzy, fuzzy_rl, gnp)"),
             std::string::npos)
       << errorOf("version: 1\ncontroller: {type: bogus}\n");
 }
@@ -281,7 +281,7 @@ TEST(ControllerRegistry, AKindCanEmbedAnyRegisteredControllerToAnyDepth) {
                   const double gain = n.number("gain", 1.0, 0.0, 10.0);
                   n.require("inner");
                   auto inner = std::make_shared<const ControllerConfig>(ctx.registry.read(n.map("inner"), ctx));
-                  return ControllerConfig{"scaled", [inner, gain] { return std::make_unique<ScaledController>(inner->make(), gain); }};
+                  return ControllerConfig{"scaled", [inner, gain] { return std::make_unique<ScaledController>(inner->make(), gain); }, nullptr};
                 }});
   EXPECT_THROW(registry.add({"scaled", "", nullptr}), std::invalid_argument);
   const std::string table = std::string(GNPLAB_SOURCE_DIR) + "/scenarios/trained/sec3_3_fuzzy_rl_q_table.yaml";

@@ -1,10 +1,16 @@
 /// gnplab run SCENARIO.yaml --out DIR
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <optional>
 
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/pictures.hpp"
+#include "tools/gnplab/evolution_run.hpp"
 #include "tools/gnplab/run_scenario.hpp"
 #include "tools/scenario/output_folder.hpp"
 
@@ -21,6 +27,66 @@ struct RunOptions {
   bool quiet = false;
 };
 
+/// Lines appended to a file, each with one write(2): a reader never sees a torn line.
+class LineLog {
+ public:
+  explicit LineLog(const std::filesystem::path& path) : m_path(path), m_fd(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND, 0644)) {
+    if (m_fd < 0) throw std::runtime_error(path.string() + ": cannot create: " + std::strerror(errno));
+  }
+  ~LineLog() { ::close(m_fd); }
+  LineLog(const LineLog&) = delete;
+  LineLog& operator=(const LineLog&) = delete;
+  void append(std::string_view line) {
+    if (::write(m_fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
+      throw std::runtime_error(m_path.string() + ": cannot write: " + std::strerror(errno));
+    }
+  }
+
+ private:
+  std::filesystem::path m_path;
+  int m_fd;
+};
+
+int evolve(const Scenario& scenario, OutputFolder& folder, bool quiet) {
+  const EvolutionSettings& e = *scenario.evolution;
+  const int generations = e.generation.generations;
+  if (!quiet) {
+    std::cerr << "gnplab: evolving " << scenario.name << " (" << backendName(scenario.world.backend) << ", "
+              << scenario.controller.gnp->library->size() << " nodes, population " << e.generation.populationSize() << ", "
+              << generations << " generations, " << scenario.task.environments.size() << " environment(s), seed " << scenario.seed
+              << "); generations.csv grows in " << folder.staging().string() << '\n';
+  }
+  LineLog log(folder.staging() / "generations.csv");
+  log.append(std::string(kGenerationsCsvHeader) + "\n");
+  const bool terminal = !quiet && ::isatty(2);
+  double elapsed = 0.0;
+  const EvolutionResult result = runEvolution(scenario, RunRecording{.keepTraces = scenario.output.tracePng, .traceFolder = scenario.output.traceCsv ? folder.staging() : std::filesystem::path()},
+                                              [&](const evolution::GenerationStats& g) {
+    log.append(generationCsvLine(g));
+    elapsed += g.wallTimeS;
+    if (quiet) return;
+    const double rate = elapsed > 0 ? g.generation / elapsed : 0.0;
+    std::fprintf(stderr, "%sgnplab: generation %d/%d  best %.2f  mean %.2f  (%.1f gen/s, ETA %.0f s)%s", terminal ? "\r" : "",
+                 g.generation, generations, g.best, g.mean, rate, rate > 0 ? (generations - g.generation) / rate : 0.0,
+                 terminal ? "   " : "\n");
+  });
+  if (terminal) std::fprintf(stderr, "\n");
+  auto written = writeEvolutionOutputs(scenario, result, folder.staging());
+  written.push_back(folder.staging() / "generations.csv");
+  const int status = drawPicturesAfterNumbers([&] { return writeEvolutionPictures(scenario, result, folder.staging()); },
+                                              folder.target(), written);
+  written = folder.commit(written);
+  if (!quiet) {
+    const TestedIndividual& c = result.tested.front();
+    std::fprintf(stderr, "gnplab: %d generations in %.2f s (%.1f gen/s, %ld world steps, %d threads); chosen: individual %zu "
+                 "(fitness rank %d of the %zu re-tested) with test |angle| %.1f deg, desired speed %.2f\n",
+                 generations, result.evolutionWallTimeS, generations / std::max(result.evolutionWallTimeS, 1e-9), result.worldSteps,
+                 result.threads, c.index, c.fitnessRank, result.tested.size(), c.test[kBallAngleMetric], c.test[kDesiredSpeedMetric]);
+    for (const auto& path : written) std::cout << path.string() << '\n';
+  }
+  return status;
+}
+
 int run(const RunOptions& o) {
   ScenarioOverrides overrides;
   overrides.seed = o.seed;
@@ -35,6 +101,7 @@ int run(const RunOptions& o) {
               << scenario.seed << ")\n";
   }
   OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
+  if (scenario.evolution) return evolve(scenario, folder, o.quiet);
   RunRecording recording;
   recording.keepTraces = scenario.output.tracePng;
   if (scenario.output.traceCsv) recording.traceFolder = folder.staging();

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -18,26 +19,29 @@ namespace gnplab {
 
 namespace {
 
-/// A trace streamed to a CSV file while the episode runs: rows are gathered in a fixed block
-/// and written a block at a time, so memory stays bounded however long the episode, and the
-/// step loop neither allocates nor does I/O but once per block.
-class TraceCsvFile {
+/// Rows streamed to a CSV file while the episode runs: rows are gathered in a fixed block and
+/// written a block at a time, so memory stays bounded however long the episode, and the step
+/// loop neither allocates nor does I/O but once per block.
+template <class Row>
+class CsvStream {
  public:
   static constexpr std::size_t kBlockRows = 1 << 15;
+  using Append = std::function<void(std::string&, const Row&)>;  ///< called once per row, per block
 
-  explicit TraceCsvFile(const std::filesystem::path& path) : m_path(path), m_file(std::fopen(path.c_str(), "wb")) {
+  CsvStream(const std::filesystem::path& path, std::string_view header, Append append)
+      : m_path(path), m_file(std::fopen(path.c_str(), "wb")), m_append(std::move(append)) {
     if (m_file == nullptr) fail("create");
     m_rows.reserve(kBlockRows);
     m_text.reserve(kBlockRows * 200);
-    m_text.assign(kTraceCsvHeader).push_back('\n');
+    m_text.assign(header).push_back('\n');
   }
-  ~TraceCsvFile() {
+  ~CsvStream() {
     if (m_file != nullptr) std::fclose(m_file);
   }
-  TraceCsvFile(const TraceCsvFile&) = delete;
-  TraceCsvFile& operator=(const TraceCsvFile&) = delete;
+  CsvStream(const CsvStream&) = delete;
+  CsvStream& operator=(const CsvStream&) = delete;
 
-  void add(const TraceRow& row) {
+  void add(const Row& row) {
     m_rows.push_back(row);
     if (m_rows.size() == kBlockRows) writeBlock();
   }
@@ -50,7 +54,7 @@ class TraceCsvFile {
 
  private:
   void writeBlock() {
-    for (const TraceRow& r : m_rows) appendTraceCsvRow(m_text, r);
+    for (const Row& r : m_rows) m_append(m_text, r);
     m_rows.clear();
     if (std::fwrite(m_text.data(), 1, m_text.size(), m_file) != m_text.size()) fail("write");
     m_text.clear();
@@ -61,16 +65,42 @@ class TraceCsvFile {
 
   std::filesystem::path m_path;
   std::FILE* m_file;
-  std::vector<TraceRow> m_rows;
+  Append m_append;
+  std::vector<Row> m_rows;
   std::string m_text;
 };
 
+/// A node-log row: the step and the part of the controller in charge.
+struct PartRow {
+  long step;
+  int part;
+};
+
+/// The files an episode streams: its trace and, for a controller made of parts, its node log.
+struct EpisodeFiles {
+  std::filesystem::path trace;
+  std::filesystem::path nodes;
+};
+
 EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environment& env, const Scenario& scenario,
-                           bool test, std::uint64_t seed, const std::filesystem::path& traceCsv, bool keepTrace) {
+                           bool test, std::uint64_t seed, const EpisodeFiles& files, bool keepTrace) {
   world.reset(env.start);
   controller.reset(seed);
-  std::optional<TraceCsvFile> csv;
-  if (!traceCsv.empty()) csv.emplace(traceCsv);
+  std::optional<CsvStream<TraceRow>> csv;
+  if (!files.trace.empty()) csv.emplace(files.trace, kTraceCsvHeader, &appendTraceCsvRow);
+  std::optional<CsvStream<PartRow>> nodes;
+  std::vector<std::string> partNames;
+  if (!files.nodes.empty()) {
+    for (int i = 0; i < controller.partCount(); ++i) partNames.push_back(csvField(controller.partName(i)));
+    nodes.emplace(files.nodes, "step,node,function", [&partNames](std::string& out, const PartRow& r) {
+      out += std::to_string(r.step);
+      out += ',';
+      out += std::to_string(r.part);
+      out += ',';
+      if (r.part >= 0) out += partNames[static_cast<std::size_t>(r.part)];
+      out += '\n';
+    });
+  }
   TraceRecorder trace(keepTrace ? env.steps : 0);
   MetricsAccumulator metrics(scenario.metrics, env.steps);
   const auto record = [&](const WorldState& state, const WheelCommand& command) {
@@ -79,20 +109,25 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
     if (keepTrace) trace.add(row);
   };
   record(world.state(), WheelCommand{});
+  // Test episodes are measured only: no reward reaches the controller, and they run their full
+  // length (the termination rule shapes training; a test measures sustained behaviour).
   const RewardFunction reward = test ? RewardFunction{} : scenario.task.reward;
+  const TerminationRule termination = test ? TerminationRule{} : scenario.task.termination;
   EpisodeResult out;
   out.environment = env.name;
   out.test = test;
   try {
-    out.end = runEpisode(world, controller, env.steps, reward, scenario.task.termination, [&](const StepView& v) {
+    out.end = runEpisode(world, controller, env.steps, reward, termination, [&](const StepView& v) {
       record(v.state, v.command);
       metrics.add(v.after, v.state);
+      if (nodes) nodes->add({v.state.step, controller.partInCharge()});
     });
   } catch (const std::exception& e) {
     throw std::runtime_error((test ? "test environment '" : "environment '") + env.name + "', step " +
                              std::to_string(world.state().step) + ": " + e.what());
   }
   if (csv) csv->close();
+  if (nodes) nodes->close();
   metrics.finish();
   if (keepTrace) out.trace = trace.take();
   out.total = metrics.total();
@@ -110,28 +145,38 @@ std::string traceFileName(const Scenario& scenario, const Environment& env, bool
 }  // namespace
 
 RunResult runScenario(const Scenario& scenario, const RunRecording& recording) {
-  const std::unique_ptr<World> world = makeWorld(scenario.world);
   const std::unique_ptr<Controller> controller = scenario.controller.make();
+  return runController(scenario, *controller, recording, true);
+}
+
+RunResult runController(const Scenario& scenario, Controller& controller, const RunRecording& recording, bool training) {
+  const std::unique_ptr<World> world = makeWorld(scenario.world);
   RunResult result;
   const auto t0 = std::chrono::steady_clock::now();
-  std::uint64_t index = 0;
+  std::uint64_t index = training ? 0 : scenario.task.environments.size();
   const auto runAll = [&](const std::vector<Environment>& environments, bool test) {
     for (const Environment& env : environments) {
-      std::filesystem::path csv;
+      EpisodeFiles files;
       if (!recording.traceFolder.empty()) {
         const std::string name = traceFileName(scenario, env, test);
-        csv = recording.traceFolder / name;
-        result.traceFiles.push_back(csv);
+        files.trace = recording.traceFolder / name;
+        result.traceFiles.push_back(files.trace);
+        if (controller.partCount() > 0) {
+          std::string nodesName = name;
+          nodesName.replace(nodesName.find("trace"), 5, "nodes");
+          files.nodes = recording.traceFolder / nodesName;
+          result.traceFiles.push_back(files.nodes);
+        }
       }
       // Episode k of the run draws from its own stream of the run seed.
-      result.episodes.push_back(
-          runEpisodeOf(*world, *controller, env, scenario, test, deriveSeed(scenario.seed, {index++}), csv, recording.keepTraces));
+      result.episodes.push_back(runEpisodeOf(*world, controller, env, scenario, test, deriveSeed(scenario.seed, {index++}), files,
+                                             recording.keepTraces));
     }
   };
-  runAll(scenario.task.environments, false);
+  if (training) runAll(scenario.task.environments, false);
   runAll(scenario.task.testEnvironments, true);
   result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  result.artefacts = controller->artefacts();
+  result.artefacts = controller.artefacts();
   return result;
 }
 

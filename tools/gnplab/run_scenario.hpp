@@ -47,10 +47,15 @@ struct RunRecording {
 };
 
 /// Run the scenario on its backend with a fresh controller. Learning carries over from one
-/// environment to the next; test episodes do not learn. Memory does not grow with the number
+/// environment to the next; test episodes neither learn nor stop at the termination rule. Memory does not grow with the number
 /// of steps. An error names the environment and the step (learning that diverged, a file that
 /// cannot be written).
 RunResult runScenario(const Scenario& scenario, const RunRecording& recording = {});
+
+/// The same with a given controller (an evolved individual); `training` false runs only the
+/// test environments. A controller made of parts also gets a node log beside each trace
+/// (nodes.csv, nodes_ENV.csv, test_nodes_ENV.csv: step, node, function).
+RunResult runController(const Scenario& scenario, Controller& controller, const RunRecording& recording, bool training);
 
 /// summary.json text.
 std::string summaryJson(const Scenario& scenario, const RunResult& result);

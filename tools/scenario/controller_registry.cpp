@@ -9,6 +9,7 @@
 #include "controllers/fuzzy_rl_controller.hpp"
 #include "tools/scenario/config_node.hpp"
 #include "tools/scenario/fuzzy_config.hpp"
+#include "tools/scenario/gnp_config.hpp"
 #include "tools/scenario/q_table_file.hpp"
 
 namespace gnplab {
@@ -21,7 +22,7 @@ constexpr double kHuge = 1e9;
 template <class C, class Config>
 ControllerConfig recipe(std::string_view type, Config config) {
   auto shared = std::make_shared<const Config>(std::move(config));
-  return {std::string(type), [shared] { return std::make_unique<C>(*shared); }};
+  return {std::string(type), [shared] { return std::make_unique<C>(*shared); }, nullptr};
 }
 
 ControllerConfig readConstant(const ConfigNode& n, const ControllerContext&) {
@@ -114,6 +115,7 @@ ControllerRegistry ControllerRegistry::builtin() {
   r.add({"chase", "proportional turn towards the ball at a fixed speed", readChase});
   r.add({"fuzzy", "fuzzy steering and speed systems (Algorithm 1)", readFuzzy});
   r.add({"fuzzy_rl", "RL over a fuzzified input: 2a fuzzified_input, 2b fuzzy_rl", readFuzzyRl});
+  r.add({"gnp", "Genetic Network Programming: plain, GNP-RL (sub_nodes > 1), fuzzy judgments", readGnpController});
   return r;
 }
 

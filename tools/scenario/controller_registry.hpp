@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "controllers/controller.hpp"
+#include "controllers/gnp/gnp_controller.hpp"
 #include "sim/field.hpp"
 
 namespace gnplab {
@@ -28,6 +29,9 @@ struct ControllerContext {
 struct ControllerConfig {
   std::string type;                                   ///< its registry name
   std::function<std::unique_ptr<Controller>()> make;  ///< a new controller in its initial state
+  /// A GNP controller's node list and learning settings: what evolution varies the individuals
+  /// of (set by the gnp reader only).
+  std::shared_ptr<const gnp::GnpConfig> gnp;
 };
 
 /// A controller kind: its name in scenarios, a one-line summary and the reader of its mapping.
@@ -40,7 +44,7 @@ struct ControllerKind {
 
 class ControllerRegistry {
  public:
-  /// The kinds gnplab ships: constant, chase, fuzzy, fuzzy_rl.
+  /// The kinds gnplab ships: constant, chase, fuzzy, fuzzy_rl, gnp.
   static ControllerRegistry builtin();
 
   /// Add a kind; throws std::invalid_argument if its name is taken.

@@ -240,6 +240,36 @@ RenderConfig readRender(const ConfigNode& n) {
   return r;
 }
 
+EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
+  EvolutionSettings e;
+  evolution::EvolutionConfig& g = e.generation;
+  g.generations = static_cast<int>(n.integer("generations", g.generations, 1, 1'000'000));
+  g.elites = static_cast<int>(n.integer("elites", g.elites, 0, 100'000));
+  g.mutants = static_cast<int>(n.integer("mutants", g.mutants, 0, 100'000));
+  g.crossovers = static_cast<int>(n.integer("crossovers", g.crossovers, 0, 100'000));
+  if (g.populationSize() < 2) n.failHere("the population (elites + mutants + crossovers) needs at least 2 individuals");
+  if (g.elites >= g.populationSize()) n.fail("elites", "leaves no room for offspring: give some mutants or crossovers");
+  g.tournament = static_cast<int>(n.integer("tournament", g.tournament, 1, g.populationSize()));
+  g.mutationProbability = n.number("mutation_probability", g.mutationProbability, 0.0, 1.0);
+  g.crossoverProbability = n.number("crossover_probability", g.crossoverProbability, 0.0, 1.0);
+  g.inheritValues = n.flag("inherit_values", g.inheritValues);
+  e.threads = static_cast<int>(n.integer("threads", e.threads, 0, 256));
+  const ConfigNode f = n.map("fitness");
+  e.fitness.kind = f.choice("name", e.fitness.kind, evolution::kFitnessNames);
+  e.fitness.speedStepWeight = f.number("speed_step_weight", e.fitness.speedStepWeight, -kHuge, kHuge);
+  e.fitness.closerCmWeight = f.number("closer_cm_weight", e.fitness.closerCmWeight, -kHuge, kHuge);
+  e.fitness.stepsLeftWeight = f.number("steps_left_weight", e.fitness.stepsLeftWeight, -kHuge, kHuge);
+  e.fitness.speedTolerance = s.metrics.speedTolerance;
+  e.fitness.reachDistanceCm = s.metrics.reachDistanceCm;
+  f.finish();
+  const ConfigNode c = n.map("choose");
+  e.top = static_cast<int>(c.integer("top", e.top, 1, g.populationSize()));
+  e.choose = c.choice("by", e.choose, kChoiceMeasureNames);
+  c.finish();
+  n.finish();
+  return e;
+}
+
 Scenario readScenario(const ConfigNode& root, const std::string& source, const ScenarioOverrides& overrides,
                       const ControllerRegistry& registry) {
   Scenario s;
@@ -269,6 +299,14 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
   s.metrics = readMetrics(root.map("metrics"), s.task, overrides.steps.has_value(), s.warnings);
   s.output = readOutput(root.map("output"));
   s.render = readRender(root.map("render"));
+  if (root.has("evolution")) {
+    if (!s.controller.gnp) root.map("controller").fail("type", "evolution evolves a GNP: the controller must be of type gnp");
+    if (s.task.testEnvironments.empty()) {
+      root.map("task").fail("test_environments", "an evolution run chooses its individual on held-out test environments: give "
+                                                 "test_environments or random_test_environments");
+    }
+    s.evolution = readEvolution(root.map("evolution"), s);
+  }
   if (s.output.tracePng) {
     const TraceImageLayout layout(s.world.field, s.render.trace, static_cast<int>(s.task.environments.size()));
     if (std::max(layout.width(), layout.height()) > OffscreenContext::kMaxSide) {

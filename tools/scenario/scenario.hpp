@@ -10,7 +10,8 @@
 
 #include "render/plot.hpp"
 #include "render/trace_image.hpp"
-#include "sim/environment.hpp"
+#include "evolution/gnp_evolution.hpp"
+#include "sim/task.hpp"
 #include "sim/metrics.hpp"
 #include "sim/reward.hpp"
 #include "sim/termination.hpp"
@@ -36,13 +37,25 @@ struct RenderConfig {
   PlotConfig plot;         ///< every plot's size
 };
 
-/// The task: what the robot is asked to do, from where, and how it is measured (Gymnasium's
-/// env, pagmo's problem).
-struct TaskConfig {
-  std::vector<Environment> environments;      ///< the episodes of a run, in order (at least one)
-  RewardFunction reward;                      ///< what online learners learn from
-  TerminationRule termination;                ///< ends an episode early (terminated); none: never
-  std::vector<Environment> testEnvironments;  ///< held out: only measured, never learned from
+/// How the individual an evolution run hands out is chosen among its fittest: by a
+/// measurement on the held-out test environments, never by training fitness alone.
+enum class ChoiceMeasure {
+  PursuitScore,       ///< desired-speed fraction + (1 − mean |angle from ball| / 180), in [0, 2] [ours]
+  BallAngle,          ///< the smallest mean |angle from ball|
+  DesiredSpeed,       ///< the largest desired-speed fraction
+};
+inline constexpr std::array<EnumName<ChoiceMeasure>, 3> kChoiceMeasureNames{{{ChoiceMeasure::PursuitScore, "pursuit_score"},
+                                                                          {ChoiceMeasure::BallAngle, "mean_abs_ball_angle_deg"},
+                                                                          {ChoiceMeasure::DesiredSpeed, "desired_speed_fraction"}}};
+
+/// An evolution run (the scenario key `evolution`; the controller is the GNP whose node list
+/// the individuals share).
+struct EvolutionSettings {
+  evolution::EvolutionConfig generation;
+  evolution::FitnessConfig fitness;
+  int threads = 0;  ///< evaluator threads; 0: all cores (results do not depend on it)
+  int top = 5;      ///< the fittest individuals re-tested on the test environments (Table 3.5)
+  ChoiceMeasure choose = ChoiceMeasure::PursuitScore;
 };
 
 struct Scenario {
@@ -57,6 +70,7 @@ struct Scenario {
   MetricsConfig metrics;
   OutputConfig output;
   RenderConfig render;
+  std::optional<EvolutionSettings> evolution;  ///< present: `gnplab run` evolves the GNP controller
   std::string resolvedYaml;  ///< the file with every default filled in (scenario.resolved.yaml)
   std::vector<std::string> warnings;  ///< valid but will not do all it asks ("file:line:col: warning: ...")
 };

@@ -1,0 +1,183 @@
+#include "controllers/gnp/gnp_controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "controllers/rl/td_learner.hpp"
+#include "sim/speed_table.hpp"
+
+namespace gnplab::gnp {
+
+namespace {
+
+std::vector<std::unique_ptr<Controller>> makeControllers(const NodeLibrary& library) {
+  std::vector<std::unique_ptr<Controller>> out;
+  for (const ProcessingFunction& f : library.processing()) {
+    out.push_back(f.kind == ActionKind::Controller ? f.makeController() : nullptr);
+  }
+  return out;
+}
+
+}  // namespace
+
+GnpController::GnpController(GnpConfig config)
+    : m_library(std::move(config.library)), m_individual(std::move(config.individual)), m_learning(config.learning),
+      m_wheelSeparationCm(config.wheelSeparationCm) {
+  if (!m_library) throw std::invalid_argument("a GNP controller needs a node list");
+  checkIndividual(m_individual, *m_library);
+  m_controllers = makeControllers(*m_library);
+}
+
+GnpController::GnpController(const GnpController& other)
+    : Controller(other), m_library(other.m_library), m_individual(other.m_individual), m_learning(other.m_learning),
+      m_wheelSeparationCm(other.m_wheelSeparationCm) {
+  for (const auto& c : other.m_controllers) m_controllers.push_back(c ? c->clone() : nullptr);
+}
+
+void GnpController::setIndividual(const Individual& individual) {
+  m_individual.connections.assign(individual.connections.begin(), individual.connections.end());
+  m_individual.q.assign(individual.q.begin(), individual.q.end());
+}
+
+void GnpController::reset(std::uint64_t seed) {
+  m_rng.reseed(seed);
+  for (std::size_t i = 0; i < m_controllers.size(); ++i) {
+    if (m_controllers[i]) m_controllers[i]->reset(deriveSeed(seed, {i}));
+  }
+  m_current = connection(0, 0, 0);  // the start node only points at the first node
+  m_inCharge = -1;
+  m_remaining = 0;
+  m_lastNode = -1;
+  m_pendingReward = 0.0;
+  m_speedKnown = false;
+  m_drive = Drive{};
+  m_command = WheelCommand{};
+  m_transitions = 0;
+}
+
+int GnpController::visit(int node) {
+  const int subs = m_library->subNodes();
+  if (subs == 1) return 0;
+  double* q = m_individual.q.data() + static_cast<std::size_t>(node * subs);
+  int sub = 0;
+  if (m_rng.uniform01() < m_learning.epsilon) {
+    sub = static_cast<int>(m_rng.below(static_cast<std::uint64_t>(subs)));
+  } else {
+    for (int s = 1; s < subs; ++s) {
+      if (q[s] > q[sub]) sub = s;
+    }
+  }
+  if (m_learning.learn && m_lastNode >= 0) {  // SARSA on (previous node, its sub-node) → (node, sub)
+    double& prev = m_individual.q[static_cast<std::size_t>(m_lastNode * subs + m_lastSub)];
+    const double delta = m_pendingReward + m_learning.gamma * q[sub] - prev;
+    if (!(std::abs(delta) <= kDivergedMagnitude)) {
+      throw LearningDiverged("GNP-RL diverged at node " + std::to_string(m_lastNode) + " (alpha " + std::to_string(m_learning.alpha) +
+                             ", gamma " + std::to_string(m_learning.gamma) + ")");
+    }
+    prev += m_learning.alpha * delta;
+  }
+  m_pendingReward = 0.0;
+  m_lastNode = node;
+  m_lastSub = sub;
+  return sub;
+}
+
+int GnpController::judge(int node, int sub, const Observation& o) {
+  const auto f = static_cast<std::size_t>(m_library->nodes()[static_cast<std::size_t>(node)].functions[static_cast<std::size_t>(sub)]);
+  const JudgmentFunction& j = m_library->judgments()[f];
+  const double x = observationValue(o, j.input);
+  if (!j.fuzzy) {
+    int branch = 0;
+    while (branch < static_cast<int>(j.thresholds.size()) && x >= j.thresholds[static_cast<std::size_t>(branch)]) ++branch;
+    return branch;
+  }
+  // Fuzzy judgment (Mabu 2011): P(branch) ∝ the degree of its term. Degrees that are all 0
+  // (outside every term) fall back to the term of largest degree, the first.
+  std::array<double, LinguisticVariable::kMaxTerms> degrees{};
+  j.fuzzy->fuzzify(x, degrees);
+  const int n = j.fuzzy->size();
+  double total = 0.0;
+  for (int i = 0; i < n; ++i) total += degrees[static_cast<std::size_t>(i)];
+  if (!(total > 0.0)) return 0;
+  double pick = m_rng.uniform01() * total;
+  for (int i = 0; i < n - 1; ++i) {
+    pick -= degrees[static_cast<std::size_t>(i)];
+    if (pick < 0.0) return i;
+  }
+  return n - 1;
+}
+
+void GnpController::process(int node, int sub, const Observation& o) {
+  const auto f = static_cast<std::size_t>(m_library->nodes()[static_cast<std::size_t>(node)].functions[static_cast<std::size_t>(sub)]);
+  const ProcessingFunction& p = m_library->processing()[f];
+  switch (p.kind) {
+    case ActionKind::Turn: m_drive.turnDeg += p.turnDeg; break;
+    case ActionKind::SetSpeed: m_drive.speed = p.speed; break;
+    case ActionKind::SpeedTable: m_drive.speed = desiredSpeedForDistance(o.ballDistanceCm); break;
+    case ActionKind::Controller: m_drive = toDrive(m_controllers[f]->act(o), m_wheelSeparationCm); break;
+  }
+  m_inCharge = node;
+}
+
+int GnpController::step(const Observation& o) {
+  const int node = m_current;
+  const int sub = visit(node);
+  ++m_transitions;
+  if (m_library->nodes()[static_cast<std::size_t>(node)].kind == NodeKind::Judgment) {
+    m_current = connection(node, sub, judge(node, sub, o));
+  } else {
+    process(node, sub, o);
+    m_chargeSub = sub;
+    m_current = connection(node, sub, 0);
+  }
+  return sub;
+}
+
+WheelCommand GnpController::act(const Observation& o) {
+  if (!m_speedKnown) {  // a robot keeps its speed until a node sets another
+    m_drive.speed = o.robotSpeed;
+    m_speedKnown = true;
+  }
+  m_drive.turnDeg = 0.0;
+  const TimeConfig& time = m_library->time();
+  const auto& nodes = m_library->nodes();
+  if (time.model == TimeModel::Budget) {
+    // Nodes run while the step's budget allows; the rest carries on from the current node.
+    for (int used = 0;;) {
+      const int cost = nodes[static_cast<std::size_t>(m_current)].kind == NodeKind::Judgment ? time.judgmentCost : time.processingCost;
+      if (used + cost > time.budget) break;
+      used += cost;
+      step(o);
+    }
+  } else if (m_remaining > 0) {  // the processing node in charge runs for its steps
+    --m_remaining;
+    process(m_inCharge, m_chargeSub, o);
+  } else {
+    for (int judgments = 0;;) {
+      const int node = m_current;
+      if (nodes[static_cast<std::size_t>(node)].kind == NodeKind::Processing) {
+        const int sub = step(o);
+        const auto f = static_cast<std::size_t>(nodes[static_cast<std::size_t>(node)].functions[static_cast<std::size_t>(sub)]);
+        m_remaining = m_library->processing()[f].executionSteps - 1;
+        break;
+      }
+      if (judgments == time.maxJudgments) return m_command;  // the step passes with the previous command
+      ++judgments;
+      step(o);
+    }
+  }
+  m_command = toWheels(m_drive, m_wheelSeparationCm);
+  return m_command;
+}
+
+void GnpController::learn(const Transition& t) {
+  m_pendingReward += t.reward;
+  if (t.terminated && m_learning.learn && m_lastNode >= 0 && m_library->subNodes() > 1) {
+    double& prev = m_individual.q[static_cast<std::size_t>(m_lastNode * m_library->subNodes() + m_lastSub)];
+    prev += m_learning.alpha * (m_pendingReward - prev);  // no bootstrap past the end of the task
+    m_pendingReward = 0.0;
+    m_lastNode = -1;
+  }
+}
+
+}  // namespace gnplab::gnp

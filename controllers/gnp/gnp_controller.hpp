@@ -1,0 +1,86 @@
+#pragma once
+/// Runs one GNP individual as a controller (SPEC §4): the current node carries over from step
+/// to step; judgment nodes branch on the observation, processing nodes set the step's drive.
+/// With S > 1 sub-nodes, GNP-RL (Mabu 2007, SPEC §4.1): at every visit SARSA picks the sub-node
+/// (state = node, action = sub-node, ε-greedy) and learns from the task reward gathered since
+/// the previous visit. A fuzzy judgment draws its branch with probability ∝ membership degree.
+#include <memory>
+#include <vector>
+
+#include "controllers/controller.hpp"
+#include "controllers/gnp/individual.hpp"
+#include "controllers/gnp/node_library.hpp"
+#include "sim/random.hpp"
+
+namespace gnplab::gnp {
+
+struct GnpLearningConfig {
+  double alpha = 0.1;    ///< [ours] Mabu 2007's order of magnitude
+  double gamma = 0.9;    ///< [ours]
+  double epsilon = 0.1;  ///< ε-greedy over the sub-nodes, in training and testing (SPEC §4.1)
+  bool learn = true;     ///< update Q from rewards (with S > 1)
+};
+
+struct GnpConfig {
+  std::shared_ptr<const NodeLibrary> library;
+  Individual individual;
+  GnpLearningConfig learning;
+  double wheelSeparationCm = 6.8;
+};
+
+class GnpController final : public Controller {
+ public:
+  /// Throws std::invalid_argument when the individual does not fit the library.
+  explicit GnpController(GnpConfig config);
+  GnpController(const GnpController& other);
+  GnpController& operator=(const GnpController&) = delete;
+
+  void reset(std::uint64_t seed) override;
+  WheelCommand act(const Observation& observation) override;
+  void learn(const Transition& transition) override;
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<GnpController>(*this); }
+  std::string_view name() const override { return "gnp"; }
+  int partCount() const override { return m_library->size(); }
+  int partInCharge() const override { return m_inCharge; }
+  std::string partName(int part) const override { return m_library->nodeLabel(part); }
+
+  /// Run another individual of the same library (its values too), reusing the buffers: an
+  /// evaluator switches individuals without allocating.
+  void setIndividual(const Individual& individual);
+  const Individual& individual() const { return m_individual; }
+  const NodeLibrary& library() const { return *m_library; }
+  /// The node that set the last command (the node log); −1 before the first step.
+  int nodeInCharge() const { return m_inCharge; }
+  /// Node transitions made so far in this episode (the benchmark counts them).
+  long transitions() const { return m_transitions; }
+
+ private:
+  int connection(int node, int sub, int branch) const {
+    return m_individual.connections[static_cast<std::size_t>(m_library->connectionOffset(node, sub) + branch)];
+  }
+  int visit(int node);  ///< the sub-node to run (GNP-RL), learning from the reward since the last visit
+  int judge(int node, int sub, const Observation& o);
+  void process(int node, int sub, const Observation& o);
+  /// Execute the current node and move on to the next; returns the sub-node that ran.
+  int step(const Observation& o);
+
+  std::shared_ptr<const NodeLibrary> m_library;
+  Individual m_individual;
+  GnpLearningConfig m_learning;
+  double m_wheelSeparationCm;
+  std::vector<std::unique_ptr<Controller>> m_controllers;  ///< per processing function (Controller kind only)
+  Rng m_rng;
+  int m_current = 0;        ///< the node to execute next
+  int m_inCharge = -1;
+  int m_chargeSub = 0;      ///< ExecutionTime: the sub-node of the processing node in charge
+  int m_remaining = 0;      ///< ExecutionTime: further steps the node in charge keeps running
+  int m_lastNode = -1;      ///< GNP-RL: the previous visit (node, sub)
+  int m_lastSub = 0;
+  double m_pendingReward = 0.0;
+  bool m_speedKnown = false;
+  Drive m_drive;
+  WheelCommand m_command;
+  long m_transitions = 0;
+};
+
+}  // namespace gnplab::gnp

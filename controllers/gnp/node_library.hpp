@@ -1,0 +1,115 @@
+#pragma once
+/// Genetic Network Programming (SPEC §4): the node list that every individual of a run shares.
+/// Node 0 is the start node; then the judgment and processing nodes. Same ID, same function:
+/// evolution changes only the connections (and, with GNP-RL, the learned sub-node values).
+///
+/// With GNP-RL (SPEC §4.1) every node holds S sub-nodes: the node's own function and the next
+/// S − 1 functions of its kind in the library's function list [ours]; a learner picks the
+/// sub-node each time the node is visited. S = 1 is plain GNP.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controllers/controller.hpp"
+#include "controllers/fuzzy/linguistic_variable.hpp"
+#include "sim/observation_source.hpp"
+
+namespace gnplab::gnp {
+
+enum class NodeKind { Start, Judgment, Processing };
+
+/// A judgment function: one branch per region of an observation quantity. Crisp regions are
+/// cut by ascending thresholds (n thresholds → n + 1 branches, below the first first); fuzzy
+/// regions are the terms of a linguistic variable, and the branch is drawn with probability
+/// proportional to each term's degree (Mabu 2011).
+struct JudgmentFunction {
+  std::string name;
+  ObservationSource input = ObservationSource::BallAngle;
+  std::vector<double> thresholds;          ///< crisp regions
+  std::optional<LinguisticVariable> fuzzy; ///< fuzzy regions (then thresholds is empty)
+  std::vector<std::string> branchNames;    ///< one per branch: "< -10", "NL", ...
+
+  int branches() const { return fuzzy ? fuzzy->size() : static_cast<int>(thresholds.size()) + 1; }
+};
+
+/// What a processing function does to the step's drive. The turn of a step adds up over the
+/// processing nodes that run in it; the speed holds until a node sets another.
+enum class ActionKind {
+  Turn,        ///< change the heading by turnDeg this step
+  SetSpeed,    ///< drive at `speed` from now on
+  SpeedTable,  ///< drive at the speed table's speed for the ball distance (SPEC §6)
+  Controller,  ///< whatever the embedded controller commands (any controller of the registry)
+};
+
+struct ProcessingFunction {
+  std::string name;
+  ActionKind kind = ActionKind::Turn;
+  double turnDeg = 0.0;  ///< Turn: degrees per step, positive = left
+  double speed = 0.0;    ///< SetSpeed: cm/step
+  /// Controller: a factory, so every GNP controller (one per thread) owns its own instance.
+  std::function<std::unique_ptr<Controller>()> makeController;
+  std::string controllerType;  ///< Controller: its registry name
+  int executionSteps = 1;      ///< the §5.1 time model: world steps in charge
+};
+
+/// One node of the shared list.
+struct NodeGene {
+  NodeKind kind = NodeKind::Start;
+  std::vector<int> functions;  ///< per sub-node: an index into judgments or processing
+};
+
+/// The two time models of SPEC §4.
+enum class TimeModel {
+  Budget,         ///< original GNP: node costs against a budget per step (§3.4.2)
+  ExecutionTime,  ///< §5.1: judgments take no time, a processing node is in charge for its steps
+};
+inline constexpr std::array<EnumName<TimeModel>, 2> kTimeModelNames{
+    {{TimeModel::Budget, "budget"}, {TimeModel::ExecutionTime, "execution_time"}}};
+
+struct TimeConfig {
+  TimeModel model = TimeModel::Budget;
+  int judgmentCost = 1;     ///< Budget: §3.4.2
+  int processingCost = 3;   ///< Budget
+  int budget = 8;           ///< Budget: per step; what is left carries on from the current node
+  int maxJudgments = 8;     ///< ExecutionTime [ours]: judgment transitions per step before it passes
+};
+
+/// The shared node list of a run.
+class NodeLibrary {
+ public:
+  /// `judgmentCounts[i]` nodes of judgment function i, `processingCounts[j]` of processing
+  /// function j, each with `subNodes` sub-nodes. Throws std::invalid_argument on an empty
+  /// list, a count below 0, no processing node, or more sub-nodes than functions of a kind.
+  NodeLibrary(std::vector<JudgmentFunction> judgments, std::vector<int> judgmentCounts,
+              std::vector<ProcessingFunction> processing, std::vector<int> processingCounts, int subNodes, TimeConfig time);
+
+  const std::vector<NodeGene>& nodes() const { return m_nodes; }
+  int size() const { return static_cast<int>(m_nodes.size()); }
+  int subNodes() const { return m_subNodes; }
+  const TimeConfig& time() const { return m_time; }
+  const std::vector<JudgmentFunction>& judgments() const { return m_judgments; }
+  const std::vector<ProcessingFunction>& processing() const { return m_processing; }
+
+  /// Branches of sub-node s of node n (a processing node and the start node have one).
+  int branches(int node, int sub) const;
+  /// Where the connections of (node, sub) begin in an individual's connection list.
+  int connectionOffset(int node, int sub) const { return m_offsets[static_cast<std::size_t>(node * m_subNodes + sub)]; }
+  /// The length of an individual's connection list.
+  int connectionCount() const { return m_offsets.back(); }
+  /// The name of a node's function (its first sub-node's): "J3 ball_angle", "P7 turn_left".
+  std::string nodeLabel(int node) const;
+  /// The function name of sub-node s of node n.
+  const std::string& functionName(int node, int sub) const;
+
+ private:
+  std::vector<JudgmentFunction> m_judgments;
+  std::vector<ProcessingFunction> m_processing;
+  std::vector<NodeGene> m_nodes;
+  std::vector<int> m_offsets;  ///< per (node, sub), then the total
+  int m_subNodes;
+  TimeConfig m_time;
+};
+
+}  // namespace gnplab::gnp

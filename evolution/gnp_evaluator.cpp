@@ -1,0 +1,57 @@
+#include "evolution/gnp_evaluator.hpp"
+
+#include "evolution/batch.hpp"
+#include "sim/random.hpp"
+#include "sim/sensors.hpp"
+
+namespace gnplab::evolution {
+
+GnpEvaluator::GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int threads) : m_problem(std::move(problem)) {
+  Rng rng(0);
+  gnp::GnpConfig config = prototype;
+  config.individual = gnp::randomIndividual(*prototype.library, rng);
+  for (int t = 0; t < resolveThreads(threads); ++t) m_workspaces.push_back({makeWorld(m_problem.world), gnp::GnpController(config), 0});
+}
+
+double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation,
+                         std::uint64_t index) {
+  w.controller.setIndividual(individual);
+  FitnessAccumulator fitness(m_problem.fitness);
+  double total = 0.0;
+  std::uint64_t e = 0;
+  for (const Environment& env : m_problem.task.environments) {
+    w.world->reset(env.start);
+    w.controller.reset(deriveSeed(runSeed, {generation, index, e++}));
+    fitness.begin(observe(w.world->state(), w.world->field()), env.steps);
+    const EpisodeEnd end = runEpisode(*w.world, w.controller, env.steps, m_problem.task.reward, m_problem.task.termination,
+                                      [&](const StepView& v) { fitness.add(v.after); });
+    w.steps += end.steps;
+    total += fitness.fitness();
+  }
+  const gnp::Individual& learned = w.controller.individual();
+  individual.q.assign(learned.q.begin(), learned.q.end());
+  return total;
+}
+
+void GnpEvaluator::evaluate(std::vector<gnp::Individual>& population, std::vector<double>& fitness, std::uint64_t runSeed,
+                            std::uint64_t generation) {
+  fitness.resize(population.size());
+  parallelBatch(
+      population.size(), threads(),
+      [&](std::size_t i, int thread) {
+        fitness[i] = run(m_workspaces[static_cast<std::size_t>(thread)], population[i], runSeed, generation, i);
+      },
+      [&](std::size_t i) { return "generation " + std::to_string(generation) + ", individual " + std::to_string(i); });
+}
+
+double GnpEvaluator::evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index) {
+  return run(m_workspaces.front(), individual, runSeed, generation, index);
+}
+
+long GnpEvaluator::worldSteps() const {
+  long n = 0;
+  for (const Workspace& w : m_workspaces) n += w.steps;
+  return n;
+}
+
+}  // namespace gnplab::evolution

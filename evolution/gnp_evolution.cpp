@@ -1,0 +1,75 @@
+#include "evolution/gnp_evolution.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <stdexcept>
+
+#include "evolution/gnp_operators.hpp"
+
+namespace gnplab::evolution {
+
+namespace {
+
+constexpr std::uint64_t kInitialStream = 0x1417;  ///< seed path tags: the random first population
+constexpr std::uint64_t kBreedStream = 0xb7ee;    ///< and each generation's breeding
+
+}  // namespace
+
+GnpEvolution::GnpEvolution(EvolutionConfig config, std::shared_ptr<const gnp::NodeLibrary> library, GnpEvaluator& evaluator,
+                           std::uint64_t seed)
+    : m_config(config), m_library(std::move(library)), m_evaluator(evaluator), m_seed(seed) {
+  if (config.populationSize() < 1 || config.elites < 0 || config.mutants < 0 || config.crossovers < 0) {
+    throw std::invalid_argument("the population needs at least one individual");
+  }
+  if (config.tournament < 1) throw std::invalid_argument("a tournament needs at least one entrant");
+  Rng rng(deriveSeed(seed, {kInitialStream}));
+  for (int i = 0; i < config.populationSize(); ++i) m_population.push_back(gnp::randomIndividual(*m_library, rng));
+}
+
+std::vector<std::size_t> GnpEvolution::ranking() const {
+  std::vector<std::size_t> order(m_fitness.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return m_fitness[a] > m_fitness[b]; });
+  return order;
+}
+
+GenerationStats GnpEvolution::runGeneration() {
+  const auto t0 = std::chrono::steady_clock::now();
+  ++m_generation;
+  m_evaluator.evaluate(m_population, m_fitness, m_seed, static_cast<std::uint64_t>(m_generation));
+  std::swap(m_evaluated, m_population);
+  GenerationStats stats;
+  stats.generation = m_generation;
+  stats.best = *std::max_element(m_fitness.begin(), m_fitness.end());
+  stats.worst = *std::min_element(m_fitness.begin(), m_fitness.end());
+  stats.mean = std::accumulate(m_fitness.begin(), m_fitness.end(), 0.0) / static_cast<double>(m_fitness.size());
+  if (!done()) breed();
+  stats.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return stats;
+}
+
+void GnpEvolution::breed() {
+  Rng rng(deriveSeed(m_seed, {kBreedStream, static_cast<std::uint64_t>(m_generation)}));
+  const std::vector<std::size_t> order = ranking();
+  m_population.clear();
+  const auto offspring = [&](gnp::Individual child) {
+    if (!m_config.inheritValues) std::fill(child.q.begin(), child.q.end(), 0.0);
+    m_population.push_back(std::move(child));
+  };
+  for (int e = 0; e < m_config.elites; ++e) m_population.push_back(m_evaluated[order[static_cast<std::size_t>(e) % order.size()]]);
+  for (int m = 0; m < m_config.mutants; ++m) {
+    gnp::Individual child = m_evaluated[tournament(m_fitness, m_config.tournament, rng)];
+    mutate(child, *m_library, m_config.mutationProbability, rng);
+    offspring(std::move(child));
+  }
+  for (int c = 0; c < m_config.crossovers; c += 2) {
+    gnp::Individual a = m_evaluated[tournament(m_fitness, m_config.tournament, rng)];
+    gnp::Individual b = m_evaluated[tournament(m_fitness, m_config.tournament, rng)];
+    crossover(a, b, *m_library, m_config.crossoverProbability, rng);
+    offspring(std::move(a));
+    if (c + 1 < m_config.crossovers) offspring(std::move(b));
+  }
+}
+
+}  // namespace gnplab::evolution

@@ -1,0 +1,65 @@
+#pragma once
+/// The GNP generation (SPEC §4): the elites are kept, the rest of the next population are
+/// mutants of tournament winners and crossover children of pairs of them. Breeding draws from
+/// (run seed, generation) only, in a fixed order, so a run is reproducible whatever the
+/// thread count of its evaluator.
+#include <memory>
+#include <vector>
+
+#include "evolution/gnp_evaluator.hpp"
+
+namespace gnplab::evolution {
+
+struct EvolutionConfig {
+  int generations = 100;
+  int elites = 5;        ///< §3.4: 100 = 5 + 63 + 32
+  int mutants = 63;
+  int crossovers = 32;
+  int tournament = 6;
+  double mutationProbability = 0.1;   ///< P_m, per connection
+  double crossoverProbability = 0.1;  ///< P_c, per node
+  /// Lamarckian GNP-RL [ours, Mabu 2007's choice]: offspring start from their parents' learned
+  /// sub-node values; false resets them to 0 in every mutant and child (elites keep theirs).
+  bool inheritValues = true;
+
+  int populationSize() const { return elites + mutants + crossovers; }
+};
+
+/// One generation's fitness figures.
+struct GenerationStats {
+  int generation = 0;  ///< 1-based
+  double best = 0.0, mean = 0.0, worst = 0.0;
+  double wallTimeS = 0.0;  ///< of this generation
+};
+
+class GnpEvolution {
+ public:
+  /// Throws std::invalid_argument on an empty population or a tournament of size < 1.
+  GnpEvolution(EvolutionConfig config, std::shared_ptr<const gnp::NodeLibrary> library, GnpEvaluator& evaluator,
+               std::uint64_t seed);
+
+  /// Evaluate the current population and, unless it was the last, breed the next.
+  GenerationStats runGeneration();
+  bool done() const { return m_generation >= m_config.generations; }
+  int generation() const { return m_generation; }
+
+  /// The population evaluated last and its fitness.
+  const std::vector<gnp::Individual>& population() const { return m_evaluated; }
+  const std::vector<double>& fitness() const { return m_fitness; }
+  /// Indices of the evaluated population from the fittest down (ties: lower index first).
+  std::vector<std::size_t> ranking() const;
+
+ private:
+  void breed();
+
+  EvolutionConfig m_config;
+  std::shared_ptr<const gnp::NodeLibrary> m_library;
+  GnpEvaluator& m_evaluator;
+  std::uint64_t m_seed;
+  int m_generation = 0;
+  std::vector<gnp::Individual> m_population;  ///< to be evaluated next
+  std::vector<gnp::Individual> m_evaluated;
+  std::vector<double> m_fitness;
+};
+
+}  // namespace gnplab::evolution

@@ -1,0 +1,34 @@
+#include "render/graph_image.hpp"
+
+#include <graphviz/gvc.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "render/render_error.hpp"
+
+namespace gnplab {
+
+std::vector<std::uint8_t> renderDotPng(std::string_view dot) {
+  // Graphviz keeps global state (its error buffer, the cgraph discipline): one drawing at a time.
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const std::unique_ptr<GVC_t, int (*)(GVC_t*)> gvc(gvContext(), &gvFreeContext);
+  if (!gvc) throw RenderError("Graphviz: cannot create a context");
+  const std::string text(dot);
+  const std::unique_ptr<Agraph_t, int (*)(Agraph_t*)> graph(agmemread(text.c_str()), &agclose);
+  if (!graph) throw RenderError("Graphviz: cannot read the DOT graph");
+  if (gvLayout(gvc.get(), graph.get(), "dot") != 0) throw RenderError("Graphviz: the dot layout failed");
+  char* data = nullptr;
+  unsigned int length = 0;
+  const int rendered = gvRenderData(gvc.get(), graph.get(), "png", &data, &length);
+  std::vector<std::uint8_t> png;
+  if (rendered == 0 && data != nullptr) png.assign(data, data + length);
+  gvFreeRenderData(data);
+  gvFreeLayout(gvc.get(), graph.get());
+  if (png.empty()) throw RenderError("Graphviz: cannot render PNG (is the gd or cairo plugin installed?)");
+  return png;
+}
+
+}  // namespace gnplab

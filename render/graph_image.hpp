@@ -1,0 +1,13 @@
+#pragma once
+/// Graphs drawn headless: Graphviz's library (libgvc, in-process) lays out a DOT text with
+/// `dot` and renders it as PNG — the picture of an evolved GNP network (Figure 5.6's kind).
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace gnplab {
+
+/// The PNG bytes of a DOT graph; throws RenderError when Graphviz cannot read or draw it.
+std::vector<std::uint8_t> renderDotPng(std::string_view dot);
+
+}  // namespace gnplab

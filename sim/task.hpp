@@ -1,0 +1,19 @@
+#pragma once
+/// The task: what the robot is asked to do, from where, and how an episode ends (Gymnasium's
+/// env, pagmo's problem without the fitness).
+#include <vector>
+
+#include "sim/environment.hpp"
+#include "sim/reward.hpp"
+#include "sim/termination.hpp"
+
+namespace gnplab {
+
+struct TaskConfig {
+  std::vector<Environment> environments;      ///< the episodes of a run, in order (at least one)
+  RewardFunction reward;                      ///< what online learners learn from
+  TerminationRule termination;                ///< ends an episode early (terminated); none: never
+  std::vector<Environment> testEnvironments;  ///< held out: only measured, never learned from
+};
+
+}  // namespace gnplab

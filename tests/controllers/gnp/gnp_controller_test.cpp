@@ -1,0 +1,170 @@
+// The GNP graph and its controller: node list layout, both time models, GNP-RL's sub-node
+// choice and learning, fuzzy judgments' branch frequencies, and the DOT export.
+#include "controllers/gnp/gnp_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controllers/gnp/dot.hpp"
+#include "render/graph_image.hpp"
+#include "render/png.hpp"
+
+namespace gnplab::gnp {
+
+namespace {
+
+/// Angle judgment (left < −10 ≤ ahead < 10 ≤ right) and four processing functions.
+std::shared_ptr<const NodeLibrary> smallLibrary(int subNodes, TimeConfig time = {}, int executionSteps = 1) {
+  JudgmentFunction angle{"ball_angle", ObservationSource::BallAngle, {-10, 10}, std::nullopt, {"left", "ahead", "right"}};
+  JudgmentFunction distance{"ball_distance", ObservationSource::BallDistance, {30}, std::nullopt, {"near", "far"}};
+  std::vector<ProcessingFunction> processing;
+  processing.push_back({"turn_left", ActionKind::Turn, 10, 0, {}, {}, executionSteps});
+  processing.push_back({"turn_right", ActionKind::Turn, -10, 0, {}, {}, executionSteps});
+  processing.push_back({"fast", ActionKind::SetSpeed, 0, 2.0, {}, {}, executionSteps});
+  processing.push_back({"slow", ActionKind::SetSpeed, 0, 0.5, {}, {}, executionSteps});
+  return std::make_shared<const NodeLibrary>(std::vector<JudgmentFunction>{angle, distance}, std::vector<int>{1, 1}, processing,
+                                             std::vector<int>{1, 1, 1, 1}, subNodes, time);
+}
+
+/// Node ids of smallLibrary: 0 start, 1 angle, 2 distance, 3 left, 4 right, 5 fast, 6 slow.
+Individual wire(const NodeLibrary& lib, std::initializer_list<std::pair<int, std::vector<int>>> targets) {
+  Rng rng(1);
+  Individual ind = randomIndividual(lib, rng);
+  for (const auto& [node, branches] : targets) {
+    for (int s = 0; s < lib.subNodes(); ++s) {
+      for (std::size_t b = 0; b < branches.size(); ++b) ind.connections[static_cast<std::size_t>(lib.connectionOffset(node, s)) + b] = branches[b];
+    }
+  }
+  return ind;
+}
+
+Observation ballAt(double angleDeg, double distanceCm = 50.0) {
+  Observation o;
+  o.ballAngleDeg = angleDeg;
+  o.ballDistanceCm = distanceCm;
+  return o;
+}
+
+}  // namespace
+
+TEST(NodeLibrary, SubNodesTakeTheNextFunctionsOfTheirKind) {
+  const auto lib = smallLibrary(2);
+  ASSERT_EQ(lib->size(), 7);
+  EXPECT_EQ(lib->functionName(1, 0), "ball_angle");
+  EXPECT_EQ(lib->functionName(1, 1), "ball_distance");
+  EXPECT_EQ(lib->functionName(6, 0), "slow");
+  EXPECT_EQ(lib->functionName(6, 1), "turn_left");
+  EXPECT_EQ(lib->branches(1, 0), 3);
+  EXPECT_EQ(lib->branches(1, 1), 2);
+  // start (2 subs × 1) + angle (3 + 2) + distance (2 + 3) + 4 processing × 2 = 20 connections.
+  EXPECT_EQ(lib->connectionCount(), 20);
+  EXPECT_EQ(lib->nodeLabel(3), "P3 turn_left");
+  EXPECT_THROW(smallLibrary(3), std::invalid_argument) << "3 sub-nodes, 2 judgment functions";
+}
+
+TEST(GnpController, TheBudgetModelRunsNodesUntilTheBudgetAndCarriesOn) {
+  // angle → left/right/fast, each processing node back to angle. Budget 8 = J(1)+P(3)+J(1)+P(3).
+  const auto lib = smallLibrary(1);
+  GnpController c({lib, wire(*lib, {{0, {1}}, {1, {3, 5, 4}}, {3, {1}}, {4, {1}}, {5, {1}}}), {}, 6.8});
+  c.reset(1);
+  Observation o = ballAt(-30, 80);  // ball on the left
+  o.robotSpeed = 1.0;
+  const Drive d = toDrive(c.act(o), 6.8);
+  EXPECT_EQ(c.transitions(), 4);
+  EXPECT_NEAR(d.turnDeg, 20.0, 1e-9) << "two turn_left nodes ran in the step";
+  EXPECT_NEAR(d.speed, 1.0, 1e-9) << "the speed holds until a node sets it";
+  EXPECT_EQ(c.nodeInCharge(), 3);
+  // Budget 5: J(1)+P(3)+J(1) = 5 and the processing node after that waits for the next step.
+  const auto tight = smallLibrary(1, TimeConfig{TimeModel::Budget, 1, 3, 5, 8});
+  GnpController t({tight, wire(*tight, {{0, {1}}, {1, {3, 5, 4}}, {3, {1}}, {4, {1}}, {5, {1}}}), {}, 6.8});
+  t.reset(1);
+  EXPECT_NEAR(toDrive(t.act(ballAt(-30)), 6.8).turnDeg, 10.0, 1e-9);
+  EXPECT_EQ(t.transitions(), 3);
+  EXPECT_NEAR(toDrive(t.act(ballAt(30)), 6.8).turnDeg, 10.0, 1e-9) << "carried on: the pending turn_left runs first";
+  EXPECT_EQ(t.transitions(), 5);
+}
+
+TEST(GnpController, TheExecutionTimeModelKeepsAProcessingNodeInCharge) {
+  const TimeConfig time{TimeModel::ExecutionTime, 1, 3, 8, 8};
+  const auto lib = smallLibrary(1, time, 3);
+  GnpController c({lib, wire(*lib, {{0, {1}}, {1, {3, 5, 4}}, {3, {1}}, {4, {1}}, {5, {1}}}), {}, 6.8});
+  c.reset(1);
+  for (int step = 0; step < 3; ++step) {  // turn_left is in charge for 3 steps, whatever the ball does
+    EXPECT_NEAR(toDrive(c.act(ballAt(step == 0 ? -30 : 30)), 6.8).turnDeg, 10.0, 1e-9) << step;
+  }
+  EXPECT_NEAR(toDrive(c.act(ballAt(30)), 6.8).turnDeg, -10.0, 1e-9) << "then the graph judges again";
+  // A cycle of judgments only is cut after max_judgments: the step passes with the last command.
+  const auto loop = smallLibrary(1, TimeConfig{TimeModel::ExecutionTime, 1, 3, 8, 5});
+  GnpController l({loop, wire(*loop, {{0, {1}}, {1, {2, 2, 2}}, {2, {1, 1}}}), {}, 6.8});
+  l.reset(1);
+  const WheelCommand w = l.act(ballAt(0));
+  EXPECT_EQ(l.transitions(), 5);
+  EXPECT_EQ(w.left, 0.0);
+  EXPECT_EQ(w.right, 0.0);
+}
+
+TEST(GnpController, GnpRlPicksTheBetterSubNodeAndLearnsFromTheReward) {
+  const auto lib = smallLibrary(2);
+  Individual ind = wire(*lib, {{0, {3}}, {3, {3}}});  // node 3 (turn_left | turn_right) loops on itself
+  ind.q[static_cast<std::size_t>(3 * 2 + 1)] = 5.0;   // turn_right is worth more
+  GnpLearningConfig learning;
+  learning.epsilon = 0.2;
+  learning.learn = false;
+  GnpController c({lib, ind, learning, 6.8});
+  c.reset(7);
+  int right = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) right += toDrive(c.act(ballAt(0)), 6.8).turnDeg < 0 ? 1 : 0;
+  // Each step runs two visits (budget 8 / cost 3); each picks turn_right with P = 1 − ε/2 = 0.9.
+  EXPECT_NEAR(static_cast<double>(right) / n, 0.9 * 0.9, 0.01);
+  // With learning, a reward after the step moves Q(previous visit) towards it (SARSA).
+  learning.learn = true;
+  learning.epsilon = 0.0;
+  GnpController l({lib, ind, learning, 6.8});
+  l.reset(1);
+  const Observation o = ballAt(0);
+  const WheelCommand cmd = l.act(o);
+  l.learn(Transition{o, cmd, 10.0, o, true, false});  // terminated: no bootstrap
+  // The second visit of the step updated the first: 5 + 0.1·(0 + 0.9·5 − 5) = 4.95; the
+  // terminal reward then moves it to 4.95 + 0.1·(10 − 4.95).
+  EXPECT_NEAR(l.individual().q[3 * 2 + 1], 4.95 + 0.1 * (10.0 - 4.95), 1e-12);
+}
+
+TEST(GnpController, AFuzzyJudgmentDrawsBranchesInProportionToTheDegrees) {
+  // Two terms crossing at 0: at x = −5 their degrees are 0.75 and 0.25.
+  LinguisticVariable v("ball_angle_deg", -180, 180,
+                       {{"L", {MembershipShape::LeftShoulder, {-10, 10, 0, 0}}}, {"R", {MembershipShape::RightShoulder, {-10, 10, 0, 0}}}});
+  JudgmentFunction fuzzy{"angle_fuzzy", ObservationSource::BallAngle, {}, v, {"L", "R"}};
+  std::vector<ProcessingFunction> processing{{"left", ActionKind::Turn, 10, 0, {}, {}, 1}, {"right", ActionKind::Turn, -10, 0, {}, {}, 1}};
+  const auto lib = std::make_shared<const NodeLibrary>(std::vector<JudgmentFunction>{fuzzy}, std::vector<int>{1}, processing,
+                                                       std::vector<int>{1, 1}, 1, TimeConfig{TimeModel::Budget, 1, 3, 4, 8});
+  Rng rng(1);
+  Individual ind = randomIndividual(*lib, rng);
+  ind.connections = {1, 2, 3, 1, 1};  // start → J1; J1: L → P2 (left), R → P3 (right); both back to J1
+  GnpController c({lib, ind, {}, 6.8});
+  c.reset(3);
+  const int n = 40000;
+  int left = 0;
+  for (int i = 0; i < n; ++i) left += toDrive(c.act(ballAt(-5)), 6.8).turnDeg > 0 ? 1 : 0;  // one J + one P per step
+  const double expected[2] = {0.75 * n, 0.25 * n};
+  const double observed[2] = {static_cast<double>(left), static_cast<double>(n - left)};
+  double chi2 = 0.0;
+  for (int i = 0; i < 2; ++i) chi2 += (observed[i] - expected[i]) * (observed[i] - expected[i]) / expected[i];
+  EXPECT_LT(chi2, 10.83) << "chi-square, 1 degree of freedom, p = 0.001; left " << left;
+}
+
+TEST(GnpDot, TheReachableGraphIsExportedAndDrawn) {
+  const auto lib = smallLibrary(1);
+  const Individual ind = wire(*lib, {{0, {1}}, {1, {3, 5, 4}}, {3, {1}}, {4, {1}}, {5, {1}}});
+  const std::string dot = toDot(ind, *lib, "test");
+  EXPECT_NE(dot.find("n0 -> n1"), std::string::npos) << dot;
+  EXPECT_NE(dot.find("n1 -> n3 [label=\"left\"]"), std::string::npos) << dot;
+  EXPECT_EQ(dot.find("n2 ["), std::string::npos) << "node 2 is unreachable";
+  EXPECT_NE(dot.find("2 of 7 nodes unreachable"), std::string::npos) << dot;
+  const Image png = decodePng(renderDotPng(dot));
+  EXPECT_GT(png.width, 100);
+  EXPECT_GT(png.height, 100);
+}
+
+}  // namespace gnplab::gnp

@@ -1,0 +1,146 @@
+// The evolution engine: genetic operators, tournament, the fitness function and its reward,
+// and that a run is the same for 1 and 2 threads.
+#include "evolution/gnp_evolution.hpp"
+
+#include <gtest/gtest.h>
+
+#include "evolution/gnp_operators.hpp"
+
+namespace gnplab::evolution {
+
+namespace {
+
+std::shared_ptr<const gnp::NodeLibrary> pursuitLibrary(int subNodes) {
+  using namespace gnp;
+  JudgmentFunction angle{"ball_angle", ObservationSource::BallAngle, {-10, 10}, std::nullopt, {"left", "ahead", "right"}};
+  JudgmentFunction distance{"ball_distance", ObservationSource::BallDistance, {20, 50}, std::nullopt, {"near", "mid", "far"}};
+  std::vector<ProcessingFunction> p{{"turn_left", ActionKind::Turn, 10, 0, {}, {}, 1},
+                                    {"turn_right", ActionKind::Turn, -10, 0, {}, {}, 1},
+                                    {"high_speed", ActionKind::SetSpeed, 0, 2.0, {}, {}, 1},
+                                    {"low_speed", ActionKind::SetSpeed, 0, 1.0, {}, {}, 1}};
+  return std::make_shared<const NodeLibrary>(std::vector<JudgmentFunction>{angle, distance}, std::vector<int>{3, 3}, p,
+                                             std::vector<int>{3, 3, 3, 3}, subNodes, TimeConfig{});
+}
+
+Problem pursuitProblem() {
+  Problem p;
+  Environment e;
+  e.name = "start";
+  e.start.robotPosition = {110, 90};
+  e.start.robotHeadingDeg = 90;
+  e.start.robotSpeed = 1.0;
+  e.start.ballPosition = {60, 150};
+  e.steps = 200;
+  p.task.environments = {e};
+  p.task.reward.kind = RewardKind::GnpBallPursuit;
+  p.task.termination.any = {{TerminationKind::BallReached, kReachDistanceCm}, {TerminationKind::TooFarFromBall, kTooFarFromBallCm}};
+  return p;
+}
+
+}  // namespace
+
+TEST(GnpOperators, MutationAndCrossoverChangeWhatTheProbabilitiesSay) {
+  const auto lib = pursuitLibrary(2);
+  Rng rng(5);
+  const gnp::Individual a = gnp::randomIndividual(*lib, rng);
+  gnp::Individual b = gnp::randomIndividual(*lib, rng);
+  b.q.assign(b.q.size(), 1.0);
+  gnp::Individual m = a;
+  mutate(m, *lib, 0.0, rng);
+  EXPECT_EQ(m, a);
+  mutate(m, *lib, 1.0, rng);
+  int changed = 0;
+  for (std::size_t i = 0; i < m.connections.size(); ++i) {
+    EXPECT_GE(m.connections[i], 1) << "never to the start node";
+    changed += m.connections[i] != a.connections[i] ? 1 : 0;
+  }
+  // Each redraw keeps its old target with probability 1/24: about 96% change.
+  EXPECT_GT(changed, static_cast<int>(m.connections.size() * 8 / 10));
+  gnp::Individual x = a, y = b;
+  crossover(x, y, *lib, 1.0, rng);  // every node but the start swaps
+  EXPECT_EQ(x.connections[0], a.connections[0]);
+  EXPECT_EQ(std::vector<int>(x.connections.begin() + 2, x.connections.end()), std::vector<int>(b.connections.begin() + 2, b.connections.end()));
+  EXPECT_EQ(x.q[2], 1.0) << "the sub-node values travel with the node";
+  gnp::Individual u = a, v = b;
+  crossover(u, v, *lib, 0.0, rng);
+  EXPECT_EQ(u, a);
+  EXPECT_EQ(v, b);
+}
+
+TEST(GnpOperators, TheTournamentPicksTheFittestEntrant) {
+  const std::vector<double> fitness{1, 5, 3, 9, 2};
+  Rng rng(1);
+  int best = 0;
+  for (int i = 0; i < 1000; ++i) best += tournament(fitness, 5, rng) == 3 ? 1 : 0;
+  EXPECT_NEAR(best / 1000.0, 1.0 - std::pow(0.8, 5), 0.04) << "P(index 3 among 5 draws)";
+  for (int i = 0; i < 100; ++i) EXPECT_LT(tournament(fitness, 1, rng), fitness.size());
+}
+
+TEST(Fitness, EachTermOfTheBallPursuitSpeedFitness) {
+  FitnessConfig c;
+  FitnessAccumulator f(c);
+  Observation start;
+  start.ballDistanceCm = 100;
+  f.begin(start, 200);
+  Observation o;
+  o.ballDistanceCm = 60;   // desired speed 2.0
+  o.robotSpeed = 2.0;
+  f.add(o);                // at the right speed
+  o.robotSpeed = 1.0;
+  f.add(o);                // not
+  EXPECT_DOUBLE_EQ(f.fitness(), 1.0 + 40.0) << "one step at speed, 40 cm closer";
+  o.ballDistanceCm = 5;    // reached at step 3: 197 steps left; desired speed 0.5
+  o.robotSpeed = 0.5;
+  f.add(o);
+  EXPECT_DOUBLE_EQ(f.fitness(), 2.0 + 95.0 + 197.0);
+  c.stepsLeftWeight = 0.0;
+  c.closerCmWeight = 2.0;
+  FitnessAccumulator g(c);
+  g.begin(start, 200);
+  g.add(o);
+  EXPECT_DOUBLE_EQ(g.fitness(), 1.0 + 190.0);
+}
+
+TEST(Reward, PseudoCode8RewardsAShrinkingAngleAndReachingTheBall) {
+  Observation before, after;
+  before.ballDistanceCm = after.ballDistanceCm = 50;
+  before.ballAngleDeg = -40;
+  after.ballAngleDeg = -10;
+  EXPECT_DOUBLE_EQ(gnpBallPursuitReward(before, after), 30.0 * (1 - 10.0 / 40.0));
+  after.ballAngleDeg = 20;  // across the heading, |angle| still shrank
+  EXPECT_DOUBLE_EQ(gnpBallPursuitReward(before, after), 30.0 * (1 - 20.0 / 40.0));
+  after.ballAngleDeg = -50;
+  EXPECT_DOUBLE_EQ(gnpBallPursuitReward(before, after), 0.0);
+  after.ballDistanceCm = 5;
+  EXPECT_DOUBLE_EQ(gnpBallPursuitReward(before, after), kReachBonus);
+}
+
+TEST(GnpEvolution, ARunIsTheSameOnOneAndTwoThreadsAndImproves) {
+  const auto lib = pursuitLibrary(2);
+  EvolutionConfig config;
+  config.generations = 8;
+  config.elites = 2;
+  config.mutants = 14;
+  config.crossovers = 8;
+  config.tournament = 4;
+  const auto run = [&](int threads) {
+    gnp::GnpConfig prototype{lib, {}, {}, 6.8};
+    GnpEvaluator evaluator(pursuitProblem(), prototype, threads);
+    GnpEvolution evolution(config, lib, evaluator, 42);
+    std::vector<GenerationStats> history;
+    while (!evolution.done()) history.push_back(evolution.runGeneration());
+    return std::make_pair(history, evolution.population());
+  };
+  const auto [one, popOne] = run(1);
+  const auto [two, popTwo] = run(2);
+  ASSERT_EQ(one.size(), 8u);
+  for (std::size_t g = 0; g < one.size(); ++g) {
+    EXPECT_EQ(one[g].best, two[g].best) << g;
+    EXPECT_EQ(one[g].mean, two[g].mean) << g;
+    EXPECT_EQ(one[g].worst, two[g].worst) << g;
+  }
+  EXPECT_EQ(popOne, popTwo) << "connections and learned values alike";
+  EXPECT_GT(one.back().mean, one.front().mean) << "selection raises the mean";
+}
+
+}  // namespace gnplab::evolution

@@ -1,0 +1,185 @@
+#include "tools/gnplab/evolution_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "controllers/gnp/dot.hpp"
+#include "render/graph_image.hpp"
+#include "render/offscreen_context.hpp"
+#include "sim/csv.hpp"
+#include "sim/number_text.hpp"
+#include "tools/gnplab/pictures.hpp"
+#include "tools/scenario/atomic_file.hpp"
+#include "tools/scenario/gnp_individual_file.hpp"
+#include "tools/scenario/version.hpp"
+
+namespace gnplab {
+
+namespace {
+
+gnp::GnpController controllerFor(const Scenario& scenario, const gnp::Individual& individual) {
+  gnp::GnpConfig config = *scenario.controller.gnp;
+  config.individual = individual;
+  return gnp::GnpController(std::move(config));
+}
+
+}  // namespace
+
+double choiceScore(ChoiceMeasure measure, const MetricValues& test) {
+  const double angle = test[kBallAngleMetric], speed = test[kDesiredSpeedMetric];
+  switch (measure) {
+    case ChoiceMeasure::PursuitScore: return speed + (1.0 - angle / 180.0);
+    case ChoiceMeasure::BallAngle: return -angle;
+    case ChoiceMeasure::DesiredSpeed: return speed;
+  }
+  return 0.0;
+}
+
+EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recording, const GenerationCallback& onGeneration) {
+  const EvolutionSettings& settings = *scenario.evolution;
+  const gnp::GnpConfig& prototype = *scenario.controller.gnp;
+  evolution::Problem problem{scenario.world, scenario.task, settings.fitness};
+  evolution::GnpEvaluator evaluator(problem, prototype, settings.threads);
+  evolution::GnpEvolution evolution(settings.generation, prototype.library, evaluator, scenario.seed);
+  EvolutionResult result;
+  result.threads = evaluator.threads();
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!evolution.done()) {
+    result.generations.push_back(evolution.runGeneration());
+    if (onGeneration) onGeneration(result.generations.back());
+  }
+  result.evolutionWallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.worldSteps = evaluator.worldSteps();
+
+  // Re-test the fittest on the held-out tests, all on the same episode seeds, and rank them by
+  // the measurement (ties: the fitter first).
+  const std::vector<std::size_t> order = evolution.ranking();
+  const std::size_t top = std::min(order.size(), static_cast<std::size_t>(settings.top));
+  result.tested.resize(top);
+  const RunRecording measureOnly{.keepTraces = false, .traceFolder = {}};
+  for (std::size_t r = 0; r < top; ++r) {
+    TestedIndividual& t = result.tested[r];
+    t.fitnessRank = static_cast<int>(r + 1);
+    t.index = order[r];
+    t.fitness = evolution.fitness()[t.index];
+    t.individual = evolution.population()[t.index];
+    gnp::GnpController controller = controllerFor(scenario, t.individual);
+    t.test = runController(scenario, controller, measureOnly, false).meanTotal(true);
+    t.score = choiceScore(settings.choose, t.test);
+  }
+  std::stable_sort(result.tested.begin(), result.tested.end(),
+                   [](const TestedIndividual& a, const TestedIndividual& b) { return a.score > b.score; });
+  gnp::GnpController chosen = controllerFor(scenario, result.tested.front().individual);
+  result.chosenRun = runController(scenario, chosen, recording, true);
+  return result;
+}
+
+std::string generationCsvLine(const evolution::GenerationStats& s) {
+  std::string line = std::to_string(s.generation);
+  for (double v : {s.best, s.mean, s.worst, s.wallTimeS}) appendCsvNumber(line, v);
+  return line + "\n";
+}
+
+std::string testedIndividualsCsv(const EvolutionResult& result) {
+  std::string out = "rank,fitness_rank,individual,fitness,score";
+  for (const SpanMetricInfo& m : kSpanMetrics) out.append(",test_").append(m.name);
+  out += ",chosen\n";
+  for (std::size_t r = 0; r < result.tested.size(); ++r) {
+    const TestedIndividual& t = result.tested[r];
+    out += std::to_string(r + 1) + "," + std::to_string(t.fitnessRank) + "," + std::to_string(t.index);
+    appendCsvNumber(out, t.fitness);
+    appendCsvNumber(out, t.score);
+    for (double v : t.test) appendCsvNumber(out, v);
+    out += r == 0 ? ",yes\n" : ",no\n";
+  }
+  return out;
+}
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json metricsJson(const MetricValues& values) {
+  Json j = Json::object();
+  for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
+    j[std::string(kSpanMetrics[i].name)] = std::isnan(values[i]) ? Json(nullptr) : Json(values[i]);
+  }
+  return j;
+}
+
+std::string individualTitle(const Scenario& scenario, const TestedIndividual& t) {
+  return scenario.name + " | chosen individual " + std::to_string(t.index) + " (fitness rank " + std::to_string(t.fitnessRank) +
+         ", fitness " + numberText(std::round(t.fitness * 100) / 100) + ")";
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenario, const EvolutionResult& result,
+                                                         const std::filesystem::path& outDir) {
+  std::vector<std::filesystem::path> written = result.chosenRun.traceFiles;
+  const auto write = [&](const std::string& name, const std::string& content) {
+    writeFileAtomically(outDir / name, content);
+    written.push_back(outDir / name);
+  };
+  const gnp::NodeLibrary& library = *scenario.controller.gnp->library;
+  const TestedIndividual& chosen = result.tested.front();
+  write("scenario.resolved.yaml", scenario.resolvedYaml);
+  write("individual.yaml", gnpIndividualYaml(chosen.individual, library, chosen.fitness));
+  write("individual.dot", gnp::toDot(chosen.individual, library, individualTitle(scenario, chosen)));
+  write("tested_individuals.csv", testedIndividualsCsv(result));
+  if (scenario.metrics.windowSteps > 0) write("windows.csv", windowsCsv(result.chosenRun));
+  Json j;
+  j["format_version"] = 2;
+  j["gnplab_version"] = kGnplabVersion;
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = scenario.sourcePath;
+  j["backend"] = backendName(scenario.world.backend);
+  j["controller"] = "gnp";
+  j["seed"] = scenario.seed;
+  const EvolutionSettings& e = *scenario.evolution;
+  j["evolution"] = {{"generations", e.generation.generations},
+                    {"population", e.generation.populationSize()},
+                    {"threads", result.threads},
+                    {"wall_time_s", result.evolutionWallTimeS},
+                    {"generations_per_second", result.evolutionWallTimeS > 0 ? e.generation.generations / result.evolutionWallTimeS : 0.0},
+                    {"world_steps", result.worldSteps},
+                    {"best_fitness", result.generations.back().best},
+                    {"mean_fitness", result.generations.back().mean}};
+  j["choose_by"] = enumName(kChoiceMeasureNames, e.choose);
+  j["chosen"] = {{"individual", chosen.index}, {"fitness_rank", chosen.fitnessRank}, {"fitness", chosen.fitness},
+                 {"score", chosen.score}, {"test_metrics", metricsJson(chosen.test)}};
+  j["metrics"] = metricsJson(result.chosenRun.meanTotal(false));
+  j["test_metrics"] = metricsJson(result.chosenRun.meanTotal(true));
+  write("summary.json", j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+  return written;
+}
+
+std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenario, const EvolutionResult& result,
+                                                          const std::filesystem::path& outDir) {
+  std::vector<std::filesystem::path> written = writeRunPictures(scenario, result.chosenRun, outDir);
+  OffscreenContext context;
+  LinePlot plot;
+  plot.title = scenario.name + ": fitness per generation (" + std::to_string(scenario.evolution->generation.populationSize()) +
+               " individuals, " + std::string(backendName(scenario.world.backend)) + ")";
+  plot.xLabel = "generation";
+  plot.yLabel = "fitness";
+  PlotSeries best{"best", {}, {}, false, std::nullopt}, mean{"mean", {}, {}, false, std::nullopt}, worst{"worst", {}, {}, false, std::nullopt};
+  for (const evolution::GenerationStats& g : result.generations) {
+    for (PlotSeries* s : {&best, &mean, &worst}) s->x.push_back(g.generation);
+    best.y.push_back(g.best);
+    mean.y.push_back(g.mean);
+    worst.y.push_back(g.worst);
+  }
+  plot.series = {best, mean, worst};
+  writePng(outDir / "fitness.png", renderPlot(context, plot, scenario.render.plot));
+  writeFileAtomically(outDir / "fitness.csv", plotCsv(plot));
+  const gnp::NodeLibrary& library = *scenario.controller.gnp->library;
+  const std::vector<std::uint8_t> graph =
+      renderDotPng(gnp::toDot(result.tested.front().individual, library, individualTitle(scenario, result.tested.front())));
+  writeFileAtomically(outDir / "individual.png", std::string_view(reinterpret_cast<const char*>(graph.data()), graph.size()));
+  for (const char* name : {"fitness.png", "fitness.csv", "individual.png"}) written.push_back(outDir / name);
+  return written;
+}
+
+}  // namespace gnplab

@@ -1,0 +1,59 @@
+#pragma once
+/// `gnplab run` of a scenario with `evolution`: evolve the GNP controller's individuals on the
+/// training environments, re-test the fittest on the held-out test environments, choose by that
+/// measurement (never by fitness alone: SPEC §4.1, Table 3.5), and run the chosen one.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "controllers/gnp/individual.hpp"
+#include "evolution/gnp_evolution.hpp"
+#include "tools/gnplab/run_scenario.hpp"
+
+namespace gnplab {
+
+/// One of the fittest individuals, as re-tested.
+struct TestedIndividual {
+  int fitnessRank = 0;  ///< 1 = the fittest of the last generation
+  std::size_t index = 0;
+  double fitness = 0.0;
+  MetricValues test{};  ///< mean over the test environments
+  double score = 0.0;   ///< the choice measure (larger is better)
+  gnp::Individual individual;
+};
+
+struct EvolutionResult {
+  std::vector<evolution::GenerationStats> generations;
+  std::vector<TestedIndividual> tested;  ///< ranked by the measurement, best first: the chosen one is tested[0]
+  RunResult chosenRun;                   ///< the chosen individual on every environment (traces, node logs)
+  double evolutionWallTimeS = 0.0;
+  long worldSteps = 0;                   ///< simulated during evolution
+  int threads = 1;
+};
+
+/// Called after every generation (progress, generations.csv).
+using GenerationCallback = std::function<void(const evolution::GenerationStats&)>;
+
+/// Evolve, re-test, choose, and run the chosen individual with `recording` (its traces and
+/// node logs stream into recording.traceFolder).
+EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recording, const GenerationCallback& onGeneration);
+
+/// The choice measure of test metrics (larger is better).
+double choiceScore(ChoiceMeasure measure, const MetricValues& test);
+
+/// Table 3.5's file: the re-tested individuals, ranked.
+std::string testedIndividualsCsv(const EvolutionResult& result);
+/// One line of generations.csv, newline included (the header: kGenerationsCsvHeader).
+std::string generationCsvLine(const evolution::GenerationStats& stats);
+inline constexpr std::string_view kGenerationsCsvHeader = "generation,best,mean,worst,wall_time_s";
+
+/// Write what the run leaves besides the streamed files: scenario.resolved.yaml,
+/// individual.yaml/.dot, tested_individuals.csv, fitness.csv, summary.json.
+std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenario, const EvolutionResult& result,
+                                                         const std::filesystem::path& outDir);
+/// fitness.png (Figure 3.20), individual.png, trace.png and test_traces.png. Throws RenderError.
+std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenario, const EvolutionResult& result,
+                                                          const std::filesystem::path& outDir);
+
+}  // namespace gnplab
