@@ -25,6 +25,7 @@ controller:
     - {name: low_speed, speed: 1.0, nodes: 5}
 task:
   reward: gnp_ball_pursuit
+  test_reward: true    # GNP-RL adapts its sub-node values online, in tests too (on a copy)
   termination:
     - {rule: ball_reached}
     - {rule: too_far_from_ball}

@@ -4,7 +4,7 @@
 
 namespace gnplab {
 
-std::vector<Environment> randomEnvironments(const Field& field, int count, std::uint64_t seed, long steps) {
+std::vector<Environment> randomEnvironments(const Field& field, int count, std::uint64_t seed, long steps, std::string_view prefix) {
   constexpr double kMinSeparationCm = 20.0;
   const double robotMargin = field.robotHalfCm() * 1.4142135623730951;  // any heading fits
   const double ballMargin = field.ballRadiusCm();
@@ -12,7 +12,7 @@ std::vector<Environment> randomEnvironments(const Field& field, int count, std::
   for (int i = 0; i < count; ++i) {
     Rng rng(deriveSeed(seed, {0x656e76ULL, static_cast<std::uint64_t>(i)}));
     Environment e;
-    e.name = "random" + std::to_string(i + 1);
+    e.name = std::string(prefix) + std::to_string(i + 1);
     e.steps = steps;
     e.start.robotPosition = {rng.uniform(robotMargin, field.widthCm - robotMargin),
                              rng.uniform(robotMargin, field.heightCm - robotMargin)};

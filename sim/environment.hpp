@@ -3,6 +3,7 @@
 /// (SPEC §6: four environments of 200 steps, fitness summed).
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/field.hpp"
@@ -18,7 +19,8 @@ struct Environment {
 
 /// `count` start states drawn from `seed`: robot anywhere on the pitch with its square inside,
 /// any heading, at rest; the ball at rest anywhere inside, at least 20 cm from the robot. Names
-/// are "random1", "random2", …; the same seed always gives the same environments.
-std::vector<Environment> randomEnvironments(const Field& field, int count, std::uint64_t seed, long steps);
+/// are PREFIX1, PREFIX2, … (random1, random2, …); the same seed always gives the same environments.
+std::vector<Environment> randomEnvironments(const Field& field, int count, std::uint64_t seed, long steps,
+                                            std::string_view prefix = "random");
 
 }  // namespace gnplab

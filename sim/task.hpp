@@ -14,6 +14,10 @@ struct TaskConfig {
   RewardFunction reward;                      ///< what online learners learn from
   TerminationRule termination;                ///< ends an episode early (terminated); none: never
   std::vector<Environment> testEnvironments;  ///< held out: only measured, never learned from
+  /// Deliver the reward in test episodes too, for a method whose behaviour adapts online
+  /// within an episode (GNP-RL picks sub-nodes by values it updates as it goes). Each test
+  /// episode runs on a copy of the controller, so nothing a test teaches is kept.
+  bool testReward = false;
 };
 
 }  // namespace gnplab

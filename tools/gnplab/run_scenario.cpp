@@ -109,9 +109,10 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
     if (keepTrace) trace.add(row);
   };
   record(world.state(), WheelCommand{});
-  // Test episodes are measured only: no reward reaches the controller, and they run their full
-  // length (the termination rule shapes training; a test measures sustained behaviour).
-  const RewardFunction reward = test ? RewardFunction{} : scenario.task.reward;
+  // Test episodes are measured: no reward reaches the controller unless the task says its
+  // method adapts online (test_reward), and they run their full length (the termination rule
+  // shapes training; a test measures sustained behaviour).
+  const RewardFunction reward = test && !scenario.task.testReward ? RewardFunction{} : scenario.task.reward;
   const TerminationRule termination = test ? TerminationRule{} : scenario.task.termination;
   EpisodeResult out;
   out.environment = env.name;
@@ -168,9 +169,11 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
           result.traceFiles.push_back(files.nodes);
         }
       }
-      // Episode k of the run draws from its own stream of the run seed.
-      result.episodes.push_back(runEpisodeOf(*world, controller, env, scenario, test, deriveSeed(scenario.seed, {index++}), files,
-                                             recording.keepTraces));
+      // Episode k of the run draws from its own stream of the run seed. A test runs on a copy:
+      // whatever it does to the controller is not kept, and tests do not depend on each other.
+      const std::unique_ptr<Controller> copy = test ? controller.clone() : nullptr;
+      result.episodes.push_back(runEpisodeOf(*world, test ? *copy : controller, env, scenario, test, deriveSeed(scenario.seed, {index++}),
+                                             files, recording.keepTraces));
     }
   };
   if (training) runAll(scenario.task.environments, false);

@@ -140,13 +140,25 @@ TaskConfig readTask(const ConfigNode& root, int version, const Field& f, long de
   TaskConfig t;
   const ConfigNode task = root.map("task");
   t.reward.kind = task.choice("reward", RewardKind::None, kRewardNames);
+  t.testReward = task.flag("test_reward", t.testReward);
   if (version < 2) {
-    for (const char* key : {"environments", "termination", "test_environments", "random_test_environments"}) {
+    for (const char* key : {"environments", "random_environments", "termination", "test_environments", "random_test_environments"}) {
       if (task.has(key)) task.fail(key, "needs scenario format version 2 (write 'version: 2')");
     }
   }
   t.termination = readTermination(task);
   t.environments = readEnvironmentList(task, "environments", f, "env", defaultSteps, overrides);
+  const auto readRandom = [&](std::string_view key, std::string_view prefix, std::vector<Environment>& into) {
+    if (!task.has(key)) return;
+    const ConfigNode r = task.map(key);
+    const int count = static_cast<int>(r.integer("count", 10, 1, 10'000));
+    const auto seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, static_cast<long long>(kMaxSeed)));
+    if (overrides.steps) r.set("steps", std::to_string(*overrides.steps));
+    const long steps = r.integer("steps", defaultSteps, 1, kMaxSteps);
+    r.finish();
+    for (Environment& e : randomEnvironments(f, count, seed, steps, prefix)) into.push_back(std::move(e));
+  };
+  readRandom("random_environments", "start", t.environments);
   if (t.environments.empty()) {
     Environment e;
     e.name = "start";
@@ -159,15 +171,7 @@ TaskConfig readTask(const ConfigNode& root, int version, const Field& f, long de
     root.fail("start", "give either start or task.environments, not both");
   }
   t.testEnvironments = readEnvironmentList(task, "test_environments", f, "test", defaultSteps, overrides);
-  if (task.has("random_test_environments")) {
-    const ConfigNode r = task.map("random_test_environments");
-    const int count = static_cast<int>(r.integer("count", 10, 1, 10'000));
-    const auto seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
-    if (overrides.steps) r.set("steps", std::to_string(*overrides.steps));
-    const long steps = r.integer("steps", defaultSteps, 1, kMaxSteps);
-    r.finish();
-    for (Environment& e : randomEnvironments(f, count, seed, steps)) t.testEnvironments.push_back(std::move(e));
-  }
+  readRandom("random_test_environments", "random", t.testEnvironments);
   task.finish();
   const auto unique = [&](const std::vector<Environment>& list, std::string_view key) {
     for (std::size_t i = 0; i < list.size(); ++i) {
