@@ -22,6 +22,7 @@ add_executable(gnplab_tests
   render/trace_image_test.cpp
   tools/cli_test.cpp
   tools/fuzzy_config_test.cpp
+  tools/gnp_scenario_test.cpp
   tools/hardening_test.cpp
   tools/q_table_file_test.cpp
   tools/scenario_test.cpp

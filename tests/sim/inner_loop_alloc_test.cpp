@@ -11,6 +11,7 @@
 #include "sim/episode.hpp"
 #include "sim/metrics.hpp"
 #include "sim/trace.hpp"
+#include "evolution/gnp_evaluator.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace {
@@ -75,5 +76,26 @@ TEST(InnerLoop, LearningFuzzyRlStepsAllocateNothing) {
 }
 
 TEST(InnerLoop, ChaseStepsAllocateNothing) { EXPECT_EQ(allocationsDuringEpisode("default.yaml", 3000), 0); }
+
+TEST(InnerLoop, GnpStepsAllocateNothing) {
+  EXPECT_EQ(allocationsDuringEpisode("sec3_4_gnp.yaml", 3000), 0);
+  EXPECT_EQ(allocationsDuringEpisode("sec3_4_gnp_rl.yaml", 3000), 0) << "with GNP-RL learning";
+  EXPECT_EQ(allocationsDuringEpisode("sec3_4_fuzzy_gnp_rl.yaml", 3000), 0) << "with fuzzy judgments";
+}
+
+TEST(InnerLoop, AWholeEvaluationOfAnIndividualAllocatesNothing) {
+  const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/sec3_4_gnp_rl_multi_start.yaml");
+  evolution::GnpEvaluator evaluator({s.world, s.task, s.evolution->fitness}, *s.controller.gnp, 1);
+  Rng rng(3);
+  gnp::Individual a = gnp::randomIndividual(*s.controller.gnp->library, rng);
+  gnp::Individual b = gnp::randomIndividual(*s.controller.gnp->library, rng);
+  (void)evaluator.evaluateOne(a, 1, 1, 0);  // warm-up
+  g_allocations = 0;
+  g_counting = true;
+  const double fitness = evaluator.evaluateOne(b, 1, 1, 1);  // another individual: 8 episodes, the learned values written back
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0);
+  EXPECT_GT(fitness, 0.0);
+}
 
 }  // namespace gnplab

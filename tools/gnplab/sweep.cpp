@@ -1,6 +1,5 @@
 #include "tools/gnplab/sweep.hpp"
 
-#include <omp.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -11,6 +10,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "evolution/batch.hpp"
 #include "render/offscreen_context.hpp"
 #include "sim/number_text.hpp"
 #include "sim/csv.hpp"
@@ -77,47 +77,42 @@ SweepResult runSweep(const SweepConfig& options) {
 
   SweepResult result;
   result.runs.resize(jobs.size());
-  result.threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  result.threads = evolution::resolveThreads(options.threads);
   std::atomic<long> done{0};
   const bool progress = !options.quiet && ::isatty(2);  // a live counter on a terminal only
   const auto t0 = std::chrono::steady_clock::now();
   const long n = static_cast<long>(jobs.size());
-  // An exception must not leave the parallel region (std::terminate): each job catches its
-  // own, and the first failing job's (in job order) is rethrown afterwards.
-  std::vector<std::string> errors(jobs.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(result.threads)
-  for (long i = 0; i < n; ++i) {
-    const Job& job = jobs[static_cast<std::size_t>(i)];
-    try {
-      Scenario s = scenarios[job.scenario];
-      s.world.backend = job.backend;
-      s.seed = job.seed;
-      const RunResult r = runScenario(s, RunRecording{.keepTraces = false, .traceFolder = {}});
-      SweepRun& out = result.runs[static_cast<std::size_t>(i)];
-      out.scenarioIndex = job.scenario;
-      out.scenario = s.name;
-      out.backend = job.backend;
-      out.seed = job.seed;
-      out.total = r.meanTotal(false);
-      out.late = r.meanLate();
-      if (!s.task.testEnvironments.empty()) out.test = r.meanTotal(true);
-      out.lateFromStep = r.episodes.front().late.startStep;
-      out.windows = r.episodes.front().windows;
-      out.wallTimeS = r.wallTimeS;
-    } catch (const std::exception& e) {
-      errors[static_cast<std::size_t>(i)] = options.scenarioPaths[job.scenario] + " (" + std::string(backendName(job.backend)) +
-                                            ", seed " + std::to_string(job.seed) + "): " + e.what();
-    }
-    const long finished = ++done;
-    if (progress) {
+  evolution::parallelBatch(
+      jobs.size(), result.threads,
+      [&](std::size_t i, int) {
+        const Job& job = jobs[i];
+        Scenario s = scenarios[job.scenario];
+        s.world.backend = job.backend;
+        s.seed = job.seed;
+        const RunResult r = runScenario(s, RunRecording{.keepTraces = false, .traceFolder = {}});
+        SweepRun& out = result.runs[i];
+        out.scenarioIndex = job.scenario;
+        out.scenario = s.name;
+        out.backend = job.backend;
+        out.seed = job.seed;
+        out.total = r.meanTotal(false);
+        out.late = r.meanLate();
+        if (!s.task.testEnvironments.empty()) out.test = r.meanTotal(true);
+        out.lateFromStep = r.episodes.front().late.startStep;
+        out.windows = r.episodes.front().windows;
+        out.wallTimeS = r.wallTimeS;
+        const long finished = ++done;
+        if (progress) {
 #pragma omp critical(gnplab_progress)
-      std::fprintf(stderr, "\rgnplab sweep: %ld/%ld runs", finished, n);
-    }
-  }
+          std::fprintf(stderr, "\rgnplab sweep: %ld/%ld runs", finished, n);
+        }
+      },
+      [&](std::size_t i) {
+        const Job& job = jobs[i];
+        return "sweep run failed: " + options.scenarioPaths[job.scenario] + " (" + std::string(backendName(job.backend)) + ", seed " +
+               std::to_string(job.seed) + ")";
+      });
   if (progress) std::fprintf(stderr, "\n");
-  for (const std::string& e : errors) {
-    if (!e.empty()) throw std::runtime_error("sweep run failed: " + e);
-  }
   result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   for (const SweepRun& run : result.runs) {

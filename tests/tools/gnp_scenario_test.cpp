@@ -1,0 +1,137 @@
+// GNP scenarios end to end: the gnp reader's errors, individual files, and that an evolution
+// run chooses an individual that pursues the ball on held-out tests far better than chance.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "tests/support/cli_support.hpp"
+#include "tools/gnplab/evolution_run.hpp"
+#include "tools/scenario/gnp_individual_file.hpp"
+
+namespace gnplab {
+
+using test::fs::path;
+namespace fs = std::filesystem;
+using test::runGnplab;
+
+namespace {
+
+const std::string kScenarios = GNPLAB_SOURCE_DIR "/scenarios/";
+
+std::string errorOf(const std::string& text) {
+  try {
+    (void)parseScenario(text, "s.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// The scenario's text with `evolution.generations` set.
+std::string withGenerations(const std::string& file, int generations) {
+  std::string text = test::readFile(kScenarios + file);
+  const std::string key = "  generations: ";
+  const std::size_t at = text.find(key);
+  text.replace(at, text.find('\n', at) - at, key + std::to_string(generations));
+  return text;
+}
+
+}  // namespace
+
+TEST(GnpScenario, TheNodeListIsCheckedWhereItIsWritten) {
+  const std::string head = "version: 2\ncontroller:\n  type: gnp\n";
+  EXPECT_NE(errorOf(head + "  processing: [{name: a, turn_deg: 5, speed: 1}]\n").find("give exactly one of turn_deg, speed"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "  judgments: [{name: j, input: ball_angle_deg, thresholds: [10, -10]}]\n  processing: [{name: a, turn_deg: 5}]\n")
+                .find("expected ascending thresholds"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "  judgments: [{name: j, input: bogus, thresholds: [0]}]\n  processing: [{name: a, turn_deg: 5}]\n")
+                .find("s.yaml:4:32: error: controller.judgments[0].input: the judgment input 'bogus' is not an observation quantity"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "  sub_nodes: 3\n  processing: [{name: a, turn_deg: 5}, {name: b, speed: 1}]\n").find("more than the 2 functions"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "  processing: [{name: a, turn_deg: 5}, {name: a, speed: 1}]\n").find("two functions are named 'a'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("version: 2\nevolution: {generations: 3}\n").find("the controller must be of type gnp"), std::string::npos);
+  // A processing node may run any controller of the registry.
+  EXPECT_EQ(errorOf(head + "  processing: [{name: chase, controller: {type: chase, speed: 1}, execution_steps: 3}]\n"), "");
+}
+
+TEST(GnpScenario, AnIndividualFileRoundTripsAndAForeignOneIsRefused) {
+  const Scenario s = loadScenario(kScenarios + "sec3_4_gnp_rl.yaml");
+  const gnp::NodeLibrary& lib = *s.controller.gnp->library;
+  Rng rng(9);
+  gnp::Individual ind = gnp::randomIndividual(lib, rng);
+  for (std::size_t i = 0; i < ind.q.size(); ++i) ind.q[i] = 0.1 * static_cast<double>(i) - 1.0 / 3.0;
+  const std::string dir = testing::TempDir();
+  const std::string path = dir + "/gnp_individual.yaml";
+  std::ofstream(path) << gnpIndividualYaml(ind, lib, 123.5);
+  EXPECT_EQ(readGnpIndividual(path, lib), ind) << "connections and values exactly";
+  const Scenario plain = loadScenario(kScenarios + "sec3_4_gnp.yaml");
+  try {
+    (void)readGnpIndividual(path, *plain.controller.gnp->library);
+    ADD_FAILURE() << "an individual of another node list was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("sub_nodes: the node list of this scenario has 1 sub-nodes"), std::string::npos) << e.what();
+  }
+  std::string text = test::readFile(path);
+  text.replace(text.find("functions: [turn_left"), 21, "functions: [jump_left");
+  std::ofstream(path) << text;
+  try {
+    (void)readGnpIndividual(path, lib);
+    ADD_FAILURE() << "a renamed function was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("the node list has 'turn_left' here"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GnpScenario, TheChosenIndividualPursuesFarBetterThanRandomOnes) {
+  const Scenario s = parseScenario(withGenerations("sec3_4_gnp_rl_multi_start.yaml", 40), kScenarios + "ms.yaml");
+  const EvolutionResult r = runEvolution(s, RunRecording{.keepTraces = false, .traceFolder = {}}, {});
+  ASSERT_EQ(r.generations.size(), 40u);
+  EXPECT_GT(r.generations.back().mean, r.generations.front().mean);
+  const MetricValues chosen = r.tested.front().test;
+  // Random individuals of the same node list on the same tests.
+  double randomAngle = 0.0;
+  Rng rng(11);
+  for (int k = 0; k < 5; ++k) {
+    gnp::GnpConfig config = *s.controller.gnp;
+    config.individual = gnp::randomIndividual(*config.library, rng);
+    gnp::GnpController random(config);
+    randomAngle += runController(s, random, RunRecording{.keepTraces = false, .traceFolder = {}}, false).meanTotal(true)[kBallAngleMetric] / 5;
+  }
+  EXPECT_GT(randomAngle, 60.0) << "a random graph does not pursue";
+  EXPECT_LT(chosen[kBallAngleMetric], randomAngle - 30.0) << "chosen " << chosen[kBallAngleMetric] << " deg, random " << randomAngle;
+  for (std::size_t i = 1; i < r.tested.size(); ++i) EXPECT_GE(r.tested.front().score, r.tested[i].score) << "ranked by the test";
+}
+
+class GnpCli : public test::Cli {};
+
+TEST_F(GnpCli, AnEvolutionRunWritesItsNumbersPicturesAndIndividual) {
+  const fs::path scenario = write("gnp.yaml", withGenerations("sec3_4_gnp_rl.yaml", 5));
+  const fs::path out = dir / "o";
+  const test::Result r = runGnplab("run " + scenario.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("generation 5/5"), std::string::npos) << r.output;
+  for (const char* file : {"generations.csv", "fitness.png", "fitness.csv", "individual.yaml", "individual.dot", "individual.png",
+                           "tested_individuals.csv", "trace.png", "test_traces.png", "trace_start.csv", "nodes_start.csv",
+                           "test_trace_random3.csv", "test_nodes_random3.csv", "summary.json", "scenario.resolved.yaml"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  const std::string generations = test::readFile(out / "generations.csv");
+  EXPECT_EQ(std::count(generations.begin(), generations.end(), '\n'), 6) << generations;
+  EXPECT_EQ(generations.substr(0, generations.find('\n')), std::string(kGenerationsCsvHeader));
+  EXPECT_NE(test::readFile(out / "nodes_start.csv").find("step,node,function\n1,"), std::string::npos);
+  EXPECT_NE(test::readFile(out / "tested_individuals.csv").find(",yes\n"), std::string::npos);
+  EXPECT_GT(test::readPng(out / "individual.png").width, 100);
+  // The chosen individual runs again as an ordinary controller, from its file.
+  std::string text = test::readFile(scenario);
+  text.replace(text.find("evolution:"), text.find("run:") - text.find("evolution:"), "");
+  text.replace(text.find("  sub_nodes: 2"), 14, "  sub_nodes: 2\n  individual: " + (out / "individual.yaml").string());
+  const test::Result again = runGnplab("run " + write("again.yaml", text).string() + " --out " + (dir / "again").string() + " --quiet");
+  EXPECT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(test::readFile(dir / "again" / "trace_start.csv"), test::readFile(out / "trace_start.csv"))
+      << "the same individual, the same seed: the same trace";
+}
+
+}  // namespace gnplab
