@@ -24,6 +24,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::optional<std::string> backend;
   std::optional<long> steps;
+  std::optional<int> threads;
   bool quiet = false;
 };
 
@@ -91,6 +92,7 @@ int run(const RunOptions& o) {
   ScenarioOverrides overrides;
   overrides.seed = o.seed;
   overrides.steps = o.steps;
+  overrides.threads = o.threads;
   if (o.backend) overrides.backend = parseBackend(*o.backend);
   const Scenario scenario = loadScenario(o.scenario, overrides);  // nothing is written before this succeeds
   if (!o.quiet) {
@@ -134,6 +136,7 @@ void addRunCommand(CLI::App& app, int& status) {
   cmd->add_option("--backend", options->backend, "override world.backend")->check(CLI::IsMember({"kinematic", "box2d"}));
   cmd->add_option("--steps", options->steps, "override run.steps and every environment's steps")
       ->check(CLI::Range(1L, kMaxSteps));
+  cmd->add_option("--threads", options->threads, "override evolution.threads (results do not depend on it)")->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", options->quiet, "print nothing but errors");
   cmd->footer(R"(Runs the scenario's environments in order (learning carries over), then its held-out test
 environments (measured, never learned from), and writes into DIR:
@@ -145,6 +148,10 @@ environments (measured, never learned from), and writes into DIR:
   windows.csv             per-window metrics, when metrics.window_steps > 0
   windows_ball_angle.png/.csv   plot of mean |angle from ball| per window, and its data
   q_table.yaml            the learned table, when the controller learns
+A scenario with an `evolution` section evolves its GNP controller and writes generations.csv,
+fitness.png/.csv, tested_individuals.csv (the fittest re-tested on the held-out tests, the
+chosen one named), individual.yaml/.dot/.png, and the chosen individual's traces with node
+logs (nodes*.csv: the node in charge at each step).
 DIR is replaced as a whole: the outputs are written into a staging folder beside it and swapped
 into place at the end, so DIR holds one run's complete outputs, never a mixture, and a failed
 or interrupted run leaves the earlier outputs as they were. DIR must be new, empty, or an

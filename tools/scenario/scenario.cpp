@@ -304,6 +304,7 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
   s.output = readOutput(root.map("output"));
   s.render = readRender(root.map("render"));
   if (root.has("evolution")) {
+    if (overrides.threads) root.map("evolution").set("threads", std::to_string(*overrides.threads));
     if (!s.controller.gnp) root.map("controller").fail("type", "evolution evolves a GNP: the controller must be of type gnp");
     if (s.task.testEnvironments.empty()) {
       root.map("task").fail("test_environments", "an evolution run chooses its individual on held-out test environments: give "

@@ -86,6 +86,7 @@ struct ScenarioOverrides {
   std::optional<std::uint64_t> seed;  ///< run.seed
   std::optional<Backend> backend;     ///< world.backend
   std::optional<long> steps;          ///< run.steps and every environment's steps
+  std::optional<int> threads;         ///< evolution.threads (scenarios that evolve)
 };
 
 /// Read and validate a scenario file; throws ConfigError (file:line:column, key, expectation).
