@@ -29,4 +29,12 @@ $G render "$W/sec3_3_2a/trace.csv" "$W/sec3_3_2b/trace.csv" --label "2a RL with 
   --caption "sec3_3 | kinematic | seed 1 | steps 0-400: early learning" --out docs/sec3_3_early_learning.png
 $G run scenarios/sec3_3_fuzzy_rl_moving_ball.yaml --out "$W/sec3_3_moving" --quiet
 cp "$W/sec3_3_moving/trace.png" docs/sec3_3_fuzzy_rl_moving_ball.png
+$G run scenarios/sec3_4_gnp_rl.yaml --out "$W/sec3_4_gnp_rl" --quiet
+cp "$W/sec3_4_gnp_rl/fitness.png" docs/sec3_4_gnp_rl_fitness.png
+cp "$W/sec3_4_gnp_rl/individual.png" docs/sec3_4_gnp_rl_individual.png
+$G run scenarios/sec3_4_gnp_rl_multi_start.yaml --out "$W/sec3_4_multi" --quiet
+$G render "$W/sec3_4_multi/test_trace_random1.csv" "$W/sec3_4_multi/test_trace_random2.csv" \
+  "$W/sec3_4_multi/test_trace_random4.csv" --label random1 --label random2 --label random4 --to 600 --width-px 700 \
+  --caption "GNP-RL, 8 training starts: chosen, held-out, steps 0-600" \
+  --out docs/sec3_4_gnp_rl_multi_start_tests.png
 echo "docs/ figures regenerated" >&2
