@@ -67,7 +67,10 @@ const char* OffscreenContext::rendererName() {
 // LeakSanitizer reads this at exit, so a sanitizer build of any gnplab program is usable as it
 // is, with no LSAN_OPTIONS. (It lives here because this file is linked into every program that
 // can create an OSMesa context.) Mesa's OSMesa keeps its framebuffers in a process-wide list
-// that OSMesaDestroyContext never frees (Mesa 22.3, even after unbinding): not gnplab's leak.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+// that OSMesaDestroyContext never frees (Mesa 22.3, even after unbinding); Graphviz 2.42's text
+// layout keeps fontconfig's caches and some label memory after gvFreeContext: not gnplab's leaks.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\nleak:libgvc.so\nleak:libcgraph.so\nleak:libfontconfig.so\nleak:libgvplugin\n";
+}
 extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
 #endif
