@@ -21,10 +21,12 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
   std::uint64_t e = 0;
   for (const Environment& env : m_problem.task.environments) {
     w.world->reset(env.start);
-    w.controller.reset(deriveSeed(runSeed, {generation, index, e++}));
+    const std::uint64_t seed = deriveSeed(runSeed, {generation, index, e++});
+    w.controller.reset(seed);
+    Rng placement(deriveSeed(seed, {0xba11}));
     fitness.begin(observe(w.world->state(), w.world->field()), env.steps);
     const EpisodeEnd end = runEpisode(*w.world, w.controller, env.steps, m_problem.task.reward, m_problem.task.termination,
-                                      [&](const StepView& v) { fitness.add(v.after); });
+                                      m_problem.task.ballPlacement, placement, [&](const StepView& v) { fitness.add(v.after); });
     w.steps += end.steps;
     total += fitness.fitness();
   }

@@ -49,6 +49,9 @@ task:
     - {rule: too_far_from_ball}
   environments:
     - {name: start, robot: {x: 110, y: 90, heading_deg: 90, speed: 1}, ball: {x: 60, y: 150}, steps: 200}
+  # A test runs 2000 steps; each time the robot reaches the ball it is put at rest somewhere
+  # new, so a test measures approach after approach (training episodes end at the ball).
+  ball_placement: {rule: when_reached}
   random_test_environments: {count: 10, seed: 7, steps: 2000}
 evolution:
   generations: 200

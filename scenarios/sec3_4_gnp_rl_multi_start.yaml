@@ -32,6 +32,9 @@ task:
   termination:
     - {rule: ball_reached}
   random_environments: {count: 8, seed: 3, steps: 200}   # robot at rest, anywhere; ball at rest
+  # A test runs 2000 steps; each time the robot reaches the ball it is put at rest somewhere
+  # new, so a test measures approach after approach (training episodes end at the ball).
+  ball_placement: {rule: when_reached}
   random_test_environments: {count: 10, seed: 7, steps: 2000}
 evolution:
   generations: 200

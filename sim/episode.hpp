@@ -4,6 +4,7 @@
 /// nothing here allocates.
 #include <utility>
 
+#include "sim/ball_placement.hpp"
 #include "sim/observation.hpp"
 #include "sim/reward.hpp"
 #include "sim/sensors.hpp"
@@ -33,10 +34,12 @@ struct EpisodeEnd {
 /// Run at most `steps` steps from the world's current state. Agent: `WheelCommand
 /// act(const Observation&)` and, when a reward function is given, `void learn(const
 /// Transition&)` after every step: the step where the rule fires is `terminated`, the last
-/// step of the limit `truncated`. Sink: callable with a StepView.
+/// step of the limit `truncated`. Sink: callable with a StepView. After the sink, the ball
+/// placement rule may put the ball somewhere new (drawing from `rng`); the agent then acts on
+/// what it observes there.
 template <class Agent, class Sink>
-EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFunction& reward,
-                      const TerminationRule& termination, Sink&& sink) {
+EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFunction& reward, const TerminationRule& termination,
+                      const BallPlacementRule& placement, Rng& rng, Sink&& sink) {
   Observation before = observe(world.state(), world.field());
   for (long t = 0; t < steps; ++t) {
     const WheelCommand command = agent.act(before);
@@ -50,8 +53,22 @@ EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFuncti
     sink(StepView{before, command, after, world.state(), r, terminated});
     if (terminated) return {t + 1, true};
     before = after;
+    if (placement.kind != BallPlacementKind::None) {
+      if (const auto ball = placement(after, world.field(), rng)) {
+        world.placeBall(*ball, Eigen::Vector2d::Zero());
+        before = observe(world.state(), world.field());
+      }
+    }
   }
   return {steps, false};
+}
+
+/// The same without a ball placement rule.
+template <class Agent, class Sink>
+EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFunction& reward,
+                      const TerminationRule& termination, Sink&& sink) {
+  Rng unused(0);
+  return runEpisode(world, agent, steps, reward, termination, BallPlacementRule{}, unused, std::forward<Sink>(sink));
 }
 
 /// An episode that runs to its step limit.

@@ -76,6 +76,9 @@ struct PartRow {
   int part;
 };
 
+/// The seed path tag of an episode's ball placements (its own stream of the episode seed).
+constexpr std::uint64_t kBallPlacementStream = 0xba11;
+
 /// The files an episode streams: its trace and, for a controller made of parts, its node log.
 struct EpisodeFiles {
   std::filesystem::path trace;
@@ -118,7 +121,8 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
   out.environment = env.name;
   out.test = test;
   try {
-    out.end = runEpisode(world, controller, env.steps, reward, termination, [&](const StepView& v) {
+    Rng placementRng(deriveSeed(seed, {kBallPlacementStream}));
+    out.end = runEpisode(world, controller, env.steps, reward, termination, scenario.task.ballPlacement, placementRng, [&](const StepView& v) {
       record(v.state, v.command);
       metrics.add(v.after, v.state);
       if (nodes) nodes->add({v.state.step, controller.partInCharge()});

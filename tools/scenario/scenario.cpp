@@ -142,11 +142,20 @@ TaskConfig readTask(const ConfigNode& root, int version, const Field& f, long de
   t.reward.kind = task.choice("reward", RewardKind::None, kRewardNames);
   t.testReward = task.flag("test_reward", t.testReward);
   if (version < 2) {
-    for (const char* key : {"environments", "random_environments", "termination", "test_environments", "random_test_environments"}) {
+    for (const char* key : {"environments", "random_environments", "termination", "ball_placement", "test_environments",
+                            "random_test_environments"}) {
       if (task.has(key)) task.fail(key, "needs scenario format version 2 (write 'version: 2')");
     }
   }
   t.termination = readTermination(task);
+  if (task.has("ball_placement")) {
+    const ConfigNode b = task.map("ball_placement");
+    b.require("rule");
+    t.ballPlacement.kind = b.choice("rule", t.ballPlacement.kind, kBallPlacementNames);
+    t.ballPlacement.reachDistanceCm = b.number("distance_cm", t.ballPlacement.reachDistanceCm, 0.0, 1e6);
+    t.ballPlacement.minSeparationCm = b.number("min_separation_cm", t.ballPlacement.minSeparationCm, 0.0, 1e6);
+    b.finish();
+  }
   t.environments = readEnvironmentList(task, "environments", f, "env", defaultSteps, overrides);
   const auto readRandom = [&](std::string_view key, std::string_view prefix, std::vector<Environment>& into) {
     if (!task.has(key)) return;

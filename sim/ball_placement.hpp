@@ -1,0 +1,41 @@
+#pragma once
+/// Task rules that put the ball somewhere new during an episode: a pursuit test that re-places
+/// the ball each time the robot reaches it measures approach after approach (speed control
+/// included) instead of a robot pinning the ball against a wall for most of the run.
+#include <Eigen/Core>
+#include <optional>
+
+#include "sim/enum_names.hpp"
+#include "sim/field.hpp"
+#include "sim/observation.hpp"
+#include "sim/random.hpp"
+#include "sim/termination.hpp"
+
+namespace gnplab {
+
+enum class BallPlacementKind {
+  None,         ///< the ball goes where the physics takes it
+  WhenReached,  ///< when the robot reaches it, the ball is put at rest at a random place
+};
+inline constexpr std::array<EnumName<BallPlacementKind>, 2> kBallPlacementNames{
+    {{BallPlacementKind::None, "none"}, {BallPlacementKind::WhenReached, "when_reached"}}};
+
+/// A ball position drawn uniformly on the pitch at least `minSeparationCm` from `robot`
+/// (rejection sampling; a pitch too small for that takes the last draw).
+Eigen::Vector2d randomBallPosition(const Field& field, const Eigen::Vector2d& robot, double minSeparationCm, Rng& rng);
+
+struct BallPlacementRule {
+  BallPlacementKind kind = BallPlacementKind::None;
+  double reachDistanceCm = kReachDistanceCm;  ///< WhenReached: the ball centre within this
+  double minSeparationCm = 20.0;              ///< the new place is at least this far from the robot
+
+  /// The ball's new place after a step, if the rule fires.
+  std::optional<Eigen::Vector2d> operator()(const Observation& after, const Field& field, Rng& rng) const {
+    if (kind == BallPlacementKind::WhenReached && after.ballDistanceCm <= reachDistanceCm) {
+      return randomBallPosition(field, after.robotPosition, minSeparationCm, rng);
+    }
+    return std::nullopt;
+  }
+};
+
+}  // namespace gnplab

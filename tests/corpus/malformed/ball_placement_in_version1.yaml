@@ -1,0 +1,3 @@
+version: 1
+task:
+  ball_placement: {rule: when_reached}

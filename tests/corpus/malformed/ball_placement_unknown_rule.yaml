@@ -1,0 +1,3 @@
+version: 2
+task:
+  ball_placement: {rule: teleport}
