@@ -7,7 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <regex>
+#include <cctype>
 #include <string>
 
 #include "tests/support/cli_support.hpp"
@@ -25,6 +25,30 @@ pid_t deadPid() {
   if (pid == 0) ::_exit(0);
   ::waitpid(pid, nullptr, 0);
   return pid;
+}
+
+/// True if `text` starts with "PATH:LINE:COLUMN: error: " and a word. (No std::regex: GCC 12
+/// warns falsely inside <regex> in sanitizer builds.)
+bool startsLocated(const std::string& text, const std::string& path) {
+  if (text.rfind(path + ":", 0) != 0) return false;
+  std::size_t i = path.size() + 1;
+  for (int field = 0; field < 2; ++field) {
+    const std::size_t digits = i;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+    if (i == digits || i >= text.size() || text[i] != ':') return false;
+    ++i;
+  }
+  const std::string error = " error: ";
+  return text.compare(i, error.size(), error) == 0 && i + error.size() < text.size() && text[i + error.size()] != ' ';
+}
+
+/// The number after "seed: " in a text, or "" if there is none.
+std::string seedIn(const std::string& text) {
+  const std::size_t at = text.find("seed: ");
+  if (at == std::string::npos) return "";
+  std::size_t end = at + 6;
+  while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+  return text.substr(at + 6, end - at - 6);
 }
 
 /// The files in a folder, hidden ones included.
@@ -48,9 +72,7 @@ TEST_F(Cli, EveryMalformedCorpusFileIsRefusedWithALocatedError) {
     const fs::path out = dir / "out";
     const Result r = runGnplab("run " + path + " --out " + out.string(), 30);
     EXPECT_EQ(r.status, 2) << path << "\n" << r.output;
-    const std::regex located("^" + std::regex_replace(path, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
-                             R"(:[0-9]+:[0-9]+: error: \S)");
-    EXPECT_TRUE(std::regex_search(r.output, located)) << r.output;
+    EXPECT_TRUE(startsLocated(r.output, path)) << r.output;
     EXPECT_FALSE(fs::exists(out)) << path;
     EXPECT_EQ(listing(dir), std::vector<std::string>{}) << path << ": a staging folder was left";
   }
@@ -119,15 +141,11 @@ TEST_F(Cli, ConcurrentRunsIntoOneFolderLeaveOneCompleteSet) {
   ASSERT_EQ(std::system((commands + "wait").c_str()), 0);
   // Whichever run finished last, every file in the folder is from that run.
   const std::string resolved = readFile(out / "scenario.resolved.yaml");
-  const std::smatch seed = [&] {
-    std::smatch m;
-    std::regex_search(resolved, m, std::regex(R"(seed: ([0-9]+))"));
-    return m;
-  }();
-  ASSERT_EQ(seed.size(), 2u);
-  EXPECT_NE(readFile(out / "summary.json").find("\"seed\": " + seed[1].str()), std::string::npos);
+  const std::string seed = seedIn(resolved);
+  ASSERT_FALSE(seed.empty()) << resolved;
+  EXPECT_NE(readFile(out / "summary.json").find("\"seed\": " + seed), std::string::npos);
   const fs::path alone = dir / "alone";
-  ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + alone.string() + " --steps 1100 --quiet --seed " + seed[1].str()).status, 0);
+  ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + alone.string() + " --steps 1100 --quiet --seed " + seed).status, 0);
   for (const char* file : {"trace.csv", "windows.csv", "q_table.yaml"}) {
     EXPECT_EQ(readFile(out / file), readFile(alone / file)) << file;
   }
