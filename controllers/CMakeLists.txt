@@ -12,6 +12,7 @@ add_library(gnplab_controllers
   gnp/individual.cpp
   gnp/node_library.cpp
   rl/eligibility_traces.cpp
+  rl/fuzzy_state_space.cpp
   rl/policy.cpp
   rl/td_learner.cpp
 )

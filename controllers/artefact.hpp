@@ -10,8 +10,8 @@ namespace gnplab {
 /// A learned Q-table (tools/scenario/q_table_file.hpp writes it as gnplab-q-table YAML).
 struct QTableArtefact {
   std::string algorithm;            ///< the TD algorithm's scenario name
-  std::string stateVariable;        ///< the observation quantity the states fuzzify
-  std::vector<std::string> states;  ///< the state variable's term names, one row each
+  std::vector<std::string> stateVariables;  ///< the observation quantities the states fuzzify
+  std::vector<std::string> states;  ///< each state's term names ("NEAR.PL.ZE"), one row each
   std::vector<double> actionsDeg;   ///< heading change of each action, one column each
   std::vector<double> q;            ///< row-major: q[state · actions + action]
 };

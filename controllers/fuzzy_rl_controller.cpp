@@ -6,17 +6,17 @@ namespace gnplab {
 
 namespace {
 
-TdLearner makeLearner(const FuzzyRlConfig& p) {
-  if (!p.state) throw std::invalid_argument("a Fuzzy-RL controller needs a state variable");
+TdLearner makeLearner(const FuzzyRlConfig& p, const FuzzyStateSpace& space) {
   if (p.actionsDeg.empty()) throw std::invalid_argument("a Fuzzy-RL controller needs at least one action");
-  TdLearner learner(p.state->size(), static_cast<int>(p.actionsDeg.size()), p.td);
+  TdLearner learner(space.size(), static_cast<int>(p.actionsDeg.size()), p.td);
   if (p.initialTable) learner.setTable(*p.initialTable);
   return learner;
 }
 
 }  // namespace
 
-FuzzyRlController::FuzzyRlController(FuzzyRlConfig params) : m_params(std::move(params)), m_learner(makeLearner(m_params)) {}
+FuzzyRlController::FuzzyRlController(FuzzyRlConfig params)
+    : m_params(std::move(params)), m_space(m_params.state, m_params.stateAnd), m_learner(makeLearner(m_params, m_space)) {}
 
 void FuzzyRlController::reset(std::uint64_t seed) {
   m_rng.reseed(deriveSeed(seed, {0x66727ULL}));  // the controller's own stream of the run seed
@@ -24,13 +24,9 @@ void FuzzyRlController::reset(std::uint64_t seed) {
   m_chosen = false;
 }
 
-int FuzzyRlController::mainState(const Observation& o, std::array<double, LinguisticVariable::kMaxTerms>& degrees) const {
-  return m_params.state->strongestTerm(observationValue(o, m_params.source), degrees);
-}
-
 WheelCommand FuzzyRlController::act(const Observation& observation) {
-  std::array<double, LinguisticVariable::kMaxTerms> degrees{};
-  const int s = mainState(observation, degrees);
+  FuzzyStateSpace::Degrees degrees{};
+  const int s = m_space.fuzzify(observation, degrees);
   if (!m_chosen || s != m_state) {
     m_state = s;
     m_action = selectAction(m_learner.row(s), m_params.policy, m_rng);
@@ -39,13 +35,11 @@ WheelCommand FuzzyRlController::act(const Observation& observation) {
   double turn = m_params.actionsDeg[static_cast<std::size_t>(m_action)];
   if (m_params.mode == FuzzyRlMode::FuzzyRl) {
     double num = 0.0, den = 0.0;
-    for (int i = 0; i < m_params.state->size(); ++i) {
-      const double mu = degrees[static_cast<std::size_t>(i)];
-      if (mu <= 0.0) continue;
-      const int a = i == s ? m_action : greedyAction(m_learner.row(i), m_rng);
+    m_space.forEachFiring(degrees, [&](int state, double mu) {
+      const int a = state == s ? m_action : greedyAction(m_learner.row(state), m_rng);
       num += mu * m_params.actionsDeg[static_cast<std::size_t>(a)];
       den += mu;
-    }
+    });
     if (den > 0.0) turn = num / den;
   }
   m_lastTurn = turn;
@@ -56,8 +50,8 @@ std::vector<Artefact> FuzzyRlController::artefacts() const {
   if (!m_params.learn) return {};
   QTableArtefact table;
   table.algorithm = tdAlgorithmName(m_params.td.algorithm);
-  table.stateVariable = m_params.state->name();
-  for (const FuzzyTerm& t : m_params.state->terms()) table.states.push_back(t.name);
+  table.stateVariables = m_space.variableNames();
+  for (int s = 0; s < m_space.size(); ++s) table.states.push_back(m_space.stateName(s));
   table.actionsDeg = m_params.actionsDeg;
   for (int s = 0; s < m_learner.states(); ++s) {
     const auto row = m_learner.row(s);
@@ -68,8 +62,8 @@ std::vector<Artefact> FuzzyRlController::artefacts() const {
 
 void FuzzyRlController::learn(const Transition& t) {
   if (!m_params.learn) return;
-  std::array<double, LinguisticVariable::kMaxTerms> degrees{};
-  const int next = mainState(t.after, degrees);
+  FuzzyStateSpace::Degrees degrees{};
+  const int next = m_space.fuzzify(t.after, degrees);
   const int nextAction = t.terminated ? 0 : selectAction(m_learner.row(next), m_params.policy, m_rng);
   m_learner.update(m_state, m_action, t.reward, next, nextAction, t.terminated);
   if (t.terminated || t.truncated) {

@@ -1,5 +1,6 @@
 #pragma once
-/// Learning ball pursuit with a fuzzified input (SPEC §3.2, §3.3):
+/// Learning ball pursuit with a fuzzified input (SPEC §3.2, §3.3), over one input variable or
+/// several (SPEC §5: the states are the combinations of one term of each, FuzzyStateSpace):
 ///  - Algorithm 2a, RL with fuzzified input: the state is the fuzzy set of largest degree;
 ///    its ε-greedy action is applied as is.
 ///  - Algorithm 2b, Fuzzy-RL: every set with a non-zero degree proposes an action — the main
@@ -11,6 +12,7 @@
 
 #include "controllers/controller.hpp"
 #include "controllers/fuzzy/linguistic_variable.hpp"
+#include "controllers/rl/fuzzy_state_space.hpp"
 #include "controllers/rl/policy.hpp"
 #include "controllers/rl/td_learner.hpp"
 #include "sim/observation_source.hpp"
@@ -27,8 +29,8 @@ inline constexpr std::array<EnumName<FuzzyRlMode>, 2> kFuzzyRlModeNames{
 
 struct FuzzyRlConfig {
   FuzzyRlMode mode = FuzzyRlMode::FuzzyRl;
-  std::optional<LinguisticVariable> state;                  ///< the fuzzified input; its terms are the states
-  ObservationSource source = ObservationSource::BallAngle;  ///< what the input reads
+  std::vector<FuzzyStateInput> state;  ///< the fuzzified inputs; the combinations of their terms are the states
+  FuzzyAnd stateAnd = FuzzyAnd::Minimum;  ///< a combination's firing degree: the AND of its terms' degrees
   std::vector<double> actionsDeg{0, 1, -1, 5, -5, 25, -25}; ///< heading changes, degrees/step (SPEC §1.2)
   double speed = 0.6;                                       ///< constant forward speed, cm/step (§3.3.3)
   TdConfig td;
@@ -40,8 +42,8 @@ struct FuzzyRlConfig {
 
 class FuzzyRlController final : public Controller {
  public:
-  /// Throws std::invalid_argument without a state variable, without actions, or with an
-  /// initial table of the wrong size.
+  /// Throws std::invalid_argument without a state input, without actions, or with an initial
+  /// table of the wrong size.
   explicit FuzzyRlController(FuzzyRlConfig params);
 
   /// New episode: the policy's generator is reseeded and the traces cleared; the table is kept.
@@ -54,14 +56,14 @@ class FuzzyRlController final : public Controller {
   std::vector<Artefact> artefacts() const override;
 
   const TdLearner& learner() const { return m_learner; }
+  const FuzzyStateSpace& stateSpace() const { return m_space; }
   const FuzzyRlConfig& params() const { return m_params; }
   /// The heading change (degrees) the last act() commanded.
   double lastTurnDeg() const { return m_lastTurn; }
 
  private:
-  int mainState(const Observation& o, std::array<double, LinguisticVariable::kMaxTerms>& degrees) const;
-
   FuzzyRlConfig m_params;
+  FuzzyStateSpace m_space;
   TdLearner m_learner;
   Rng m_rng;
   int m_state = 0;          ///< the main state of the pending step

@@ -13,10 +13,16 @@ enum class RewardKind {
   None,        ///< no reward: controllers do not learn
   BallPursuit, ///< SPEC §3.1 (Pseudo code 7, Appendix A)
   GnpBallPursuit, ///< SPEC §4.1 (Pseudo code 8): GNP-RL's reward in §3.4
+  WallAvoidancePursuit, ///< SPEC §5 (Pseudo code 9): ball pursuit away from walls, turning away near one
 };
 
-inline constexpr std::array<EnumName<RewardKind>, 3> kRewardNames{
-    {{RewardKind::None, "none"}, {RewardKind::BallPursuit, "ball_pursuit"}, {RewardKind::GnpBallPursuit, "gnp_ball_pursuit"}}};
+inline constexpr std::array<EnumName<RewardKind>, 4> kRewardNames{{{RewardKind::None, "none"},
+                                                                   {RewardKind::BallPursuit, "ball_pursuit"},
+                                                                   {RewardKind::GnpBallPursuit, "gnp_ball_pursuit"},
+                                                                   {RewardKind::WallAvoidancePursuit, "wall_avoidance_pursuit"}}};
+
+/// Pseudo code 9's "near a wall": closer than this to the nearest wall, cm (SPEC §5).
+inline constexpr double kWallNearCm = 15.0;
 
 /// The bonus of Pseudo code 8 for reaching the ball [ours: its size, a few good steps' worth].
 inline constexpr double kReachBonus = 50.0;
@@ -40,6 +46,19 @@ constexpr double gnpBallPursuitReward(const Observation& before, const Observati
   return turn + (after.ballDistanceCm <= kReachDistanceCm ? kReachBonus : 0.0);
 }
 
+/// SPEC §5 (Pseudo code 9), branching on the state the step started from: far from the nearest
+/// wall (≥ kWallNearCm) or heading away from it (|angle from wall| ≥ 90°), the ball-pursuit
+/// reward of §3.1; near it and heading towards it, r = 30·(1 − |old|/|new|) when the |angle
+/// from that wall| grew but stays below 90°, 10 when it reached 90° or more (turned away), else 0.
+constexpr double wallAvoidancePursuitReward(const Observation& before, const Observation& after) {
+  const double oldAbs = before.wallAngleDeg < 0 ? -before.wallAngleDeg : before.wallAngleDeg;
+  if (before.wallDistanceCm >= kWallNearCm || oldAbs >= 90.0) return ballPursuitReward(before.ballAngleDeg, after.ballAngleDeg);
+  const double next = after.wallAngle(before.nearestWall);  // the same wall, after the step
+  const double newAbs = next < 0 ? -next : next;
+  if (newAbs >= 90.0) return 10.0;
+  return newAbs > oldAbs ? 30.0 * (1.0 - oldAbs / newAbs) : 0.0;
+}
+
 struct RewardFunction {
   RewardKind kind = RewardKind::None;
 
@@ -49,12 +68,13 @@ struct RewardFunction {
       case RewardKind::None: return 0.0;
       case RewardKind::BallPursuit: return ballPursuitReward(before.ballAngleDeg, after.ballAngleDeg);
       case RewardKind::GnpBallPursuit: return gnpBallPursuitReward(before, after);
+      case RewardKind::WallAvoidancePursuit: return wallAvoidancePursuitReward(before, after);
     }
     return 0.0;
   }
 };
 
-/// "none", "ball_pursuit", "gnp_ball_pursuit".
+/// "none", "ball_pursuit", "gnp_ball_pursuit", "wall_avoidance_pursuit".
 constexpr std::string_view rewardName(RewardKind kind) { return enumName(kRewardNames, kind); }
 
 }  // namespace gnplab

@@ -23,7 +23,7 @@ FuzzyRlConfig greedyWithTable(FuzzyRlMode mode, const std::vector<std::pair<int,
   FuzzyRlConfig p = fuzzyRlConfig();
   p.mode = mode;
   p.policy.kind = PolicyKind::Greedy;
-  std::vector<double> q(static_cast<std::size_t>(p.state->size()) * p.actionsDeg.size(), 0.0);
+  std::vector<double> q(static_cast<std::size_t>(p.state.front().variable.size()) * p.actionsDeg.size(), 0.0);
   for (const auto& [state, action] : bestActions) q[static_cast<std::size_t>(state) * p.actionsDeg.size() + static_cast<std::size_t>(action)] = 1.0;
   p.initialTable = q;
   return p;
@@ -130,6 +130,60 @@ TEST(FuzzyRl, LearnsBallPursuitAndBeatsRlWithFuzzifiedInput) {
   }
   EXPECT_LT(lateFuzzyRl, 15.0);
   EXPECT_LT(lateFuzzyRl, lateFuzzified);
+}
+
+TEST(FuzzyRlStates, ChapterFourHas105StatesNumberedAsTable4_1) {
+  const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch4_fuzzy_rl_walls.yaml");
+  const auto c = test::makeControllerAs<FuzzyRlController>(s);
+  const FuzzyStateSpace& space = c->stateSpace();
+  ASSERT_EQ(space.size(), 105);
+  EXPECT_EQ(c->learner().states(), 105);
+  const char* distance[] = {"NEAR", "MEDIUM", "FAR"};
+  const char* wall[] = {"PL", "PM", "SMALL", "NM", "NL"};
+  const char* ball[] = {"PL", "PM", "PS", "ZE", "NS", "NM", "NL"};
+  for (int d = 0; d < 3; ++d) {
+    for (int w = 0; w < 5; ++w) {
+      for (int b = 0; b < 7; ++b) {
+        const int id = space.stateOf({d, w, b});
+        EXPECT_EQ(id, d * 35 + w * 7 + b);
+        EXPECT_EQ(space.stateName(id), std::string(distance[d]) + "." + wall[w] + "." + ball[b]);
+      }
+    }
+  }
+  // 5 cm from the wall, heading at it, the ball dead ahead: NEAR.SMALL.ZE = 0·35 + 2·7 + 3.
+  Observation o;
+  o.wallDistanceCm = 5;
+  o.wallAngleDeg = 0;
+  o.ballAngleDeg = 0;
+  FuzzyStateSpace::Degrees degrees{};
+  EXPECT_EQ(space.fuzzify(o, degrees), 17);
+  // Between sets on two inputs: four combinations fire, each with min(0.5, 1, 0.5) = 0.5.
+  o.wallDistanceCm = 15;  // NEAR 0.5, MEDIUM 0.5
+  o.ballAngleDeg = 7.5;   // ZE 0.5, PS 0.5
+  space.fuzzify(o, degrees);
+  std::vector<std::pair<int, double>> firing;
+  space.forEachFiring(degrees, [&](int state, double mu) { firing.emplace_back(state, mu); });
+  const std::vector<std::pair<int, double>> expected{{0 * 35 + 2 * 7 + 2, 0.5}, {0 * 35 + 2 * 7 + 3, 0.5}, {1 * 35 + 2 * 7 + 2, 0.5}, {1 * 35 + 2 * 7 + 3, 0.5}};
+  EXPECT_EQ(firing, expected);
+}
+
+TEST(FuzzyRlStates, ProductAndAndOneInputAreCasesOfTheSameCode) {
+  const LinguisticVariable v("ball_angle_deg", -180, 180, {{"L", {MembershipShape::LeftShoulder, {-10, 10, 0, 0}}},
+                                                           {"R", {MembershipShape::RightShoulder, {-10, 10, 0, 0}}}});
+  const FuzzyStateSpace one({{v, ObservationSource::BallAngle}});
+  const FuzzyStateSpace two({{v, ObservationSource::BallAngle}, {v, ObservationSource::WallAngle}}, FuzzyAnd::Product);
+  Observation o;
+  o.ballAngleDeg = -5;  // L 0.75, R 0.25
+  o.wallAngleDeg = 5;   // L 0.25, R 0.75
+  FuzzyStateSpace::Degrees d{};
+  EXPECT_EQ(one.fuzzify(o, d), 0);
+  double total = 0.0;
+  one.forEachFiring(d, [&](int, double mu) { total += mu; });
+  EXPECT_DOUBLE_EQ(total, 1.0);
+  EXPECT_EQ(two.fuzzify(o, d), 1) << "L for the ball, R for the wall: 0·2 + 1";
+  std::vector<double> mus;
+  two.forEachFiring(d, [&](int, double mu) { mus.push_back(mu); });
+  EXPECT_EQ(mus, (std::vector<double>{0.75 * 0.25, 0.75 * 0.75, 0.25 * 0.25, 0.25 * 0.75}));
 }
 
 }  // namespace gnplab

@@ -47,4 +47,32 @@ TEST(BallPlacement, AReachedBallIsPutSomewhereNewAndTheRobotGoesAfterIt) {
   }
 }
 
+TEST(BallPlacement, TheWallBandRulePutsALeavingBallBackIntoTheBand) {
+  Field f;
+  BallPlacementRule rule;
+  rule.kind = BallPlacementKind::WallBand;
+  rule.bandCm = 20;
+  Rng rng(5);
+  Observation o;
+  o.robotPosition = {110, 90};
+  o.ballPosition = {30, 150};  // 30 cm from Wall 1 and Wall 4: outside the band
+  int perWall[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 2000; ++i) {
+    const auto p = rule(o, f, rng);
+    ASSERT_TRUE(p.has_value());
+    const double d = distanceToNearestWall(f, *p);
+    EXPECT_GE(d, f.ballRadiusCm() - 1e-12);
+    EXPECT_LE(d, 20.0 + 1e-12);
+    EXPECT_GE(((*p) - o.robotPosition).norm(), rule.minSeparationCm);
+    int nearest = 0;
+    for (int w = 1; w < 4; ++w) {
+      if (f.wallDistance(kWalls[static_cast<std::size_t>(w)], *p) < f.wallDistance(kWalls[static_cast<std::size_t>(nearest)], *p)) nearest = w;
+    }
+    ++perWall[nearest];
+  }
+  for (int w = 0; w < 4; ++w) EXPECT_GT(perWall[w], 300) << "every wall's band is used, wall " << w + 1;
+  o.ballPosition = {10, 150};  // in the band: left alone
+  EXPECT_FALSE(rule(o, f, rng).has_value());
+}
+
 }  // namespace gnplab

@@ -73,6 +73,7 @@ TEST(InnerLoop, FuzzyPursuitStepsAllocateNothing) {
 TEST(InnerLoop, LearningFuzzyRlStepsAllocateNothing) {
   EXPECT_EQ(allocationsDuringEpisode("sec3_3_fuzzy_rl.yaml", 3000), 0);
   EXPECT_EQ(allocationsDuringEpisode("sec3_3_rl_fuzzified_input.yaml", 3000), 0);
+  EXPECT_EQ(allocationsDuringEpisode("ch4_fuzzy_rl_walls.yaml", 3000), 0) << "three inputs, 105 states";
 }
 
 TEST(InnerLoop, ChaseStepsAllocateNothing) { EXPECT_EQ(allocationsDuringEpisode("default.yaml", 3000), 0); }

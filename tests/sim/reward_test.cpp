@@ -29,4 +29,41 @@ TEST(BallPursuitReward, PseudoCode7) {
   EXPECT_FALSE(parseEnum(kRewardNames, "fitness"));
 }
 
+TEST(WallAvoidancePursuitReward, EachBranchOfPseudoCode9) {
+  Observation before, after;
+  before.nearestWall = Wall::Top;
+  before.ballAngleDeg = -90;
+  after.ballAngleDeg = -45;  // the pursuit reward would be 15
+  const auto set = [](Observation& o, double wallDistance, double wallAngle) {
+    o.wallDistanceCm = wallDistance;
+    o.wallAngleDeg = wallAngle;
+    o.wallAnglesDeg[static_cast<int>(Wall::Top)] = wallAngle;
+  };
+  // Far from the wall: the ball-pursuit reward of §3.1, whatever the wall angle does.
+  set(before, 40, 10);
+  set(after, 39, 5);
+  EXPECT_DOUBLE_EQ(wallAvoidancePursuitReward(before, after), 15.0);
+  // Near the wall but heading away from it (|angle| >= 90): pursuit again.
+  set(before, 10, 120);
+  set(after, 9, 100);
+  EXPECT_DOUBLE_EQ(wallAvoidancePursuitReward(before, after), 15.0);
+  // Near and heading towards it: turning away (|angle| grows below 90) earns 30·(1 − old/new).
+  set(before, 10, -20);
+  set(after, 10, -40);
+  EXPECT_DOUBLE_EQ(wallAvoidancePursuitReward(before, after), 30.0 * (1.0 - 20.0 / 40.0));
+  // ... turning to 90° or more earns 10 ...
+  set(after, 11, 95);
+  EXPECT_DOUBLE_EQ(wallAvoidancePursuitReward(before, after), 10.0);
+  // ... and turning further into it earns nothing, however the ball angle changed.
+  set(after, 9, -10);
+  EXPECT_DOUBLE_EQ(wallAvoidancePursuitReward(before, after), 0.0);
+  // The branch is taken on the wall the step started near: after the step another wall may be
+  // nearest, but the angle is read from the same one.
+  set(after, 9, -10);
+  after.nearestWall = Wall::Left;
+  after.wallAnglesDeg[static_cast<int>(Wall::Top)] = -60;
+  EXPECT_DOUBLE_EQ(wallAvoidancePursuitReward(before, after), 30.0 * (1.0 - 20.0 / 60.0));
+  EXPECT_EQ(parseEnum(kRewardNames, "wall_avoidance_pursuit"), RewardKind::WallAvoidancePursuit);
+}
+
 }  // namespace gnplab

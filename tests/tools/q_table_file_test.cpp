@@ -103,6 +103,33 @@ TEST(QTableFile, AMismatchedTableIsALocatedError) {
   fs::remove_all(dir);
 }
 
+TEST(QTableFile, AMultiInputTableRoundTripsAndNamesItsInputs) {
+  const fs::path dir = tempDir("multi");
+  const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch4_fuzzy_rl_walls.yaml");
+  const auto world = makeWorld(s.world);
+  const auto learner = test::makeControllerAs<FuzzyRlController>(s);
+  world->reset(test::firstStart(s));
+  learner->reset(s.seed);
+  runEpisode(*world, *learner, 2000, s.task.reward, [](const StepView&) {});
+  const std::string yaml = qTableYaml(std::get<QTableArtefact>(learner->artefacts().front().content));
+  EXPECT_NE(yaml.find("state_variables: [wall_distance_cm, wall_angle_deg, ball_angle_deg]"), std::string::npos);
+  EXPECT_NE(yaml.find("\"NEAR.SMALL.ZE\""), std::string::npos);
+  std::ofstream(dir / "q.yaml") << yaml;
+  EXPECT_EQ(readQTable((dir / "q.yaml").string(), learner->params()), learner->learner().table());
+  // A chapter 3 controller (one input) refuses it, naming both sides.
+  const auto one = test::makeControllerAs<FuzzyRlController>(loadScenario(kScenario));
+  try {
+    (void)readQTable((dir / "q.yaml").string(), one->params());
+    ADD_FAILURE() << "a 105-state table loaded into a 7-state controller";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("the table's states fuzzify 'wall_distance_cm', 'wall_angle_deg', 'ball_angle_deg', "
+                                         "the controller's 'ball_angle_deg'"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Sweep, ResultsDoNotDependOnTheThreadCount) {
   SweepConfig options;
   options.scenarioPaths = {kScenario};

@@ -68,14 +68,28 @@ ControllerConfig readFuzzyRl(const ConfigNode& n, const ControllerContext& ctx) 
   FuzzyRlConfig p;
   p.wheelSeparationCm = f.wheelSeparationCm;
   p.mode = n.choice("mode", p.mode, kFuzzyRlModeNames);
-  n.require("state");
-  const ConfigNode stateNode = n.map("state");
-  p.state = readLinguisticVariable(stateNode);
-  try {
-    p.source = requireObservationSource(p.state->name(), "the state variable");
-  } catch (const std::invalid_argument& e) {
-    stateNode.fail("name", e.what());
+  // `state:` one linguistic variable (chapter 3), or `states:` several (chapter 4: the states
+  // are the combinations of their terms, the first input most significant).
+  const auto readInput = [](const ConfigNode& v) {
+    FuzzyStateInput in{readLinguisticVariable(v), ObservationSource::BallAngle};
+    try {
+      in.source = requireObservationSource(in.variable.name(), "the state variable");
+    } catch (const std::invalid_argument& e) {
+      v.fail("name", e.what());
+    }
+    return in;
+  };
+  if (n.has("state") == n.has("states")) n.failHere("give either state (one input variable) or states (a list of them)");
+  if (n.has("state")) {
+    p.state.push_back(readInput(n.map("state")));
+  } else {
+    for (const ConfigNode& v : n.sequence("states")) {
+      if (!v.isMap()) v.failHere("expected a linguistic variable {name, range, terms}");
+      p.state.push_back(readInput(v));
+    }
+    if (p.state.empty() || p.state.size() > FuzzyStateSpace::kMaxInputs) n.fail("states", "expected 1 to 4 input variables");
   }
+  p.stateAnd = n.choice("state_and", p.stateAnd, kFuzzyAndNames);
   if (n.has("actions_deg")) {
     p.actionsDeg.clear();
     for (const ConfigNode& a : n.sequence("actions_deg")) p.actionsDeg.push_back(a.asNumber(-180, 180));

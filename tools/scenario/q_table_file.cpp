@@ -13,7 +13,11 @@ std::string qTableYaml(const QTableArtefact& t) {
   out << YAML::Key << "format" << YAML::Value << "gnplab-q-table";
   out << YAML::Key << "version" << YAML::Value << kQTableFormatVersion;
   out << YAML::Key << "algorithm" << YAML::Value << t.algorithm;
-  out << YAML::Key << "state_variable" << YAML::Value << t.stateVariable;
+  if (t.stateVariables.size() == 1) {
+    out << YAML::Key << "state_variable" << YAML::Value << t.stateVariables.front();
+  } else {
+    out << YAML::Key << "state_variables" << YAML::Value << YAML::Flow << t.stateVariables;
+  }
   out << YAML::Key << "states" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (const std::string& s : t.states) out << YAML::DoubleQuoted << s;
   out << YAML::EndSeq;
@@ -45,20 +49,34 @@ std::vector<double> readQTable(const std::string& path, const FuzzyRlConfig& par
     root.fail("algorithm", "the table was learned by '" + algorithm + "', the controller uses '" +
                                std::string(tdAlgorithmName(params.td.algorithm)) + "'");
   }
-  root.require("state_variable");
-  const std::string variable = root.text("state_variable", "");
-  if (variable != params.state->name()) {
-    root.fail("state_variable", "the table's states fuzzify '" + variable + "', the controller's '" + params.state->name() + "'");
+  // One input: `state_variable: NAME`; several: `state_variables: [A, B, C]`, in state order.
+  const FuzzyStateSpace space(params.state, params.stateAnd);
+  const std::vector<std::string> expected = space.variableNames();
+  const std::string key = root.has("state_variables") ? "state_variables" : "state_variable";
+  root.require(key);
+  std::vector<std::string> variables;
+  if (key == "state_variable") {
+    variables.push_back(root.text(key, ""));
+  } else {
+    for (const ConfigNode& v : root.sequence(key)) variables.push_back(v.asText());
+  }
+  if (variables != expected) {
+    const auto join = [](const std::vector<std::string>& names) {
+      std::string out;
+      for (const std::string& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+      return out;
+    };
+    root.fail(key, "the table's states fuzzify " + join(variables) + ", the controller's " + join(expected));
   }
   const std::vector<ConfigNode> states = root.sequence("states");
-  if (states.size() != static_cast<std::size_t>(params.state->size())) {
-    root.fail("states", "the table has " + std::to_string(states.size()) + " states, the controller's state variable has " +
-                            std::to_string(params.state->size()) + " terms");
+  if (states.size() != static_cast<std::size_t>(space.size())) {
+    root.fail("states", "the table has " + std::to_string(states.size()) + " states, the controller's state inputs have " +
+                            std::to_string(space.size()) + " combinations of terms");
   }
   for (std::size_t i = 0; i < states.size(); ++i) {
-    if (states[i].asText() != params.state->terms()[i].name) {
-      states[i].failHere("state '" + states[i].asText() + "' does not match the controller's term '" +
-                         params.state->terms()[i].name + "'");
+    const std::string name = space.stateName(static_cast<int>(i));
+    if (states[i].asText() != name) {
+      states[i].failHere("state '" + messageText(states[i].asText()) + "' does not match the controller's state '" + name + "'");
     }
   }
   const std::vector<ConfigNode> actions = root.sequence("actions_deg");

@@ -1,0 +1,58 @@
+# Thesis chapter 4, the restricted run (SPEC §5, Figure 4.7): as ch4_fuzzy_rl_walls, but the
+# ball lives in a band along the four walls (20 cm wide [ours]); when it leaves the band it is
+# put back at a random place in it, so the robot meets walls again and again while pursuing.
+# Three inputs fuzzified together: distance from the nearest wall (3 sets), angle from the
+# nearest wall (5 sets), angle from the ball (7 sets); their 3 × 5 × 7 = 105 combinations are
+# the states, numbered d·35 + w·7 + b as Table 4.1 (the term orders below are the table's).
+# Actions and RL parameters as chapter 3; the reward is Pseudo code 9. The membership
+# breakpoints are ours (the thesis's plots are lost).
+version: 2
+name: ch4_fuzzy_rl_walls_band
+world:
+  backend: kinematic
+controller:
+  type: fuzzy_rl
+  mode: fuzzy_rl
+  states:
+    - name: wall_distance_cm
+      range: [0, 110]
+      terms:
+        - {name: NEAR, shape: left_shoulder, points: [10, 20]}
+        - {name: MEDIUM, shape: triangle, points: [10, 20, 40]}
+        - {name: FAR, shape: right_shoulder, points: [20, 40]}
+    - name: wall_angle_deg            # |angle| >= 90: heading away from the wall
+      range: [-180, 180]
+      terms:
+        - {name: PL, shape: right_shoulder, points: [45, 90]}
+        - {name: PM, shape: triangle, points: [0, 45, 90]}
+        - {name: SMALL, shape: triangle, points: [-45, 0, 45]}
+        - {name: NM, shape: triangle, points: [-90, -45, 0]}
+        - {name: NL, shape: left_shoulder, points: [-90, -45]}
+    - name: ball_angle_deg
+      range: [-180, 180]
+      terms:
+        - {name: PL, shape: right_shoulder, points: [45, 90]}
+        - {name: PM, shape: triangle, points: [15, 45, 90]}
+        - {name: PS, shape: triangle, points: [0, 15, 45]}
+        - {name: ZE, shape: triangle, points: [-15, 0, 15]}
+        - {name: NS, shape: triangle, points: [-45, -15, 0]}
+        - {name: NM, shape: triangle, points: [-90, -45, -15]}
+        - {name: NL, shape: left_shoulder, points: [-90, -45]}
+  actions_deg: [0, 1, -1, 5, -5, 25, -25]
+  speed: 0.6
+  algorithm: sarsa_lambda
+  alpha: 0.1
+  gamma: 0.7
+  lambda: 0.5
+  policy: epsilon_greedy
+  epsilon: 0.1
+task:
+  reward: wall_avoidance_pursuit
+  ball_placement: {rule: wall_band, band_cm: 20}
+  environments:
+    - {name: train, robot: {x: 110, y: 90, heading_deg: 90, speed: 0.6}, ball: {x: 10, y: 90}, steps: 30000}
+run:
+  seed: 1
+metrics:
+  window_steps: 500        # Figures 4.6 and 4.8
+  wall_close_cm: 15
