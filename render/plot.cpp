@@ -88,7 +88,7 @@ PlotLayout::PlotLayout(const LinePlot& plot, const PlotConfig& options) {
   const double textH = Canvas::textHeight(kText);
   m_left = std::ceil(kGap + (plot.yLabel.empty() ? 0.0 : textH + kGap) + tickWidth + kGap);
   // Room for half the last x tick label, which is centred on the right edge.
-  m_right = options.widthPx - std::max(2.0 * kGap + 8.0, 0.5 * Canvas::textWidth(tickLabel(m_x.hi, m_x.step), kText) + kGap);
+  m_right = options.widthPx - std::max(2.0 * kGap + 8.0, 0.5 * Canvas::textWidth(tickLabel(m_x.hi, m_x.step), kText) + 2.0 * kGap);
   m_top = std::ceil(kGap + (plot.title.empty() ? 0.0 : textH + 2 * kGap) + (plot.markers.empty() ? 0.0 : textH + kGap));
   m_bottom = std::floor(options.heightPx - (kGap + textH + kGap + (plot.xLabel.empty() ? 0.0 : textH + kGap)));
 }

@@ -12,18 +12,19 @@ std::string traceCaption(const Scenario& scenario, long steps) {
          " | seed " + std::to_string(scenario.seed) + " | " + std::to_string(steps) + " steps";
 }
 
-LinePlot windowBallAnglePlot(const std::vector<SpanMetrics>& windows, long windowSteps, const std::string& seriesName) {
+LinePlot windowMetricPlot(const std::vector<SpanMetrics>& windows, long windowSteps, const std::string& seriesName,
+                          const WindowPlotKind& kind) {
   LinePlot plot;
-  plot.title = "Mean |angle from ball| per " + std::to_string(windowSteps) + "-step window";
+  plot.title = std::string(kind.title) + " per " + std::to_string(windowSteps) + "-step window";
   plot.xLabel = "step";
-  plot.yLabel = "mean |angle from ball| (deg)";
+  plot.yLabel = kind.yLabel;
   plot.yMin = 0.0;
   PlotSeries s;
   s.name = seriesName;
   s.points = windows.size() <= 60;
   for (const SpanMetrics& w : windows) {
     s.x.push_back(static_cast<double>(w.startStep + w.steps - 1));  // the window's last step
-    s.y.push_back(w.meanAbsBallAngleDeg);
+    s.y.push_back(kSpanMetrics[kind.metric].value(w));
   }
   plot.series.push_back(std::move(s));
   return plot;
@@ -68,22 +69,26 @@ std::vector<std::filesystem::path> writeRunPictures(const Scenario& scenario, co
     }
   }
   if (plot) {
-    LinePlot p;
-    for (const EpisodeResult& e : result.episodes) {
-      if (e.test || e.windows.empty()) continue;
-      LinePlot one = windowBallAnglePlot(e.windows, scenario.metrics.windowSteps,
-                                         (scenario.task.environments.size() == 1 ? scenario.name : e.environment) + " (" +
-                                             std::string(backendName(scenario.world.backend)) + ")");
-      if (p.series.empty()) {
-        p = std::move(one);
-      } else {
-        p.series.push_back(std::move(one.series.front()));
+    for (const WindowPlotKind& kind : kWindowPlots) {
+      LinePlot p;
+      for (const EpisodeResult& e : result.episodes) {
+        if (e.test || e.windows.empty()) continue;
+        LinePlot one = windowMetricPlot(e.windows, scenario.metrics.windowSteps,
+                                        (scenario.task.environments.size() == 1 ? scenario.name : e.environment) + " (" +
+                                            std::string(backendName(scenario.world.backend)) + ")",
+                                        kind);
+        if (p.series.empty()) {
+          p = std::move(one);
+        } else {
+          p.series.push_back(std::move(one.series.front()));
+        }
       }
+      const std::string stem = "windows_" + std::string(kind.fileStem);
+      writePng(outDir / (stem + ".png"), renderPlot(context, p, scenario.render.plot));
+      writeFileAtomically(outDir / (stem + ".csv"), plotCsv(p));
+      written.push_back(outDir / (stem + ".png"));
+      written.push_back(outDir / (stem + ".csv"));
     }
-    writePng(outDir / "windows_ball_angle.png", renderPlot(context, p, scenario.render.plot));
-    writeFileAtomically(outDir / "windows_ball_angle.csv", plotCsv(p));
-    written.push_back(outDir / "windows_ball_angle.png");
-    written.push_back(outDir / "windows_ball_angle.csv");
   }
   return written;
 }

@@ -12,8 +12,22 @@ namespace gnplab {
 /// "default | kinematic | chase | seed 1 | 600 steps".
 std::string traceCaption(const Scenario& scenario, long steps);
 
-/// Mean |angle from ball| per window (Figures 3.11, 3.13).
-LinePlot windowBallAnglePlot(const std::vector<SpanMetrics>& windows, long windowSteps, const std::string& seriesName);
+/// A per-window plot of a run: its metric, file stem and labels.
+struct WindowPlotKind {
+  std::size_t metric;      ///< index into kSpanMetrics
+  std::string_view fileStem;
+  std::string_view title;
+  std::string_view yLabel;
+};
+/// The per-window plots a run writes: mean |angle from ball| (Figures 3.11, 3.13, 4.6) and
+/// steps close to a wall (Figure 4.8).
+inline constexpr std::array<WindowPlotKind, 2> kWindowPlots{{
+    {kBallAngleMetric, "ball_angle", "Mean |angle from ball|", "mean |angle from ball| (deg)"},
+    {metricIndex("wall_close_steps"), "wall_close", "Steps close to a wall", "steps near a wall"},
+}};
+/// A metric per window, as one series.
+LinePlot windowMetricPlot(const std::vector<SpanMetrics>& windows, long windowSteps, const std::string& seriesName,
+                          const WindowPlotKind& kind);
 
 /// Encode an image and write it atomically.
 void writePng(const std::filesystem::path& path, const Image& image);

@@ -206,7 +206,7 @@ std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result,
     if (g.windowSteps <= 0 || g.runs.empty()) continue;
     windowSteps = g.windowSteps;
     // The first run's plot gives the labels and window positions; y becomes the mean over seeds.
-    LinePlot one = windowBallAnglePlot(g.runs.front()->windows, g.windowSteps, "");
+    LinePlot one = windowMetricPlot(g.runs.front()->windows, g.windowSteps, "", kWindowPlots.front());
     PlotSeries s = std::move(one.series.front());
     s.name = g.scenario + " (" + std::string(backendName(g.backend)) + ", mean of " + std::to_string(g.runs.size()) + ")";
     s.points = false;
