@@ -14,6 +14,7 @@ struct QTableArtefact {
   std::vector<std::string> states;  ///< each state's term names ("NEAR.PL.ZE"), one row each
   std::vector<double> actionsDeg;   ///< heading change of each action, one column each
   std::vector<double> q;            ///< row-major: q[state · actions + action]
+  std::vector<long> visits;         ///< steps spent in each state (as the main state) while learning
 };
 
 /// One learned thing: `name` is its file's stem in the output folder ("q_table"); a nested

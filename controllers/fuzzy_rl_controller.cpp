@@ -16,7 +16,8 @@ TdLearner makeLearner(const FuzzyRlConfig& p, const FuzzyStateSpace& space) {
 }  // namespace
 
 FuzzyRlController::FuzzyRlController(FuzzyRlConfig params)
-    : m_params(std::move(params)), m_space(m_params.state, m_params.stateAnd), m_learner(makeLearner(m_params, m_space)) {}
+    : m_params(std::move(params)), m_space(m_params.state, m_params.stateAnd),
+      m_visits(static_cast<std::size_t>(m_space.size()), 0), m_learner(makeLearner(m_params, m_space)) {}
 
 void FuzzyRlController::reset(std::uint64_t seed) {
   m_rng.reseed(deriveSeed(seed, {0x66727ULL}));  // the controller's own stream of the run seed
@@ -27,6 +28,7 @@ void FuzzyRlController::reset(std::uint64_t seed) {
 WheelCommand FuzzyRlController::act(const Observation& observation) {
   FuzzyStateSpace::Degrees degrees{};
   const int s = m_space.fuzzify(observation, degrees);
+  if (m_params.learn) ++m_visits[static_cast<std::size_t>(s)];
   if (!m_chosen || s != m_state) {
     m_state = s;
     m_action = selectAction(m_learner.row(s), m_params.policy, m_rng);
@@ -52,6 +54,7 @@ std::vector<Artefact> FuzzyRlController::artefacts() const {
   table.algorithm = tdAlgorithmName(m_params.td.algorithm);
   table.stateVariables = m_space.variableNames();
   for (int s = 0; s < m_space.size(); ++s) table.states.push_back(m_space.stateName(s));
+  table.visits = m_visits;
   table.actionsDeg = m_params.actionsDeg;
   for (int s = 0; s < m_learner.states(); ++s) {
     const auto row = m_learner.row(s);

@@ -57,6 +57,8 @@ class FuzzyRlController final : public Controller {
 
   const TdLearner& learner() const { return m_learner; }
   const FuzzyStateSpace& stateSpace() const { return m_space; }
+  /// Steps spent in each state (as the main state) while learning, over every episode so far.
+  const std::vector<long>& visits() const { return m_visits; }
   const FuzzyRlConfig& params() const { return m_params; }
   /// The heading change (degrees) the last act() commanded.
   double lastTurnDeg() const { return m_lastTurn; }
@@ -64,6 +66,7 @@ class FuzzyRlController final : public Controller {
  private:
   FuzzyRlConfig m_params;
   FuzzyStateSpace m_space;
+  std::vector<long> m_visits;  ///< steps per main state while learning (the model's coverage)
   TdLearner m_learner;
   Rng m_rng;
   int m_state = 0;          ///< the main state of the pending step

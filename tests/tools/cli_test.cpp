@@ -142,6 +142,8 @@ TEST_F(Cli, RunDrawsTheTraceAndTheWindowPlot) {
   const gnplab::Image plot = readPng(out / "windows_ball_angle.png");
   EXPECT_EQ(plot.width, 800);
   EXPECT_EQ(plot.height, 480);
+  EXPECT_GT(readPng(out / "windows_wall_close.png").width, 0);
+  EXPECT_NE(readFile(out / "windows_wall_close.csv").find("series,x,y"), std::string::npos);
   const std::string csv = readFile(out / "windows_ball_angle.csv");
   EXPECT_EQ(csv.rfind("series,x,y\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 12);  // 600 steps in windows of 50

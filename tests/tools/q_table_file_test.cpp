@@ -114,6 +114,13 @@ TEST(QTableFile, AMultiInputTableRoundTripsAndNamesItsInputs) {
   const std::string yaml = qTableYaml(std::get<QTableArtefact>(learner->artefacts().front().content));
   EXPECT_NE(yaml.find("state_variables: [wall_distance_cm, wall_angle_deg, ball_angle_deg]"), std::string::npos);
   EXPECT_NE(yaml.find("\"NEAR.SMALL.ZE\""), std::string::npos);
+  // The model's coverage: the steps spent in each state add up to the steps learned.
+  long visits = 0;
+  for (long v : learner->visits()) visits += v;
+  EXPECT_EQ(visits, 2000);
+  EXPECT_NE(yaml.find("visits:  # steps spent in each state while learning"), std::string::npos);
+  EXPECT_NE(stateVisitsCsv(std::get<QTableArtefact>(learner->artefacts().front().content)).find("state,name,visits,fraction\n0,NEAR.PL.PL,"),
+            std::string::npos);
   std::ofstream(dir / "q.yaml") << yaml;
   EXPECT_EQ(readQTable((dir / "q.yaml").string(), learner->params()), learner->learner().table());
   // A chapter 3 controller (one input) refuses it, naming both sides.

@@ -262,6 +262,18 @@ std::string summaryJson(const Scenario& scenario, const RunResult& result) {
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
+std::string stateVisitsCsv(const QTableArtefact& table) {
+  long total = 0;
+  for (long v : table.visits) total += v;
+  std::string out = "state,name,visits,fraction\n";
+  for (std::size_t s = 0; s < table.visits.size(); ++s) {
+    out += std::to_string(s) + "," + csvField(table.states[s]) + "," + std::to_string(table.visits[s]);
+    appendCsvNumber(out, total > 0 ? static_cast<double>(table.visits[s]) / static_cast<double>(total) : 0.0);
+    out += '\n';
+  }
+  return out;
+}
+
 std::string windowsCsv(const RunResult& result) {
   std::string out = "environment,start_step,steps";
   for (const SpanMetricInfo& m : kSpanMetrics) out.append(",").append(m.name);
@@ -288,6 +300,8 @@ std::vector<std::filesystem::path> writeRunOutputs(const Scenario& scenario, con
   if (scenario.metrics.windowSteps > 0) write("windows.csv", windowsCsv(result));
   for (const Artefact& a : result.artefacts) {
     write(a.name + ".yaml", std::visit([](const auto& content) { return qTableYaml(content); }, a.content));
+    const QTableArtefact& table = std::get<QTableArtefact>(a.content);
+    if (!table.visits.empty()) write(a.name + "_visits.csv", stateVisitsCsv(table));
   }
   if (scenario.output.summaryJson) write("summary.json", summaryJson(scenario, result));
   return written;

@@ -59,6 +59,8 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
 
 /// summary.json text.
 std::string summaryJson(const Scenario& scenario, const RunResult& result);
+/// A learned table's coverage: per state its id, name, steps spent there and their fraction.
+std::string stateVisitsCsv(const QTableArtefact& table);
 /// The per-window metrics of the training episodes as CSV.
 std::string windowsCsv(const RunResult& result);
 

@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+
 namespace gnplab {
 
 std::string qTableYaml(const QTableArtefact& t) {
@@ -31,7 +33,12 @@ std::string qTableYaml(const QTableArtefact& t) {
     for (std::size_t a = 0; a < actions; ++a) out << numberText(t.q[s * actions + a]);
     out << YAML::EndSeq;
   }
-  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::EndSeq;
+  if (!t.visits.empty()) {
+    out << YAML::Key << "visits" << YAML::Comment("steps spent in each state while learning") << YAML::Value << YAML::Flow
+        << t.visits;
+  }
+  out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
 
@@ -91,6 +98,14 @@ std::vector<double> readQTable(const std::string& path, const FuzzyRlConfig& par
     const std::vector<ConfigNode> values = row.items();
     if (values.size() != actions.size()) row.failHere("expected one value per action");
     for (const ConfigNode& v : values) q.push_back(v.asNumber(-1e300, 1e300));
+  }
+  if (root.has("visits")) {  // what the table saw while it learned: checked, for the reader (not used by the controller)
+    const std::vector<ConfigNode> visits = root.sequence("visits");
+    if (visits.size() != states.size()) root.fail("visits", "expected one count per state");
+    for (const ConfigNode& v : visits) {
+      const double n = v.asNumber(0, 1e18);
+      if (n != std::floor(n)) v.failHere("expected a whole number of steps");
+    }
   }
   root.finish();
   return q;
