@@ -3,6 +3,7 @@
 add_library(gnplab_render
   canvas.cpp
   graph_image.cpp
+  heat_map.cpp
   offscreen_context.cpp
   plot.cpp
   png.cpp

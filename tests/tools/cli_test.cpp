@@ -262,6 +262,10 @@ TEST_F(Cli, TheResolvedScenarioRepeatsTheRunExactly) {
       EXPECT_EQ(readFile(entry.path()), readFile(again / entry.path().filename())) << entry.path().filename();
     }
     EXPECT_NE(readFile(first / "summary.json").find("\"gnplab_version\""), std::string::npos);
+    if (fs::exists(first / "q_table.yaml")) {  // a learner: its coverage, as numbers and as a heat map
+      EXPECT_NE(readFile(first / "q_table_visits.csv").find("state,name,visits,fraction\n0,NL,"), std::string::npos);
+      EXPECT_GT(readPng(first / "q_table_visits.png").width, 0);
+    }
     fs::remove_all(first);
     fs::remove_all(again);
   }

@@ -90,7 +90,39 @@ std::vector<std::filesystem::path> writeRunPictures(const Scenario& scenario, co
       written.push_back(outDir / (stem + ".csv"));
     }
   }
+  for (const Artefact& a : result.artefacts) {
+    const QTableArtefact& table = std::get<QTableArtefact>(a.content);
+    if (table.visits.empty()) continue;
+    writePng(outDir / (a.name + "_visits.png"), renderHeatMap(context, stateVisitsMap(scenario, table)));
+    written.push_back(outDir / (a.name + "_visits.png"));
+  }
   return written;
+}
+
+HeatMap stateVisitsMap(const Scenario& scenario, const QTableArtefact& table) {
+  // Rows: the combinations of every input but the last ("NEAR.PL"); columns: the last's terms.
+  HeatMap map;
+  const auto prefix = [](const std::string& name) { return name.find('.') == std::string::npos ? std::string() : name.substr(0, name.rfind('.')); };
+  for (std::size_t s = 0; s < table.states.size(); ++s) {
+    const std::string& name = table.states[s];
+    const std::string row = prefix(name);
+    if (map.rowLabels.empty() || map.rowLabels.back() != row) map.rowLabels.push_back(row);
+    if (map.rowLabels.size() == 1) map.columnLabels.push_back(name.substr(row.empty() ? 0 : row.size() + 1));
+    map.values.push_back(static_cast<double>(table.visits[s]));
+  }
+  if (map.rowLabels.size() == 1 && map.rowLabels.front().empty()) map.rowLabels.front() = table.stateVariables.front();
+  long never = 0, total = 0;
+  for (long v : table.visits) {
+    never += v == 0 ? 1 : 0;
+    total += v;
+  }
+  std::string rows;
+  for (std::size_t i = 0; i + 1 < table.stateVariables.size(); ++i) rows += (rows.empty() ? "" : " x ") + table.stateVariables[i];
+  map.title = scenario.name + ": steps in each state while learning";
+  map.caption = {std::to_string(never) + " of " + std::to_string(table.visits.size()) + " states never visited (crossed), " +
+                     std::to_string(total) + " steps",
+                 (rows.empty() ? std::string() : "rows: " + rows + "; ") + "columns: " + table.stateVariables.back()};
+  return map;
 }
 
 }  // namespace gnplab

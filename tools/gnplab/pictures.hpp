@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "render/heat_map.hpp"
 #include "render/plot.hpp"
 #include "tools/gnplab/run_scenario.hpp"
 
@@ -29,6 +30,8 @@ inline constexpr std::array<WindowPlotKind, 2> kWindowPlots{{
 LinePlot windowMetricPlot(const std::vector<SpanMetrics>& windows, long windowSteps, const std::string& seriesName,
                           const WindowPlotKind& kind);
 
+/// A learned table's coverage as a heat map (q_table_visits.png).
+HeatMap stateVisitsMap(const Scenario& scenario, const QTableArtefact& table);
 /// Encode an image and write it atomically.
 void writePng(const std::filesystem::path& path, const Image& image);
 
