@@ -26,7 +26,8 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
     Rng placement(deriveSeed(seed, {0xba11}));
     fitness.begin(observe(w.world->state(), w.world->field()), env.steps);
     const EpisodeEnd end = runEpisode(*w.world, w.controller, env.steps, m_problem.task.reward, m_problem.task.termination,
-                                      m_problem.task.ballPlacement, placement, [&](const StepView& v) { fitness.add(v.after); });
+                                      m_problem.task.ballPlacement.forEpisode(false), placement,
+                                      [&](const StepView& v) { fitness.add(v.after); });
     w.steps += end.steps;
     total += fitness.fitness();
   }

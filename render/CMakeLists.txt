@@ -2,6 +2,7 @@
 # It reads a Trace or a series; it never touches a world.
 add_library(gnplab_render
   canvas.cpp
+  contact_sheet.cpp
   graph_image.cpp
   heat_map.cpp
   offscreen_context.cpp

@@ -48,8 +48,21 @@ task:
   reward: wall_avoidance_pursuit
   environments:
     - {name: train, robot: {x: 110, y: 90, heading_deg: 90, speed: 0.6}, ball: {x: 25, y: 90}, steps: 30000}
+  # Performance 1 (the ball near the wall the robot heads for) and performance 2 (the ball moved
+  # to the centre), one per wall: Figures 4.9-4.16, drawn one image each and on a contact sheet.
+  test_environments:
+    - {name: wall1_ball_at_wall, robot: {x: 110, y: 150, heading_deg: 90, speed: 0.6}, ball: {x: 150, y: 172}, steps: 500}
+    - {name: wall2_ball_at_wall, robot: {x: 190, y: 90, heading_deg: 0, speed: 0.6}, ball: {x: 212, y: 130}, steps: 500}
+    - {name: wall3_ball_at_wall, robot: {x: 110, y: 30, heading_deg: 270, speed: 0.6}, ball: {x: 70, y: 8}, steps: 500}
+    - {name: wall4_ball_at_wall, robot: {x: 30, y: 90, heading_deg: 180, speed: 0.6}, ball: {x: 8, y: 50}, steps: 500}
+    - {name: wall1_ball_at_centre, robot: {x: 110, y: 150, heading_deg: 90, speed: 0.6}, ball: {x: 110, y: 90}, steps: 500}
+    - {name: wall2_ball_at_centre, robot: {x: 190, y: 90, heading_deg: 0, speed: 0.6}, ball: {x: 110, y: 90}, steps: 500}
+    - {name: wall3_ball_at_centre, robot: {x: 110, y: 30, heading_deg: 270, speed: 0.6}, ball: {x: 110, y: 90}, steps: 500}
+    - {name: wall4_ball_at_centre, robot: {x: 30, y: 90, heading_deg: 180, speed: 0.6}, ball: {x: 110, y: 90}, steps: 500}
 run:
   seed: 1
 metrics:
   window_steps: 500        # Figures 4.6 and 4.8
   wall_close_cm: 15
+output:
+  test_trace_images: true

@@ -35,11 +35,25 @@ inline double distanceToNearestWall(const Field& f, const Eigen::Vector2d& p) {
   return d;
 }
 
+/// Which episodes a ball placement rule applies to.
+enum class EpisodeSelection { All, Training, Tests };
+inline constexpr std::array<EnumName<EpisodeSelection>, 3> kEpisodeSelectionNames{
+    {{EpisodeSelection::All, "all"}, {EpisodeSelection::Training, "training"}, {EpisodeSelection::Tests, "tests"}}};
+
 struct BallPlacementRule {
   BallPlacementKind kind = BallPlacementKind::None;
   double reachDistanceCm = kReachDistanceCm;  ///< WhenReached: the ball centre within this
   double minSeparationCm = 20.0;              ///< the new place is at least this far from the robot
   double bandCm = 20.0;                       ///< WallBand: the band's width from the walls [ours]
+  EpisodeSelection appliesTo = EpisodeSelection::All;
+
+  /// The rule as it applies to a training (test = false) or test episode: none where it does not.
+  BallPlacementRule forEpisode(bool test) const {
+    const bool applies = appliesTo == EpisodeSelection::All || (appliesTo == EpisodeSelection::Tests) == test;
+    BallPlacementRule r = *this;
+    if (!applies) r.kind = BallPlacementKind::None;
+    return r;
+  }
 
   /// The ball's new place after a step, if the rule fires.
   std::optional<Eigen::Vector2d> operator()(const Observation& after, const Field& field, Rng& rng) const {

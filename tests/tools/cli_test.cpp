@@ -251,6 +251,17 @@ TEST_F(Cli, AVersion2TaskRunsItsEnvironmentsTerminatesAndMeasuresHeldOutTests) {
   EXPECT_NE(readFile(out / "windows.csv").find("environment,start_step"), std::string::npos);
 }
 
+TEST_F(Cli, EachTestCanHaveItsOwnImageAndAllShareAContactSheet) {
+  const fs::path out = dir / "o";
+  const Result r = runGnplab("run " + write("t.yaml", std::string(kTaskScenario) + "output: {test_trace_images: true}\n").string() + " --out " +
+                             out.string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const gnplab::Image one = readPng(out / "test_trace_random1.png");
+  const gnplab::Image sheet = readPng(out / "test_traces_sheet.png");
+  EXPECT_GT(one.width, 800);
+  EXPECT_GT(sheet.width, 2 * one.width) << "the tests side by side";
+}
+
 TEST_F(Cli, TheResolvedScenarioRepeatsTheRunExactly) {
   for (const std::string& source : {kScenarios + "sec3_3_fuzzy_rl.yaml", write("four.yaml", kTaskScenario).string()}) {
     const fs::path first = dir / "first", again = dir / "again";

@@ -1,5 +1,6 @@
 #include "tools/gnplab/pictures.hpp"
 
+#include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/png.hpp"
 #include "render/trace_image.hpp"
@@ -66,6 +67,23 @@ std::vector<std::filesystem::path> writeRunPictures(const Scenario& scenario, co
     if (!scenario.task.testEnvironments.empty()) {
       writePng(outDir / "test_traces.png", episodesImage(context, scenario, result, true));
       written.push_back(outDir / "test_traces.png");
+    }
+    if (scenario.output.testTraceImages && !scenario.task.testEnvironments.empty()) {
+      // One image per test (Figures 4.9–4.16, 5.7–5.11) and a contact sheet of them all.
+      std::vector<Image> images;
+      for (const EpisodeResult& e : result.episodes) {
+        if (!e.test) continue;
+        TraceImageConfig options = scenario.render.trace;
+        options.caption = e.environment + " | " + std::string(backendName(scenario.world.backend)) + " | " + std::to_string(e.end.steps) +
+                          " steps";
+        const TraceLayer layer{&e.trace, e.environment};
+        images.push_back(renderTraceImage(context, scenario.world.field, std::span<const TraceLayer>(&layer, 1), options));
+        const std::filesystem::path path = outDir / ("test_trace_" + e.environment + ".png");
+        writePng(path, images.back());
+        written.push_back(path);
+      }
+      writePng(outDir / "test_traces_sheet.png", contactSheet(images, 4));
+      written.push_back(outDir / "test_traces_sheet.png");
     }
   }
   if (plot) {

@@ -122,7 +122,8 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
   out.test = test;
   try {
     Rng placementRng(deriveSeed(seed, {kBallPlacementStream}));
-    out.end = runEpisode(world, controller, env.steps, reward, termination, scenario.task.ballPlacement, placementRng, [&](const StepView& v) {
+    out.end = runEpisode(world, controller, env.steps, reward, termination, scenario.task.ballPlacement.forEpisode(test), placementRng,
+                         [&](const StepView& v) {
       record(v.state, v.command);
       metrics.add(v.after, v.state);
       if (nodes) nodes->add({v.state.step, controller.partInCharge()});

@@ -154,6 +154,7 @@ TaskConfig readTask(const ConfigNode& root, int version, const Field& f, long de
     t.ballPlacement.kind = b.choice("rule", t.ballPlacement.kind, kBallPlacementNames);
     t.ballPlacement.reachDistanceCm = b.number("distance_cm", t.ballPlacement.reachDistanceCm, 0.0, 1e6);
     t.ballPlacement.minSeparationCm = b.number("min_separation_cm", t.ballPlacement.minSeparationCm, 0.0, 1e6);
+    t.ballPlacement.appliesTo = b.choice("applies_to", t.ballPlacement.appliesTo, kEpisodeSelectionNames);
     t.ballPlacement.bandCm = b.number("band_cm", t.ballPlacement.bandCm, f.ballRadiusCm(), std::min(f.widthCm, f.heightCm) / 2);
     b.finish();
   }
@@ -233,6 +234,7 @@ OutputConfig readOutput(const ConfigNode& n) {
   o.traceCsv = n.flag("trace_csv", o.traceCsv);
   o.tracePng = n.flag("trace_png", o.tracePng);
   o.windowPlot = n.flag("window_plot", o.windowPlot);
+  o.testTraceImages = n.flag("test_trace_images", o.testTraceImages);
   n.finish();
   return o;
 }

@@ -29,6 +29,7 @@ struct OutputConfig {
   bool traceCsv = true;     ///< trace.csv (one per environment)
   bool tracePng = true;     ///< trace.png
   bool windowPlot = true;   ///< windows_ball_angle.png and .csv, when windows are on
+  bool testTraceImages = false;  ///< one image per test environment and a contact sheet of them all
 };
 
 /// How pictures are drawn.
