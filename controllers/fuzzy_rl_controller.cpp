@@ -23,9 +23,23 @@ void FuzzyRlController::reset(std::uint64_t seed) {
   m_rng.reseed(deriveSeed(seed, {0x66727ULL}));  // the controller's own stream of the run seed
   m_learner.beginEpisode();
   m_chosen = false;
+  m_wall = -1;
 }
 
-WheelCommand FuzzyRlController::act(const Observation& observation) {
+Observation FuzzyRlController::withStickyWall(const Observation& o, bool update) {
+  if (m_params.wallHysteresisCm <= 0.0) return o;
+  int wall = static_cast<int>(o.nearestWall);
+  if (m_wall >= 0 && o.wallDistancesCm[static_cast<std::size_t>(m_wall)] <= o.wallDistanceCm + m_params.wallHysteresisCm) wall = m_wall;
+  if (update) m_wall = wall;
+  Observation sticky = o;
+  sticky.nearestWall = static_cast<Wall>(wall);
+  sticky.wallDistanceCm = o.wallDistancesCm[static_cast<std::size_t>(wall)];
+  sticky.wallAngleDeg = o.wallAnglesDeg[static_cast<std::size_t>(wall)];
+  return sticky;
+}
+
+WheelCommand FuzzyRlController::act(const Observation& raw) {
+  const Observation observation = withStickyWall(raw, true);
   FuzzyStateSpace::Degrees degrees{};
   const int s = m_space.fuzzify(observation, degrees);
   if (m_params.learn) ++m_visits[static_cast<std::size_t>(s)];
@@ -66,7 +80,7 @@ std::vector<Artefact> FuzzyRlController::artefacts() const {
 void FuzzyRlController::learn(const Transition& t) {
   if (!m_params.learn) return;
   FuzzyStateSpace::Degrees degrees{};
-  const int next = m_space.fuzzify(t.after, degrees);
+  const int next = m_space.fuzzify(withStickyWall(t.after, false), degrees);
   const int nextAction = t.terminated ? 0 : selectAction(m_learner.row(next), m_params.policy, m_rng);
   m_learner.update(m_state, m_action, t.reward, next, nextAction, t.terminated);
   if (t.terminated || t.truncated) {

@@ -38,6 +38,10 @@ struct FuzzyRlConfig {
   bool learn = true;                                        ///< update the table from rewards
   std::optional<std::vector<double>> initialTable;          ///< a trained table to start from
   double wheelSeparationCm = 6.8;
+  /// [ours] The "nearest wall" the wall inputs read stays the same until another wall is this
+  /// much nearer (cm): in a corner the nearest wall otherwise flips between the two walls at
+  /// every step, and with it the state and the action, and the robot dithers there. 0 = off.
+  double wallHysteresisCm = 0.0;
 };
 
 class FuzzyRlController final : public Controller {
@@ -64,8 +68,13 @@ class FuzzyRlController final : public Controller {
   double lastTurnDeg() const { return m_lastTurn; }
 
  private:
+  /// The observation with the wall inputs read from the remembered wall (wallHysteresisCm);
+  /// `update` moves the memory on (act), without it the same choice is only looked at (learn).
+  Observation withStickyWall(const Observation& o, bool update);
+
   FuzzyRlConfig m_params;
   FuzzyStateSpace m_space;
+  int m_wall = -1;  ///< the remembered nearest wall (−1: none yet)
   std::vector<long> m_visits;  ///< steps per main state while learning (the model's coverage)
   TdLearner m_learner;
   Rng m_rng;

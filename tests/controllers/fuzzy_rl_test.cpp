@@ -186,4 +186,31 @@ TEST(FuzzyRlStates, ProductAndAndOneInputAreCasesOfTheSameCode) {
   EXPECT_EQ(mus, (std::vector<double>{0.75 * 0.25, 0.75 * 0.75, 0.25 * 0.25, 0.25 * 0.75}));
 }
 
+TEST(FuzzyRlStates, WallHysteresisKeepsACornerFromFlippingTheState) {
+  // In the corner of Walls 2 and 3 the nearest wall alternates while the robot dithers; the wall
+  // inputs then alternate between the two walls' angles, and so does the state.
+  const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch4_fuzzy_rl_walls.yaml");
+  const auto statesVisited = [&](double hysteresisCm) {
+    FuzzyRlConfig config = test::makeControllerAs<FuzzyRlController>(s)->params();
+    config.wallHysteresisCm = hysteresisCm;
+    FuzzyRlController c(config);
+    c.reset(1);
+    for (int step = 0; step < 20; ++step) {
+      Observation o;
+      const bool right = step % 2 == 0;
+      o.wallDistancesCm = {175, right ? 5.0 : 5.1, right ? 5.1 : 5.0, 215};
+      o.wallAnglesDeg = {0, -30, 60, 0};  // Wall 2 nearly ahead on the left, Wall 3 to the right
+      o.nearestWall = right ? Wall::Right : Wall::Bottom;
+      o.wallDistanceCm = 5.0;
+      o.wallAngleDeg = right ? -30 : 60;
+      c.act(o);
+    }
+    int visited = 0;
+    for (long v : c.visits()) visited += v > 0 ? 1 : 0;
+    return visited;
+  };
+  EXPECT_EQ(statesVisited(0.0), 2) << "without hysteresis the state flips with the nearest wall";
+  EXPECT_EQ(statesVisited(3.0), 1) << "with it the remembered wall holds";
+}
+
 }  // namespace gnplab

@@ -90,6 +90,7 @@ ControllerConfig readFuzzyRl(const ConfigNode& n, const ControllerContext& ctx) 
     if (p.state.empty() || p.state.size() > FuzzyStateSpace::kMaxInputs) n.fail("states", "expected 1 to 4 input variables");
   }
   p.stateAnd = n.choice("state_and", p.stateAnd, kFuzzyAndNames);
+  p.wallHysteresisCm = n.number("wall_hysteresis_cm", p.wallHysteresisCm, 0.0, 100.0);
   if (n.has("actions_deg")) {
     p.actionsDeg.clear();
     for (const ConfigNode& a : n.sequence("actions_deg")) p.actionsDeg.push_back(a.asNumber(-180, 180));
