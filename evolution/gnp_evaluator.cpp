@@ -23,7 +23,7 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
     w.world->reset(env.start);
     const std::uint64_t seed = deriveSeed(runSeed, {generation, index, e++});
     w.controller.reset(seed);
-    Rng placement(deriveSeed(seed, {0xba11}));
+    Rng placement = ballPlacementRng(seed);
     fitness.begin(observe(w.world->state(), w.world->field()), env.steps);
     const EpisodeEnd end = runEpisode(*w.world, w.controller, env.steps, m_problem.task.reward, m_problem.task.termination,
                                       m_problem.task.ballPlacement.forEpisode(false), placement,

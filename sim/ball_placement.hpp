@@ -40,6 +40,9 @@ enum class EpisodeSelection { All, Training, Tests };
 inline constexpr std::array<EnumName<EpisodeSelection>, 3> kEpisodeSelectionNames{
     {{EpisodeSelection::All, "all"}, {EpisodeSelection::Training, "training"}, {EpisodeSelection::Tests, "tests"}}};
 
+/// The generator of an episode's ball placements: its own stream of the episode seed.
+inline Rng ballPlacementRng(std::uint64_t episodeSeed) { return Rng(deriveSeed(episodeSeed, {0xba11})); }
+
 struct BallPlacementRule {
   BallPlacementKind kind = BallPlacementKind::None;
   double reachDistanceCm = kReachDistanceCm;  ///< WhenReached: the ball centre within this

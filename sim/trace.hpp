@@ -45,7 +45,6 @@ class TraceRecorder {
     m_trace.stride = m_stride;
     m_trace.rows.reserve(static_cast<std::size_t>(expectedSteps / m_stride) + 2);
   }
-  void start(const WorldState& s) { add(traceRow(s, WheelCommand{})); }
   void record(const WorldState& s, const WheelCommand& command) { add(traceRow(s, command)); }
   void add(const TraceRow& row) {
     if (row.step % m_stride == 0) {

@@ -12,7 +12,6 @@
 #include "tools/gnplab/pictures.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/gnp_individual_file.hpp"
-#include "tools/scenario/version.hpp"
 
 namespace gnplab {
 
@@ -100,14 +99,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json metricsJson(const MetricValues& values) {
-  Json j = Json::object();
-  for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
-    j[std::string(kSpanMetrics[i].name)] = std::isnan(values[i]) ? Json(nullptr) : Json(values[i]);
-  }
-  return j;
-}
-
 std::string individualTitle(const Scenario& scenario, const TestedIndividual& t) {
   return scenario.name + " | chosen individual " + std::to_string(t.index) + " (fitness rank " + std::to_string(t.fitnessRank) +
          ", fitness " + numberText(std::round(t.fitness * 100) / 100) + ")";
@@ -129,13 +120,7 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
   write("individual.dot", gnp::toDot(chosen.individual, library, individualTitle(scenario, chosen)));
   write("tested_individuals.csv", testedIndividualsCsv(result));
   if (scenario.metrics.windowSteps > 0) write("windows.csv", windowsCsv(result.chosenRun));
-  Json j;
-  j["format_version"] = 2;
-  j["gnplab_version"] = kGnplabVersion;
-  j["scenario"] = scenario.name;
-  j["scenario_file"] = scenario.sourcePath;
-  j["backend"] = backendName(scenario.world.backend);
-  j["controller"] = "gnp";
+  Json j = summaryJsonHead(scenario);
   j["seed"] = scenario.seed;
   const EvolutionSettings& e = *scenario.evolution;
   j["evolution"] = {{"generations", e.generation.generations},

@@ -76,9 +76,6 @@ struct PartRow {
   int part;
 };
 
-/// The seed path tag of an episode's ball placements (its own stream of the episode seed).
-constexpr std::uint64_t kBallPlacementStream = 0xba11;
-
 /// The files an episode streams: its trace and, for a controller made of parts, its node log.
 struct EpisodeFiles {
   std::filesystem::path trace;
@@ -121,7 +118,7 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
   out.environment = env.name;
   out.test = test;
   try {
-    Rng placementRng(deriveSeed(seed, {kBallPlacementStream}));
+    Rng placementRng = ballPlacementRng(seed);
     out.end = runEpisode(world, controller, env.steps, reward, termination, scenario.task.ballPlacement.forEpisode(test), placementRng,
                          [&](const StepView& v) {
       record(v.state, v.command);
@@ -206,7 +203,15 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json metricsJson(const MetricValues& values) {
+Json spanJson(const SpanMetrics& m) {
+  Json j = {{"start_step", m.startStep}, {"steps", m.steps}};
+  j.update(metricsJson(metricValues(m)));
+  return j;
+}
+
+}  // namespace
+
+nlohmann::ordered_json metricsJson(const MetricValues& values) {
   Json j = Json::object();
   for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
     const double v = values[i];
@@ -221,15 +226,7 @@ Json metricsJson(const MetricValues& values) {
   return j;
 }
 
-Json spanJson(const SpanMetrics& m) {
-  Json j = {{"start_step", m.startStep}, {"steps", m.steps}};
-  j.update(metricsJson(metricValues(m)));
-  return j;
-}
-
-}  // namespace
-
-std::string summaryJson(const Scenario& scenario, const RunResult& result) {
+nlohmann::ordered_json summaryJsonHead(const Scenario& scenario) {
   Json j;
   j["format_version"] = 2;
   j["gnplab_version"] = kGnplabVersion;
@@ -237,6 +234,11 @@ std::string summaryJson(const Scenario& scenario, const RunResult& result) {
   j["scenario_file"] = scenario.sourcePath;
   j["backend"] = backendName(scenario.world.backend);
   j["controller"] = scenario.controller.type;
+  return j;
+}
+
+std::string summaryJson(const Scenario& scenario, const RunResult& result) {
+  Json j = summaryJsonHead(scenario);
   j["reward"] = rewardName(scenario.task.reward.kind);
   j["seed"] = scenario.seed;
   j["steps"] = result.steps();

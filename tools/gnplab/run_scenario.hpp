@@ -2,6 +2,7 @@
 /// `gnplab run`: one scenario — its environments in order, then its held-out test
 /// environments — and the numbers and files it leaves.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,11 @@ RunResult runScenario(const Scenario& scenario, const RunRecording& recording = 
 /// (nodes.csv, nodes_ENV.csv, test_nodes_ENV.csv: step, node, function).
 RunResult runController(const Scenario& scenario, Controller& controller, const RunRecording& recording, bool training);
 
+/// The fields every summary.json opens with: format and gnplab versions, scenario and its
+/// file, backend, controller.
+nlohmann::ordered_json summaryJsonHead(const Scenario& scenario);
+/// Every metric by its kSpanMetrics name: null when it has no value, counts as integers.
+nlohmann::ordered_json metricsJson(const MetricValues& values);
 /// summary.json text.
 std::string summaryJson(const Scenario& scenario, const RunResult& result);
 /// A learned table's coverage: per state its id, name, steps spent there and their fraction.

@@ -346,4 +346,13 @@ void ConfigNode::finish() const {
   }
 }
 
+void requireFileFormat(const ConfigNode& root, std::string_view format, long long version, std::string_view what) {
+  root.require("format");
+  if (root.text("format", "") != format) root.fail("format", "expected '" + std::string(format) + "'");
+  root.require("version");
+  if (root.integer("version", 0, 0, 1000) != version) {
+    root.fail("version", "this gnplab reads " + std::string(what) + " version " + std::to_string(version));
+  }
+}
+
 }  // namespace gnplab

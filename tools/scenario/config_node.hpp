@@ -26,6 +26,11 @@ class ConfigError : public std::runtime_error {
 /// `maxChars` characters, then "... (N bytes)".
 std::string messageText(std::string_view text, std::size_t maxChars = 80);
 
+class ConfigNode;
+/// The header every gnplab artefact file opens with: `format: FORMAT` and `version: VERSION`,
+/// both required; anything else is a located error naming `what` ("Q-table").
+void requireFileFormat(const ConfigNode& root, std::string_view format, long long version, std::string_view what);
+
 /// A mapping in a YAML document. Every key read is remembered as known; finish() rejects
 /// the rest. Absent optional keys take the caller's default.
 class ConfigNode {

@@ -71,13 +71,9 @@ ControllerConfig readFuzzyRl(const ConfigNode& n, const ControllerContext& ctx) 
   // `state:` one linguistic variable (chapter 3), or `states:` several (chapter 4: the states
   // are the combinations of their terms, the first input most significant).
   const auto readInput = [](const ConfigNode& v) {
-    FuzzyStateInput in{readLinguisticVariable(v), ObservationSource::BallAngle};
-    try {
-      in.source = requireObservationSource(in.variable.name(), "the state variable");
-    } catch (const std::invalid_argument& e) {
-      v.fail("name", e.what());
-    }
-    return in;
+    LinguisticVariable variable = readLinguisticVariable(v);
+    const ObservationSource source = observationSourceAt(v, "name", variable.name(), "the state variable");
+    return FuzzyStateInput{std::move(variable), source};
   };
   if (n.has("state") == n.has("states")) n.failHere("give either state (one input variable) or states (a list of them)");
   if (n.has("state")) {

@@ -181,4 +181,12 @@ FuzzySystem readFuzzySystem(const ConfigNode& node, const std::string& name) {
   }
 }
 
+ObservationSource observationSourceAt(const ConfigNode& node, std::string_view key, const std::string& name, std::string_view role) {
+  try {
+    return requireObservationSource(name, role);
+  } catch (const std::invalid_argument& e) {
+    node.fail(key, e.what());
+  }
+}
+
 }  // namespace gnplab

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "controllers/fuzzy/fuzzy_system.hpp"
+#include "sim/observation_source.hpp"
 #include "tools/scenario/config_node.hpp"
 
 namespace gnplab {
@@ -28,5 +29,9 @@ FuzzySystem readFuzzySystem(const ConfigNode& node, const std::string& name);
 
 /// One linguistic variable: {name, range: [min, max], terms: [{name, shape, points}]}.
 LinguisticVariable readLinguisticVariable(const ConfigNode& node);
+
+/// The observation quantity `name` (read at `key` of `node`); a located error naming `role`
+/// and the valid names if it is none.
+ObservationSource observationSourceAt(const ConfigNode& node, std::string_view key, const std::string& name, std::string_view role);
 
 }  // namespace gnplab

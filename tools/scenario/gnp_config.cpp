@@ -18,20 +18,12 @@ using gnp::ProcessingFunction;
 
 constexpr int kMaxNodesPerFunction = 1000;
 
-ObservationSource readInput(const ConfigNode& n) {
-  n.require("input");
-  try {
-    return requireObservationSource(n.text("input", ""), "the judgment input");
-  } catch (const std::invalid_argument& e) {
-    n.fail("input", e.what());
-  }
-}
-
 JudgmentFunction readJudgment(const ConfigNode& n) {
   JudgmentFunction j;
   n.require("name");
   j.name = n.text("name", "");
-  j.input = readInput(n);
+  n.require("input");
+  j.input = observationSourceAt(n, "input", n.text("input", ""), "the judgment input");
   const bool crisp = n.has("thresholds"), fuzzy = n.has("fuzzy");
   if (crisp == fuzzy) n.failHere("give either thresholds (crisp regions) or fuzzy (a linguistic variable's terms)");
   if (crisp) {

@@ -53,12 +53,7 @@ std::string gnpIndividualYaml(const gnp::Individual& ind, const gnp::NodeLibrary
 
 gnp::Individual readGnpIndividual(const std::string& path, const gnp::NodeLibrary& library) {
   const ConfigNode root = ConfigNode::loadFile(path);
-  root.require("format");
-  if (root.text("format", "") != "gnplab-gnp-individual") root.fail("format", "expected 'gnplab-gnp-individual'");
-  root.require("version");
-  if (root.integer("version", 0, 0, 1000) != kGnpIndividualFormatVersion) {
-    root.fail("version", "this gnplab reads GNP individual version " + std::to_string(kGnpIndividualFormatVersion));
-  }
+  requireFileFormat(root, "gnplab-gnp-individual", kGnpIndividualFormatVersion, "GNP individual");
   (void)root.number("fitness", 0.0, -1e300, 1e300);
   const int subs = library.subNodes();
   root.require("sub_nodes");

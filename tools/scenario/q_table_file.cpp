@@ -44,12 +44,7 @@ std::string qTableYaml(const QTableArtefact& t) {
 
 std::vector<double> readQTable(const std::string& path, const FuzzyRlConfig& params) {
   const ConfigNode root = ConfigNode::loadFile(path);
-  root.require("format");
-  if (root.text("format", "") != "gnplab-q-table") root.fail("format", "expected 'gnplab-q-table'");
-  root.require("version");
-  if (root.integer("version", 0, 0, 1000) != kQTableFormatVersion) {
-    root.fail("version", "this gnplab reads Q-table version " + std::to_string(kQTableFormatVersion));
-  }
+  requireFileFormat(root, "gnplab-q-table", kQTableFormatVersion, "Q-table");
   root.require("algorithm");
   const std::string algorithm = root.text("algorithm", "");
   if (algorithm != tdAlgorithmName(params.td.algorithm)) {
