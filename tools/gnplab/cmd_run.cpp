@@ -48,7 +48,7 @@ class LineLog {
   int m_fd;
 };
 
-int evolve(const Scenario& scenario, OutputFolder& folder, bool quiet) {
+int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& recording, bool quiet) {
   const EvolutionSettings& e = *scenario.evolution;
   const int generations = e.generation.generations;
   if (!quiet) {
@@ -61,8 +61,7 @@ int evolve(const Scenario& scenario, OutputFolder& folder, bool quiet) {
   log.append(std::string(kGenerationsCsvHeader) + "\n");
   const bool terminal = !quiet && ::isatty(2);
   double elapsed = 0.0;
-  const EvolutionResult result = runEvolution(scenario, RunRecording{.keepTraces = scenario.output.tracePng, .traceFolder = scenario.output.traceCsv ? folder.staging() : std::filesystem::path()},
-                                              [&](const evolution::GenerationStats& g) {
+  const EvolutionResult result = runEvolution(scenario, recording, [&](const evolution::GenerationStats& g) {
     log.append(generationCsvLine(g));
     elapsed += g.wallTimeS;
     if (quiet) return;
@@ -97,16 +96,18 @@ int run(const RunOptions& o) {
   const Scenario scenario = loadScenario(o.scenario, overrides);  // nothing is written before this succeeds
   if (!o.quiet) {
     for (const std::string& w : scenario.warnings) std::cerr << w << '\n';
+  }
+  OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
+  RunRecording recording;
+  recording.keepTraces = scenario.output.tracePng;
+  if (scenario.output.traceCsv) recording.traceFolder = folder.staging();
+  if (scenario.evolution) return evolve(scenario, folder, recording, o.quiet);
+  if (!o.quiet) {
     std::cerr << "gnplab: running " << scenario.name << " (" << backendName(scenario.world.backend) << ", "
               << scenario.controller.type << ", " << scenario.task.environments.size() << " environment(s), "
               << totalSteps(scenario.task) << " steps, " << scenario.task.testEnvironments.size() << " test(s), seed "
               << scenario.seed << ")\n";
   }
-  OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
-  if (scenario.evolution) return evolve(scenario, folder, o.quiet);
-  RunRecording recording;
-  recording.keepTraces = scenario.output.tracePng;
-  if (scenario.output.traceCsv) recording.traceFolder = folder.staging();
   const RunResult result = runScenario(scenario, recording);
   auto written = writeRunOutputs(scenario, result, folder.staging());
   const int status =
