@@ -122,8 +122,9 @@ double Canvas::textWidth(std::string_view s, double scale) {
 
 void Canvas::drawText(std::string_view s, double scale, Rgba c) {
   std::string t = printable(s);
-  // ~270 bytes a character (stb_easy_font's estimate); a small heap buffer per label.
-  std::vector<char> quads(300 * (t.size() + 1));
+  // stb_easy_font's "~270 bytes a character" is an average: "20000" overflowed 300 bytes a
+  // character and lost its last glyph. A quad is 64 bytes and no glyph has more than 16.
+  std::vector<char> quads(64 * 16 * (t.size() + 1));
   const int count = stb_easy_font_print(0.0f, 0.0f, t.data(), nullptr, quads.data(), static_cast<int>(quads.size()));
   glPushMatrix();
   glScaled(scale, scale, 1.0);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "render/canvas.hpp"
+
 namespace gnplab {
 
 TEST(PlotAxis, NiceTicks) {
@@ -61,6 +63,29 @@ TEST(Plot, CsvHoldsTheDataBehindThePlot) {
   plot.series.push_back({"a,b", {1, 2}, {0.5, 0.25}, false, std::nullopt});
   plot.markers.push_back({1.5, "hill climbing"});
   EXPECT_EQ(plotCsv(plot), "series,x,y\n\"a,b\",1,0.5\n\"a,b\",2,0.25\nmarker:hill climbing,1.5,\n");
+}
+
+}  // namespace gnplab
+
+namespace gnplab {
+
+TEST(Canvas, LongLabelsKeepTheirLastGlyph) {
+  // "20000" once overflowed the glyph buffer and lost its last '0'.
+  OffscreenContext context;
+  const double scale = 2.0;
+  for (const std::string label : {"20000", "88888888", "WWWWWWWWWWWW"}) {
+    const int width = static_cast<int>(Canvas::textWidth(label, scale)) + 20;
+    Canvas canvas(context, width, 40);
+    canvas.clear(colors::kWhite);
+    canvas.text(10, 10, label, scale, colors::kBlack);
+    const Image image = canvas.finish();
+    const int glyph = static_cast<int>(Canvas::textWidth(label.substr(0, label.size() - 1), scale));
+    int ink = 0;  // dark pixels in the last glyph's columns
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 10 + glyph; x < image.width; ++x) ink += image.at(x, y).r < 128 ? 1 : 0;
+    }
+    EXPECT_GT(ink, 8) << label;
+  }
 }
 
 }  // namespace gnplab
