@@ -1,5 +1,6 @@
 #include "render/trace_image.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -42,6 +43,13 @@ TraceImageLayout::TraceImageLayout(const Field& field, const TraceImageConfig& o
   const int footerLines = (options.caption.empty() ? 0 : 1) + (layerCount > 1 ? layerCount : 0);
   m_width = options.widthPx > 0 ? options.widthPx : static_cast<int>(std::ceil(m_left + field.widthCm * m_scale + right));
   m_height = static_cast<int>(std::ceil(m_footerTop + footerLines * kLine + kGap));
+}
+
+std::vector<std::size_t> shownLayers(std::size_t count) {
+  std::vector<std::size_t> out;
+  const std::size_t n = std::min(count, kMaxTraceLayers);
+  for (std::size_t i = 0; i < n; ++i) out.push_back(n == 1 ? 0 : i * (count - 1) / (n - 1));
+  return out;
 }
 
 Rgba robotTrailColor(int layer, int layerCount) {

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "render/color.hpp"
 #include "render/image.hpp"
@@ -52,6 +53,12 @@ class TraceImageLayout {
   double m_scale, m_wall, m_left, m_top, m_footerTop;
   int m_width, m_height;
 };
+
+/// The most layers one trace image draws: one colour each (colors::kSeries) and a legend line.
+inline constexpr std::size_t kMaxTraceLayers = 8;
+/// Which of `count` layers an image draws: all of them, or kMaxTraceLayers evenly spaced from
+/// the first to the last (a long training run shows how its behaviour changed).
+std::vector<std::size_t> shownLayers(std::size_t count);
 
 /// The colours of layer i of n: one layer is the thesis's white robot and red ball.
 Rgba robotTrailColor(int layer, int layerCount);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <thread>
 
 #include "render/png.hpp"
@@ -152,6 +153,17 @@ TEST(TraceImage, AnImageBeyondTheRendererLimitIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("limit of 1 to 16384 px per side"), std::string::npos) << e.what();
   }
   EXPECT_NE(std::string(context.rendererName()), "");
+}
+
+TEST(TraceImage, ManyEpisodesAreSampledFromFirstToLast) {
+  EXPECT_EQ(shownLayers(0), std::vector<std::size_t>{});
+  EXPECT_EQ(shownLayers(3), (std::vector<std::size_t>{0, 1, 2}));
+  const std::vector<std::size_t> shown = shownLayers(1000);
+  ASSERT_EQ(shown.size(), kMaxTraceLayers);
+  EXPECT_EQ(shown.front(), 0u);
+  EXPECT_EQ(shown.back(), 999u);
+  EXPECT_TRUE(std::is_sorted(shown.begin(), shown.end()));
+  EXPECT_EQ(std::adjacent_find(shown.begin(), shown.end()), shown.end()) << "no episode twice";
 }
 
 }  // namespace gnplab

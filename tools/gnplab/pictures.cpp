@@ -40,15 +40,22 @@ namespace {
 
 /// One image of the episodes that are (or are not) tests, a layer each.
 Image episodesImage(OffscreenContext& context, const Scenario& scenario, const RunResult& result, bool test) {
-  std::vector<TraceLayer> layers;
+  std::vector<const EpisodeResult*> episodes;
   long steps = 0;
   for (const EpisodeResult& e : result.episodes) {
     if (e.test != test) continue;
-    layers.push_back({&e.trace, layers.empty() && result.episodes.size() == 1 ? scenario.name : e.environment});
+    episodes.push_back(&e);
     steps += e.end.steps;
+  }
+  std::vector<TraceLayer> layers;
+  for (std::size_t i : shownLayers(episodes.size())) {
+    layers.push_back({&episodes[i]->trace, result.episodes.size() == 1 ? scenario.name : episodes[i]->environment});
   }
   TraceImageConfig options = scenario.render.trace;
   options.caption = traceCaption(scenario, steps) + (test ? " | held-out tests" : "");
+  if (layers.size() < episodes.size()) {
+    options.caption += " | " + std::to_string(layers.size()) + " of " + std::to_string(episodes.size()) + " episodes drawn";
+  }
   return renderTraceImage(context, scenario.world.field, layers, options);
 }
 

@@ -325,7 +325,7 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
     s.evolution = readEvolution(root.map("evolution"), s);
   }
   if (s.output.tracePng) {
-    const TraceImageLayout layout(s.world.field, s.render.trace, static_cast<int>(s.task.environments.size()));
+    const TraceImageLayout layout(s.world.field, s.render.trace, static_cast<int>(shownLayers(s.task.environments.size()).size()));
     if (std::max(layout.width(), layout.height()) > OffscreenContext::kMaxSide) {
       s.warnings.push_back(root.map("render").location("px_per_cm") + ": warning: render.px_per_cm: the trace image would be " +
                            std::to_string(layout.width()) + " x " + std::to_string(layout.height()) +
