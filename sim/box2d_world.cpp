@@ -182,8 +182,8 @@ void Box2DWorld::readState() {
   for (const b2ContactEdge* edge = robot.GetContactList(); edge != nullptr; edge = edge->next) {
     if (edge->other == m_physics->walls && edge->contact->IsTouching()) touching = true;
   }
-  if (touching && !m_state.touchingWall) ++m_state.wallCollisions;
-  m_state.touchingWall = touching;
+  const double heading = robot.GetAngle();
+  recordWallContact(m_state, touching, m_field.bodyClearanceCm(r.position, std::cos(heading), std::sin(heading)), m_field.collisionRearmCm);
 }
 
 }  // namespace gnplab

@@ -1,7 +1,9 @@
 #pragma once
 /// The FIRA micro-robot soccer pitch and its named walls (SPEC §1).
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string_view>
 
 namespace gnplab {
@@ -25,6 +27,10 @@ struct Field {
   double ballDiameterCm = 3.0;     ///< cm
   double wheelSeparationCm = 6.8;  ///< L, distance between the wheel contact points, cm [ours]
   double maxWheelSpeed = 3.0;      ///< |wheel speed| limit, cm/step [ours]: 1.8 m/s at 60 Hz, a MiroSot robot's top speed and the thesis's fastest command
+  /// A wall contact is a new collision only after the robot's body has been this far clear of
+  /// every wall since the last one, cm [ours]: a robot scraping along a wall, its contact
+  /// flickering as it turns, collides once, not at every flicker.
+  double collisionRearmCm = 1.0;
 
   /// Half the robot side: the collision margin of SPEC §1 (3.75 cm).
   double robotHalfCm() const { return 0.5 * robotSizeCm; }
@@ -40,6 +46,13 @@ struct Field {
       case Wall::Left: return p.x();
     }
     return 0.0;
+  }
+
+  /// The gap between the robot's square body (centre p, heading given by its cosine and sine)
+  /// and the nearest wall, cm: 0 when it touches one.
+  double bodyClearanceCm(const Eigen::Vector2d& p, double cosHeading, double sinHeading) const {
+    const double extent = robotHalfCm() * (std::abs(cosHeading) + std::abs(sinHeading));
+    return std::min(std::min(p.x(), widthCm - p.x()), std::min(p.y(), heightCm - p.y())) - extent;
   }
 
   /// Direction (degrees) from any point inside the pitch to its closest point on a wall.

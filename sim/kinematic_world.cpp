@@ -83,8 +83,7 @@ void KinematicWorld::step(const WheelCommand& command) {
   const Pose to{r.position, m_cos, m_sin};
   moveBall(from, to);
   const bool touching = keepRobotInside(r.position);  // again: a squeezed ball may have pushed it
-  if (touching && !m_state.touchingWall) ++m_state.wallCollisions;
-  m_state.touchingWall = touching;
+  recordWallContact(m_state, touching, m_field.bodyClearanceCm(r.position, m_cos, m_sin), m_field.collisionRearmCm);
   r.speed = (r.position - from.position).dot(Eigen::Vector2d(to.cos, to.sin));  // what it travelled
   ++m_state.step;
 }

@@ -24,9 +24,21 @@ struct WorldState {
   RobotState robot;
   BallState ball;
   long step = 0;             ///< steps taken since reset
-  long wallCollisions = 0;   ///< robot-wall contacts begun since reset (a counted event, SPEC §1)
+  long wallCollisions = 0;   ///< robot-wall collisions since reset (a counted event, SPEC §1; see recordWallContact)
   bool touchingWall = false; ///< the robot is in contact with a wall now
+  bool collisionArmed = true; ///< the next contact is a new collision (the robot has been clear of the walls since the last)
 };
+
+/// Both backends' collision count, after each step: a contact that begins while armed is a new
+/// collision; the robot is armed again once its body is `rearmCm` clear of every wall.
+inline void recordWallContact(WorldState& s, bool touching, double clearanceCm, double rearmCm) {
+  if (touching && s.collisionArmed) {
+    ++s.wallCollisions;
+    s.collisionArmed = false;
+  }
+  if (!touching && clearanceCm >= rearmCm) s.collisionArmed = true;
+  s.touchingWall = touching;
+}
 
 /// Where an episode starts (SPEC §3.4, Appendix B give such states).
 struct StartState {

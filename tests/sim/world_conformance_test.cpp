@@ -218,6 +218,30 @@ TEST_P(WorldConformance, DrivingIntoAWallCountsOneCollision) {
   EXPECT_EQ(world->state().wallCollisions, 1);
 }
 
+TEST_P(WorldConformance, ScrapingAlongAWallIsOneCollisionAndANewApproachAnother) {
+  auto world = make();
+  const double rearm = world->field().collisionRearmCm;
+  world->reset(start(110, 160, 90, 1.0));
+  const auto driveUntil = [&](double speed, auto done) {
+    for (int i = 0; i < 400 && !done(world->state()); ++i) world->step({speed, speed});
+  };
+  const auto clearance = [&](const WorldState& s) {
+    const double h = degToRad(s.robot.headingDeg);
+    return world->field().bodyClearanceCm(s.robot.position, std::cos(h), std::sin(h));
+  };
+  for (int bump = 0; bump < 3; ++bump) {  // in and out by less than the re-arm margin
+    driveUntil(0.5, [](const WorldState& s) { return s.touchingWall; });
+    ASSERT_TRUE(world->state().touchingWall);
+    driveUntil(-0.2, [&](const WorldState& s) { return !s.touchingWall && clearance(s) > 0.2 * rearm; });
+    ASSERT_FALSE(world->state().touchingWall);
+    ASSERT_LT(clearance(world->state()), rearm);
+  }
+  EXPECT_EQ(world->state().wallCollisions, 1) << "a contact that flickers is one collision";
+  driveUntil(-0.5, [&](const WorldState& s) { return clearance(s) > 2 * rearm; });
+  driveUntil(0.5, [](const WorldState& s) { return s.touchingWall; });
+  EXPECT_EQ(world->state().wallCollisions, 2) << "backing off clear of the wall and returning is a new collision";
+}
+
 TEST_P(WorldConformance, SameCommandsGiveIdenticalStates) {
   auto a = make();
   auto b = make();

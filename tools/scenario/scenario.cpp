@@ -22,6 +22,7 @@ Field readField(const ConfigNode& n) {
   f.ballDiameterCm = n.number("ball_diameter_cm", f.ballDiameterCm, 0.5, 50.0);
   f.wheelSeparationCm = n.number("wheel_separation_cm", f.wheelSeparationCm, 0.5, f.robotSizeCm);
   f.maxWheelSpeed = n.number("max_wheel_speed", f.maxWheelSpeed, 0.01, 100.0);
+  f.collisionRearmCm = n.number("collision_rearm_cm", f.collisionRearmCm, 0.0, 100.0);
   if (f.robotSizeCm * 2 > std::min(f.widthCm, f.heightCm)) n.fail("robot_size_cm", "the robot does not fit the pitch");
   if (f.ballDiameterCm * 2 > std::min(f.widthCm, f.heightCm)) n.fail("ball_diameter_cm", "the ball does not fit the pitch");
   n.finish();
