@@ -25,6 +25,7 @@ void MetricsAccumulator::add(const Observation& after, const WorldState& state) 
     s->absAngle += std::abs(after.ballAngleDeg);
     s->desiredSpeed += desired;
     s->wallClose += nearWall;
+    s->wallContact += state.touchingWall;
     if (s->reachedAfter < 0 && after.ballDistanceCm <= m_options.reachDistanceCm) s->reachedAfter = s->steps;
   }
   m_collisions = state.wallCollisions;
@@ -51,6 +52,7 @@ SpanMetrics MetricsAccumulator::close(const Sums& s) const {
   out.desiredSpeedFraction = static_cast<double>(s.desiredSpeed) / n;
   out.wallCloseSteps = s.wallClose;
   out.wallCollisions = m_collisions - s.collisionsAtStart;
+  out.wallContactSteps = s.wallContact;
   out.finalBallDistanceCm = m_lastDistance;
   out.stepsToReachBall = s.reachedAfter;
   return out;

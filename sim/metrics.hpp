@@ -27,7 +27,8 @@ struct SpanMetrics {
   double meanAbsBallAngleDeg = 0.0; ///< mean |angle from ball|, degrees
   double desiredSpeedFraction = 0.0;///< fraction of steps at the speed-table speed
   long wallCloseSteps = 0;          ///< steps with distance from the nearest wall < wallCloseCm
-  long wallCollisions = 0;          ///< robot-wall contacts begun in the span
+  long wallCollisions = 0;          ///< robot-wall collisions in the span (see recordWallContact)
+  long wallContactSteps = 0;        ///< steps ending with the robot touching a wall: a robot pinned against one collides once but touches for long
   double finalBallDistanceCm = 0.0; ///< distance from ball after the span's last step, cm
   long stepsToReachBall = -1;       ///< steps from the span's start until the ball is first reached; −1 = never
 };
@@ -41,11 +42,12 @@ struct SpanMetricInfo {
   bool integer;            ///< a count: written without a fraction
 };
 
-inline constexpr std::array<SpanMetricInfo, 6> kSpanMetrics{{
+inline constexpr std::array<SpanMetricInfo, 7> kSpanMetrics{{
     {"mean_abs_ball_angle_deg", "|angle| (deg)", [](const SpanMetrics& m) { return m.meanAbsBallAngleDeg; }, false},
     {"desired_speed_fraction", "desired speed", [](const SpanMetrics& m) { return m.desiredSpeedFraction; }, false},
     {"wall_close_steps", "near wall", [](const SpanMetrics& m) { return static_cast<double>(m.wallCloseSteps); }, true},
     {"wall_collisions", "collisions", [](const SpanMetrics& m) { return static_cast<double>(m.wallCollisions); }, true},
+    {"wall_contact_steps", "wall contact", [](const SpanMetrics& m) { return static_cast<double>(m.wallContactSteps); }, true},
     {"final_ball_distance_cm", "final dist (cm)", [](const SpanMetrics& m) { return m.finalBallDistanceCm; }, false},
     {"steps_to_reach_ball", "steps to ball",
      [](const SpanMetrics& m) {
@@ -112,6 +114,7 @@ class MetricsAccumulator {
     double absAngle = 0.0;
     long desiredSpeed = 0;
     long wallClose = 0;
+    long wallContact = 0;
     long collisionsAtStart = 0;
     long firstStep = 1;
     long reachedAfter = -1;  ///< steps of the span until the ball was first reached

@@ -7,7 +7,7 @@ namespace gnplab {
 namespace {
 
 void feed(MetricsAccumulator& m, long step, double angle, double distance, double speed, double wallDistance,
-          long collisions) {
+          long collisions, bool touching = false) {
   Observation o;
   o.ballAngleDeg = angle;
   o.ballDistanceCm = distance;
@@ -16,6 +16,7 @@ void feed(MetricsAccumulator& m, long step, double angle, double distance, doubl
   WorldState s;
   s.step = step;
   s.wallCollisions = collisions;
+  s.touchingWall = touching;
   m.add(o, s);
 }
 
@@ -26,9 +27,9 @@ TEST(Metrics, TotalsAndWindowsByHand) {
   options.windowSteps = 2;
   MetricsAccumulator m(options, 5);
   feed(m, 1, -10, 60, 2.0, 50, 0);  // desired (2.0 at >= 50 cm)
-  feed(m, 2, 20, 40, 1.0, 10, 1);   // not desired (1.5), near a wall, a collision
-  feed(m, 3, -30, 15, 1.0, 14, 1);  // desired, near a wall
-  feed(m, 4, 40, 5, 0.5, 30, 2);    // desired, a collision
+  feed(m, 2, 20, 40, 1.0, 10, 1, true);  // not desired (1.5), near a wall, a collision, touching
+  feed(m, 3, -30, 15, 1.0, 14, 1, true); // desired, near a wall, still touching
+  feed(m, 4, 40, 5, 0.5, 30, 2, true);   // desired, a collision
   feed(m, 5, 0, 4, 0.0, 30, 2);     // not desired
   m.finish();
   const SpanMetrics& t = m.total();
@@ -37,6 +38,7 @@ TEST(Metrics, TotalsAndWindowsByHand) {
   EXPECT_DOUBLE_EQ(t.desiredSpeedFraction, 0.6);
   EXPECT_EQ(t.wallCloseSteps, 2);
   EXPECT_EQ(t.wallCollisions, 2);
+  EXPECT_EQ(t.wallContactSteps, 3);
   EXPECT_DOUBLE_EQ(t.finalBallDistanceCm, 4.0);
   ASSERT_EQ(m.windows().size(), 3u);
   EXPECT_EQ(m.windows()[0].startStep, 1);
@@ -46,6 +48,7 @@ TEST(Metrics, TotalsAndWindowsByHand) {
   EXPECT_DOUBLE_EQ(m.windows()[1].meanAbsBallAngleDeg, 35.0);
   EXPECT_EQ(m.windows()[1].wallCollisions, 1);
   EXPECT_EQ(m.windows()[1].wallCloseSteps, 1);
+  EXPECT_EQ(m.windows()[1].wallContactSteps, 2);
   EXPECT_EQ(m.windows()[2].startStep, 5);  // the partial last window
   EXPECT_EQ(m.windows()[2].steps, 1);
   EXPECT_EQ(m.windows()[2].wallCollisions, 0);
