@@ -21,6 +21,24 @@ double tickLabelWidth(const Field& f) {
 
 }  // namespace
 
+std::vector<std::string> TraceImageLayout::captionLines(const std::string& caption) const {
+  // Break at the " | " between the caption's parts, as few lines as the width allows.
+  std::vector<std::string> lines;
+  const double room = m_width - m_left;
+  std::size_t from = 0;
+  while (from < caption.size()) {
+    std::size_t end = caption.size();
+    while (Canvas::textWidth(std::string_view(caption).substr(from, end - from), kText) > room) {
+      const std::size_t cut = caption.rfind(" | ", end - 1);
+      if (cut == std::string::npos || cut <= from) break;  // one part wider than the image: keep it whole
+      end = cut;
+    }
+    lines.push_back(caption.substr(from, end - from));
+    from = end == caption.size() ? end : end + 3;
+  }
+  return lines;
+}
+
 TraceImageLayout::TraceImageLayout(const Field& field, const TraceImageConfig& options, int layerCount)
     : m_field(field), m_scale(options.pxPerCm) {
   const double textH = Canvas::textHeight(kText);
@@ -40,8 +58,8 @@ TraceImageLayout::TraceImageLayout(const Field& field, const TraceImageConfig& o
   m_top = std::ceil(kGap + textH + kGap + m_wall);
   const double pitchBottom = m_top + field.heightCm * m_scale;
   m_footerTop = pitchBottom + m_wall + kGap + (options.grid ? textH + kGap : 0.0) + textH + kGap;
-  const int footerLines = (options.caption.empty() ? 0 : 1) + (layerCount > 1 ? layerCount : 0);
   m_width = options.widthPx > 0 ? options.widthPx : static_cast<int>(std::ceil(m_left + field.widthCm * m_scale + right));
+  const int footerLines = static_cast<int>(captionLines(options.caption).size()) + (layerCount > 1 ? layerCount : 0);
   m_height = static_cast<int>(std::ceil(m_footerTop + footerLines * kLine + kGap));
 }
 
@@ -147,8 +165,8 @@ Image renderTraceImage(OffscreenContext& context, const Field& field, std::span<
 
   // Caption and legend.
   double y = layout.footerTop();
-  if (!options.caption.empty()) {
-    canvas.text(p00.x(), y, options.caption, kText, colors::kInk);
+  for (const std::string& line : layout.captionLines(options.caption)) {
+    canvas.text(p00.x(), y, line, kText, colors::kInk);
     y += kLine;
   }
   if (n > 1) {

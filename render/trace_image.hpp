@@ -47,6 +47,8 @@ class TraceImageLayout {
   double wallThicknessPx() const { return m_wall; }
   /// Top edge of the caption and legend block.
   double footerTop() const { return m_footerTop; }
+  /// The caption as lines that fit the image, broken between its " | " parts.
+  std::vector<std::string> captionLines(const std::string& caption) const;
 
  private:
   Field m_field;

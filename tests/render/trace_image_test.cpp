@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "render/canvas.hpp"
 #include "render/png.hpp"
 #include "render/render_error.hpp"
 
@@ -164,6 +165,25 @@ TEST(TraceImage, ManyEpisodesAreSampledFromFirstToLast) {
   EXPECT_EQ(shown.back(), 999u);
   EXPECT_TRUE(std::is_sorted(shown.begin(), shown.end()));
   EXPECT_EQ(std::adjacent_find(shown.begin(), shown.end()), shown.end()) << "no episode twice";
+}
+
+TEST(TraceImage, ALongCaptionBreaksBetweenItsPartsToFitTheImage) {
+  const Field field;
+  TraceImageConfig options;
+  options.pxPerCm = 2.0;
+  options.caption = "short";
+  const TraceImageLayout one(field, options, 1);
+  options.caption = "a_scenario_with_a_long_name | kinematic | fuzzy_rl | seed 1 | 1000000 steps | 8 of 2000 episodes drawn";
+  const TraceImageLayout layout(field, options, 1);
+  const std::vector<std::string> lines = layout.captionLines(options.caption);
+  ASSERT_GT(lines.size(), 1u);
+  std::string joined;
+  for (const std::string& l : lines) {
+    EXPECT_LE(Canvas::textWidth(l, 2.0), layout.width() - layout.toPixel({0.0, 0.0}).x()) << l;
+    joined += (joined.empty() ? "" : " | ") + l;
+  }
+  EXPECT_EQ(joined, options.caption) << "nothing lost";
+  EXPECT_GT(layout.height(), one.height()) << "the footer has room for every line";
 }
 
 }  // namespace gnplab

@@ -27,6 +27,23 @@ LinePlot windowMetricPlot(const std::vector<SpanMetrics>& windows, long windowSt
     s.x.push_back(static_cast<double>(w.startStep + w.steps - 1));  // the window's last step
     s.y.push_back(kSpanMetrics[kind.metric].value(w));
   }
+  if (windows.size() > kSmoothedFromWindows) {
+    // Many noisy windows (a long learning run): their running mean shows the trend.
+    PlotSeries mean;
+    mean.name = "mean of " + std::to_string(kRunningMeanWindows) + " windows";
+    const std::size_t half = kRunningMeanWindows / 2;
+    for (std::size_t k = 0; k < s.y.size(); ++k) {
+      const std::size_t from = k < half ? 0 : k - half;
+      const std::size_t to = std::min(s.y.size(), from + kRunningMeanWindows);
+      double sum = 0.0;
+      for (std::size_t j = from; j < to; ++j) sum += s.y[j];
+      mean.x.push_back(s.x[k]);
+      mean.y.push_back(sum / static_cast<double>(to - from));
+    }
+    plot.series.push_back(std::move(s));
+    plot.series.push_back(std::move(mean));
+    return plot;
+  }
   plot.series.push_back(std::move(s));
   return plot;
 }
@@ -94,20 +111,10 @@ std::vector<std::filesystem::path> writeRunPictures(const Scenario& scenario, co
     }
   }
   if (plot) {
+    const std::vector<SpanMetrics> windows = result.trainingWindows();
     for (const WindowPlotKind& kind : kWindowPlots) {
-      LinePlot p;
-      for (const EpisodeResult& e : result.episodes) {
-        if (e.test || e.windows.empty()) continue;
-        LinePlot one = windowMetricPlot(e.windows, scenario.metrics.windowSteps,
-                                        (scenario.task.environments.size() == 1 ? scenario.name : e.environment) + " (" +
-                                            std::string(backendName(scenario.world.backend)) + ")",
-                                        kind);
-        if (p.series.empty()) {
-          p = std::move(one);
-        } else {
-          p.series.push_back(std::move(one.series.front()));
-        }
-      }
+      const LinePlot p = windowMetricPlot(windows, scenario.metrics.windowSteps,
+                                          scenario.name + " (" + std::string(backendName(scenario.world.backend)) + ")", kind);
       const std::string stem = "windows_" + std::string(kind.fileStem);
       writePng(outDir / (stem + ".png"), renderPlot(context, p, scenario.render.plot));
       writeFileAtomically(outDir / (stem + ".csv"), plotCsv(p));

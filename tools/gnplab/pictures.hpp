@@ -26,7 +26,10 @@ inline constexpr std::array<WindowPlotKind, 2> kWindowPlots{{
     {kBallAngleMetric, "ball_angle", "Mean |angle from ball|", "mean |angle from ball| (deg)"},
     {metricIndex("wall_close_steps"), "wall_close", "Steps close to a wall", "steps near a wall"},
 }};
-/// A metric per window, as one series.
+/// A window plot of more windows than this also draws their running mean over kRunningMeanWindows.
+inline constexpr std::size_t kSmoothedFromWindows = 60;
+inline constexpr std::size_t kRunningMeanWindows = 20;
+/// A metric per window, as one series (and its running mean when there are many).
 LinePlot windowMetricPlot(const std::vector<SpanMetrics>& windows, long windowSteps, const std::string& seriesName,
                           const WindowPlotKind& kind);
 

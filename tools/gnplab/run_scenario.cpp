@@ -185,6 +185,20 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
   return result;
 }
 
+std::vector<SpanMetrics> RunResult::trainingWindows() const {
+  std::vector<SpanMetrics> out;
+  long before = 0;  // training steps of the earlier episodes
+  for (const EpisodeResult& e : episodes) {
+    if (e.test) continue;
+    for (SpanMetrics w : e.windows) {
+      w.startStep += before;
+      out.push_back(w);
+    }
+    before += e.end.steps;
+  }
+  return out;
+}
+
 long RunResult::steps() const {
   long n = 0;
   for (const EpisodeResult& e : episodes) n += e.end.steps;

@@ -36,6 +36,9 @@ struct RunResult {
   /// The mean of each metric over the training (test = false) or test episodes.
   MetricValues meanTotal(bool test) const { return mean(test, &EpisodeResult::total); }
   MetricValues meanLate() const { return mean(false, &EpisodeResult::late); }  ///< over the training episodes
+  /// The windows of the training episodes one after another, numbered by the step of the run
+  /// (a learner's episodes continue one learning run: Figures 4.6 and 4.8 over all of them).
+  std::vector<SpanMetrics> trainingWindows() const;
 
  private:
   MetricValues mean(bool test, SpanMetrics EpisodeResult::*span) const;

@@ -99,7 +99,7 @@ SweepResult runSweep(const SweepConfig& options) {
         out.late = r.meanLate();
         if (!s.task.testEnvironments.empty()) out.test = r.meanTotal(true);
         out.lateFromStep = r.episodes.front().late.startStep;
-        out.windows = r.episodes.front().windows;
+        out.windows = r.trainingWindows();
         out.wallTimeS = r.wallTimeS;
         const long finished = ++done;
         if (progress) {
