@@ -1,9 +1,8 @@
-# Thesis chapter 4 (SPEC §5): multi-behaviour Fuzzy-RL, ball pursuit with wall avoidance.
-# Three inputs fuzzified together: distance from the nearest wall (3 sets), angle from the
-# nearest wall (5 sets), angle from the ball (7 sets); their 3 × 5 × 7 = 105 combinations are
-# the states, numbered d·35 + w·7 + b as Table 4.1 (the term orders below are the table's).
-# Actions and RL parameters as chapter 3; the reward is Pseudo code 9. The membership
-# breakpoints are ours (the thesis's plots are lost).
+# Thesis chapter 4 (SPEC §5), the unrestricted run of §4.4: multi-behaviour Fuzzy-RL, ball
+# pursuit with wall avoidance, the ball anywhere on the pitch. The controller, reward and tests
+# are those of ch4_fuzzy_rl_walls_band.yaml (see there); only where the ball goes differs: each
+# time the robot reaches it, it is put at rest at a random place, so a million steps are a
+# million steps of pursuit from everywhere rather than of a ball stuck in a corner.
 version: 2
 name: ch4_fuzzy_rl_walls
 world:
@@ -15,17 +14,17 @@ controller:
     - name: wall_distance_cm
       range: [0, 110]
       terms:
-        - {name: NEAR, shape: left_shoulder, points: [10, 20]}
-        - {name: MEDIUM, shape: triangle, points: [10, 20, 40]}
-        - {name: FAR, shape: right_shoulder, points: [20, 40]}
+        - {name: NEAR, shape: left_shoulder, points: [15, 25]}
+        - {name: MEDIUM, shape: triangle, points: [15, 25, 50]}
+        - {name: FAR, shape: right_shoulder, points: [25, 50]}
     - name: wall_angle_deg            # |angle| >= 90: heading away from the wall
       range: [-180, 180]
       terms:
-        - {name: PL, shape: right_shoulder, points: [45, 90]}
-        - {name: PM, shape: triangle, points: [0, 45, 90]}
-        - {name: SMALL, shape: triangle, points: [-45, 0, 45]}
-        - {name: NM, shape: triangle, points: [-90, -45, 0]}
-        - {name: NL, shape: left_shoulder, points: [-90, -45]}
+        - {name: PL, shape: right_shoulder, points: [75, 105]}
+        - {name: PM, shape: trapezoid, points: [0, 30, 75, 105]}
+        - {name: SMALL, shape: triangle, points: [-30, 0, 30]}
+        - {name: NM, shape: trapezoid, points: [-105, -75, -30, 0]}
+        - {name: NL, shape: left_shoulder, points: [-105, -75]}
     - name: ball_angle_deg
       range: [-180, 180]
       terms:
@@ -46,8 +45,9 @@ controller:
   epsilon: 0.1
 task:
   reward: wall_avoidance_pursuit
-  environments:
-    - {name: train, robot: {x: 110, y: 90, heading_deg: 90, speed: 0.6}, ball: {x: 25, y: 90}, steps: 30000}
+  # 2000 learning episodes from random starts (robot anywhere, any heading; ball anywhere).
+  random_environments: {count: 2000, seed: 11, steps: 500}
+  ball_placement: {rule: when_reached, applies_to: training}
   # Performance 1 (the ball near the wall the robot heads for) and performance 2 (the ball moved
   # to the centre), one per wall: Figures 4.9-4.16, drawn one image each and on a contact sheet.
   test_environments:

@@ -1,11 +1,17 @@
-# Thesis chapter 4, the restricted run (SPEC §5, Figure 4.7): as ch4_fuzzy_rl_walls, but the
-# ball lives in a band along the four walls (20 cm wide [ours]); when it leaves the band it is
-# put back at a random place in it, so the robot meets walls again and again while pursuing.
+# Thesis chapter 4 (SPEC §5), the restricted run of §4.4: multi-behaviour Fuzzy-RL, ball
+# pursuit with wall avoidance, learned where the two conflict. The ball lives in a band along
+# the four walls (Figure 4.7): when it leaves the band it is put back at a random place in it.
 # Three inputs fuzzified together: distance from the nearest wall (3 sets), angle from the
 # nearest wall (5 sets), angle from the ball (7 sets); their 3 × 5 × 7 = 105 combinations are
 # the states, numbered d·35 + w·7 + b as Table 4.1 (the term orders below are the table's).
 # Actions and RL parameters as chapter 3; the reward is Pseudo code 9. The membership
-# breakpoints are ours (the thesis's plots are lost).
+# breakpoints are ours (the thesis's plots are lost): PL/NL (heading away) are the strongest
+# terms from |angle from wall| 90° on, where Pseudo code 9 changes branch; NEAR is the
+# strongest below 20 cm, a little before the reward's 15 cm, so the turn away starts in time;
+# SMALL is narrow, because a robot heading straight at a wall may turn either way and the
+# proposals of its neighbours (each turning away on its own side) would cancel its own.
+# Learning runs through 2000 episodes of 500 steps from random starts (1 000 000 steps, about a
+# second on the kinematic backend), one table learning throughout.
 version: 2
 name: ch4_fuzzy_rl_walls_band
 world:
@@ -17,17 +23,17 @@ controller:
     - name: wall_distance_cm
       range: [0, 110]
       terms:
-        - {name: NEAR, shape: left_shoulder, points: [10, 20]}
-        - {name: MEDIUM, shape: triangle, points: [10, 20, 40]}
-        - {name: FAR, shape: right_shoulder, points: [20, 40]}
+        - {name: NEAR, shape: left_shoulder, points: [15, 25]}
+        - {name: MEDIUM, shape: triangle, points: [15, 25, 50]}
+        - {name: FAR, shape: right_shoulder, points: [25, 50]}
     - name: wall_angle_deg            # |angle| >= 90: heading away from the wall
       range: [-180, 180]
       terms:
-        - {name: PL, shape: right_shoulder, points: [45, 90]}
-        - {name: PM, shape: triangle, points: [0, 45, 90]}
-        - {name: SMALL, shape: triangle, points: [-45, 0, 45]}
-        - {name: NM, shape: triangle, points: [-90, -45, 0]}
-        - {name: NL, shape: left_shoulder, points: [-90, -45]}
+        - {name: PL, shape: right_shoulder, points: [75, 105]}
+        - {name: PM, shape: trapezoid, points: [0, 30, 75, 105]}
+        - {name: SMALL, shape: triangle, points: [-30, 0, 30]}
+        - {name: NM, shape: trapezoid, points: [-105, -75, -30, 0]}
+        - {name: NL, shape: left_shoulder, points: [-105, -75]}
     - name: ball_angle_deg
       range: [-180, 180]
       terms:
@@ -48,9 +54,10 @@ controller:
   epsilon: 0.1
 task:
   reward: wall_avoidance_pursuit
-  ball_placement: {rule: wall_band, band_cm: 20, applies_to: training}   # the tests place their own balls
-  environments:
-    - {name: train, robot: {x: 110, y: 90, heading_deg: 90, speed: 0.6}, ball: {x: 10, y: 90}, steps: 30000}
+  # 2000 learning episodes from random starts (robot anywhere, any heading; the ball goes into
+  # the band at the first step).
+  random_environments: {count: 2000, seed: 11, steps: 500}
+  ball_placement: {rule: wall_band, band_cm: 20, applies_to: training}
   # Performance 1 (the ball near the wall the robot heads for) and performance 2 (the ball moved
   # to the centre), one per wall: Figures 4.9-4.16, drawn one image each and on a contact sheet.
   test_environments:

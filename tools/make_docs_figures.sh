@@ -37,4 +37,14 @@ $G render "$W/sec3_4_multi/test_trace_random1.csv" "$W/sec3_4_multi/test_trace_r
   "$W/sec3_4_multi/test_trace_random4.csv" --label random1 --label random2 --label random4 --to 600 --width-px 700 \
   --caption "GNP-RL, 8 training starts: chosen, held-out, steps 0-600" \
   --out docs/sec3_4_gnp_rl_multi_start_tests.png
+$G sweep scenarios/ch4_fuzzy_rl_walls.yaml --seeds 10 --out "$W/ch4_sweep" --quiet
+cp "$W/ch4_sweep/windows_wall_close.png" docs/ch4_windows_wall_close.png
+cp "$W/ch4_sweep/windows_ball_angle.png" docs/ch4_windows_ball_angle.png
+$G run scenarios/ch4_fuzzy_rl_walls_band.yaml --out "$W/ch4_band" --quiet
+$G run scenarios/ch4_fuzzy_rl_walls_band.yaml --out "$W/ch4_band_box2d" --backend box2d --quiet
+$G run scenarios/ch4_pursuit_only.yaml --out "$W/ch4_pursuit" --quiet
+cp "$W/ch4_band/test_traces_sheet.png" docs/ch4_band_tests.png
+cp "$W/ch4_band_box2d/test_traces_sheet.png" docs/ch4_band_tests_box2d.png
+cp "$W/ch4_pursuit/test_traces_sheet.png" docs/ch4_pursuit_only_tests.png
+cp "$W/ch4_band/q_table_visits.png" docs/ch4_band_q_table_visits.png
 echo "docs/ figures regenerated" >&2

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "sim/episode.hpp"
+#include "tools/gnplab/run_scenario.hpp"
 #include "tests/support/scenario_support.hpp"
 
 namespace gnplab {
@@ -158,7 +162,7 @@ TEST(FuzzyRlStates, ChapterFourHas105StatesNumberedAsTable4_1) {
   FuzzyStateSpace::Degrees degrees{};
   EXPECT_EQ(space.fuzzify(o, degrees), 17);
   // Between sets on two inputs: four combinations fire, each with min(0.5, 1, 0.5) = 0.5.
-  o.wallDistanceCm = 15;  // NEAR 0.5, MEDIUM 0.5
+  o.wallDistanceCm = 20;  // NEAR 0.5, MEDIUM 0.5
   o.ballAngleDeg = 7.5;   // ZE 0.5, PS 0.5
   space.fuzzify(o, degrees);
   std::vector<std::pair<int, double>> firing;
@@ -211,6 +215,68 @@ TEST(FuzzyRlStates, WallHysteresisKeepsACornerFromFlippingTheState) {
   };
   EXPECT_EQ(statesVisited(0.0), 2) << "without hysteresis the state flips with the nearest wall";
   EXPECT_EQ(statesVisited(3.0), 1) << "with it the remembered wall holds";
+}
+
+namespace {
+
+/// A chapter 4 scenario cut to its first `episodes` learning episodes, with the given seed.
+Scenario chapterFour(const char* file, std::size_t episodes, std::uint64_t seed) {
+  Scenario s = loadScenario(std::string(GNPLAB_SOURCE_DIR "/scenarios/") + file);
+  s.task.environments.resize(std::min(episodes, s.task.environments.size()));
+  s.seed = seed;
+  return s;
+}
+
+/// The mean of a metric over windows [from, to) of a run's training.
+double meanOver(const std::vector<SpanMetrics>& windows, std::size_t from, std::size_t to, std::size_t metric) {
+  double sum = 0.0;
+  for (std::size_t k = from; k < to; ++k) sum += kSpanMetrics[metric].value(windows[k]);
+  return sum / static_cast<double>(to - from);
+}
+
+}  // namespace
+
+TEST(FuzzyRlWalls, LearningLowersTheCloseToWallCountAndTheAngleFromBall) {
+  // The unrestricted run (SPEC §5, Figures 4.6 and 4.8): the first 20 episodes of 500 steps
+  // against the last 20 of 300, over three seeds.
+  const std::size_t close = metricIndex("wall_close_steps");
+  double closeFirst = 0, closeLast = 0, angleFirst = 0, angleLast = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Scenario s = chapterFour("ch4_fuzzy_rl_walls.yaml", 300, seed);
+    s.task.testEnvironments.clear();
+    const std::vector<SpanMetrics> w = runScenario(s, RunRecording{.keepTraces = false, .traceFolder = {}}).trainingWindows();
+    ASSERT_EQ(w.size(), 300u);
+    closeFirst += meanOver(w, 0, 20, close) / 3;
+    closeLast += meanOver(w, 280, 300, close) / 3;
+    angleFirst += meanOver(w, 0, 20, kBallAngleMetric) / 3;
+    angleLast += meanOver(w, 280, 300, kBallAngleMetric) / 3;
+  }
+  std::printf("close-to-wall steps per window %.1f -> %.1f, |angle from ball| %.1f -> %.1f deg\n", closeFirst, closeLast, angleFirst,
+              angleLast);
+  EXPECT_LT(closeLast, 0.5 * closeFirst);
+  EXPECT_LT(angleLast, 0.5 * angleFirst);
+}
+
+TEST(FuzzyRlWalls, TheBandRunKeepsOffTheWallsBetterThanPursuitAlone) {
+  // Chapter 4's restricted run against the chapter 3 Fuzzy-RL learning on the same episodes,
+  // on the held-out tests with the ball near each wall and at the centre, over three seeds.
+  const auto measure = [](const char* file) {
+    MetricValues sum{};
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const MetricValues m = runScenario(chapterFour(file, 2000, seed), RunRecording{.keepTraces = false, .traceFolder = {}}).meanTotal(true);
+      for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += m[i] / 3;
+    }
+    return sum;
+  };
+  const MetricValues walls = measure("ch4_fuzzy_rl_walls_band.yaml");
+  const MetricValues pursuit = measure("ch4_pursuit_only.yaml");
+  for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
+    std::printf("%-24s ch4 %8.1f  pursuit only %8.1f\n", std::string(kSpanMetrics[i].name).c_str(), walls[i], pursuit[i]);
+  }
+  const std::size_t close = metricIndex("wall_close_steps"), contact = metricIndex("wall_contact_steps");
+  EXPECT_LT(walls[contact], 0.5 * pursuit[contact]);
+  EXPECT_LT(walls[close], pursuit[close]);
+  EXPECT_LT(walls[kBallAngleMetric], 45.0) << "and still pursues the ball";
 }
 
 }  // namespace gnplab

@@ -29,7 +29,8 @@ void addSweepCommand(CLI::App& app, int& status) {
   sweep.csv      one row per run: scenario, backend, seed and every metric (also late_ and,
                  with held-out tests, test_)
   sweep.json     per scenario and backend: mean, sample standard deviation and count of each metric
-  windows_ball_angle.png/.csv   the per-window mean |angle from ball|, averaged over seeds
+  windows_ball_angle.png/.csv, windows_wall_close.png/.csv   the per-window mean |angle from
+                 ball| and steps close to a wall, averaged over seeds
 Results are the same whatever the thread count: every run is a pure function of its
 scenario, backend and seed.)");
   cmd->callback([o, &status] {

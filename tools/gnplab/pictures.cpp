@@ -27,25 +27,24 @@ LinePlot windowMetricPlot(const std::vector<SpanMetrics>& windows, long windowSt
     s.x.push_back(static_cast<double>(w.startStep + w.steps - 1));  // the window's last step
     s.y.push_back(kSpanMetrics[kind.metric].value(w));
   }
-  if (windows.size() > kSmoothedFromWindows) {
-    // Many noisy windows (a long learning run): their running mean shows the trend.
-    PlotSeries mean;
-    mean.name = "mean of " + std::to_string(kRunningMeanWindows) + " windows";
-    const std::size_t half = kRunningMeanWindows / 2;
-    for (std::size_t k = 0; k < s.y.size(); ++k) {
-      const std::size_t from = k < half ? 0 : k - half;
-      const std::size_t to = std::min(s.y.size(), from + kRunningMeanWindows);
-      double sum = 0.0;
-      for (std::size_t j = from; j < to; ++j) sum += s.y[j];
-      mean.x.push_back(s.x[k]);
-      mean.y.push_back(sum / static_cast<double>(to - from));
-    }
-    plot.series.push_back(std::move(s));
-    plot.series.push_back(std::move(mean));
-    return plot;
-  }
   plot.series.push_back(std::move(s));
+  if (windows.size() > kSmoothedFromWindows) plot.series.push_back(runningMeanOf(plot.series.front(), "mean of " + std::to_string(kRunningMeanWindows) + " windows"));
   return plot;
+}
+
+PlotSeries runningMeanOf(const PlotSeries& s, std::string name) {
+  PlotSeries mean;
+  mean.name = std::move(name);
+  mean.x = s.x;
+  const std::size_t half = kRunningMeanWindows / 2;
+  for (std::size_t k = 0; k < s.y.size(); ++k) {
+    const std::size_t from = k < half ? 0 : k - half;
+    const std::size_t to = std::min(s.y.size(), from + kRunningMeanWindows);
+    double sum = 0.0;
+    for (std::size_t j = from; j < to; ++j) sum += s.y[j];
+    mean.y.push_back(sum / static_cast<double>(to - from));
+  }
+  return mean;
 }
 
 void writePng(const std::filesystem::path& path, const Image& image) {

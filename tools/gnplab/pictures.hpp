@@ -29,6 +29,8 @@ inline constexpr std::array<WindowPlotKind, 2> kWindowPlots{{
 /// A window plot of more windows than this also draws their running mean over kRunningMeanWindows.
 inline constexpr std::size_t kSmoothedFromWindows = 60;
 inline constexpr std::size_t kRunningMeanWindows = 20;
+/// The running mean of a series over kRunningMeanWindows points (centred; shorter at the ends).
+PlotSeries runningMeanOf(const PlotSeries& s, std::string name);
 /// A metric per window, as one series (and its running mean when there are many).
 LinePlot windowMetricPlot(const std::vector<SpanMetrics>& windows, long windowSteps, const std::string& seriesName,
                           const WindowPlotKind& kind);

@@ -200,32 +200,39 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
 }
 
 std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result, const std::filesystem::path& outDir) {
-  LinePlot plot;
-  long windowSteps = 0;
-  for (const SweepGroup& g : result.groups) {
-    if (g.windowSteps <= 0 || g.runs.empty()) continue;
-    windowSteps = g.windowSteps;
-    // The first run's plot gives the labels and window positions; y becomes the mean over seeds.
-    LinePlot one = windowMetricPlot(g.runs.front()->windows, g.windowSteps, "", kWindowPlots.front());
-    PlotSeries s = std::move(one.series.front());
-    s.name = g.scenario + " (" + std::string(backendName(g.backend)) + ", mean of " + std::to_string(g.runs.size()) + ")";
-    s.points = false;
-    for (std::size_t k = 0; k < s.y.size(); ++k) {
-      double sum = 0.0;
-      for (const SweepRun* r : g.runs) sum += k < r->windows.size() ? r->windows[k].meanAbsBallAngleDeg : 0.0;
-      s.y[k] = sum / static_cast<double>(g.runs.size());
-    }
-    plot.xLabel = one.xLabel;
-    plot.yLabel = one.yLabel;
-    plot.yMin = one.yMin;
-    plot.series.push_back(std::move(s));
-  }
-  if (plot.series.empty()) return {};
-  plot.title = "Mean |angle from ball| per " + std::to_string(windowSteps) + "-step window, mean over seeds";
+  std::vector<std::filesystem::path> written;
   OffscreenContext context;
-  writePng(outDir / "windows_ball_angle.png", renderPlot(context, plot, PlotConfig{900, 520}));
-  writeFileAtomically(outDir / "windows_ball_angle.csv", plotCsv(plot));
-  return {outDir / "windows_ball_angle.png", outDir / "windows_ball_angle.csv"};
+  for (const WindowPlotKind& kind : kWindowPlots) {
+    LinePlot plot;
+    long windowSteps = 0;
+    for (const SweepGroup& g : result.groups) {
+      if (g.windowSteps <= 0 || g.runs.empty()) continue;
+      windowSteps = g.windowSteps;
+      // The first run's plot gives the labels and window positions; y becomes the mean over seeds.
+      LinePlot one = windowMetricPlot(g.runs.front()->windows, g.windowSteps, "", kind);
+      PlotSeries s = std::move(one.series.front());
+      s.name = g.scenario + " (" + std::string(backendName(g.backend)) + ", mean of " + std::to_string(g.runs.size()) + ")";
+      s.points = false;
+      for (std::size_t w = 0; w < s.y.size(); ++w) {
+        double sum = 0.0;
+        for (const SweepRun* r : g.runs) sum += w < r->windows.size() ? kSpanMetrics[kind.metric].value(r->windows[w]) : 0.0;
+        s.y[w] = sum / static_cast<double>(g.runs.size());
+      }
+      plot.series.push_back(std::move(s));
+      if (one.series.size() > 1) plot.series.push_back(runningMeanOf(plot.series.back(), plot.series.back().name + ", running mean"));
+      plot.xLabel = one.xLabel;
+      plot.yLabel = one.yLabel;
+      plot.yMin = one.yMin;
+    }
+    if (plot.series.empty()) return written;
+    plot.title = std::string(kind.title) + " per " + std::to_string(windowSteps) + "-step window, mean over seeds";
+    const std::string stem = "windows_" + std::string(kind.fileStem);
+    writePng(outDir / (stem + ".png"), renderPlot(context, plot, PlotConfig{900, 520}));
+    writeFileAtomically(outDir / (stem + ".csv"), plotCsv(plot));
+    written.push_back(outDir / (stem + ".png"));
+    written.push_back(outDir / (stem + ".csv"));
+  }
+  return written;
 }
 
 std::string sweepTable(const SweepResult& result) {
