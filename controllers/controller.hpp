@@ -25,6 +25,10 @@ class Controller {
   virtual void reset(std::uint64_t seed) = 0;
   /// The command for this step.
   virtual WheelCommand act(const Observation& observation) = 0;
+  /// Held-out testing from now on (true) or training (false): a controller whose policy differs
+  /// between the two (a trained Fuzzy-RL node: greedy while evolving, ε-greedy in tests, SPEC §6)
+  /// switches; the default ignores it.
+  virtual void setTesting(bool /*testing*/) {}
   /// Online learning from the step just taken; the default learns nothing.
   virtual void learn(const Transition& /*transition*/) {}
   /// An independent copy (learned state included), so each thread owns its own.

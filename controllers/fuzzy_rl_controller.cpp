@@ -17,7 +17,7 @@ TdLearner makeLearner(const FuzzyRlConfig& p, const FuzzyStateSpace& space) {
 
 FuzzyRlController::FuzzyRlController(FuzzyRlConfig params)
     : m_params(std::move(params)), m_space(m_params.state, m_params.stateAnd),
-      m_visits(static_cast<std::size_t>(m_space.size()), 0), m_learner(makeLearner(m_params, m_space)) {}
+      m_visits(static_cast<std::size_t>(m_space.size()), 0), m_learner(makeLearner(m_params, m_space)), m_policy(m_params.policy) {}
 
 void FuzzyRlController::reset(std::uint64_t seed) {
   m_rng.reseed(deriveSeed(seed, {0x66727ULL}));  // the controller's own stream of the run seed
@@ -45,7 +45,7 @@ WheelCommand FuzzyRlController::act(const Observation& raw) {
   if (m_params.learn) ++m_visits[static_cast<std::size_t>(s)];
   if (!m_chosen || s != m_state) {
     m_state = s;
-    m_action = selectAction(m_learner.row(s), m_params.policy, m_rng);
+    m_action = selectAction(m_learner.row(s), m_policy, m_rng);
   }
   m_chosen = false;
   double turn = m_params.actionsDeg[static_cast<std::size_t>(m_action)];
@@ -81,7 +81,7 @@ void FuzzyRlController::learn(const Transition& t) {
   if (!m_params.learn) return;
   FuzzyStateSpace::Degrees degrees{};
   const int next = m_space.fuzzify(withStickyWall(t.after, false), degrees);
-  const int nextAction = t.terminated ? 0 : selectAction(m_learner.row(next), m_params.policy, m_rng);
+  const int nextAction = t.terminated ? 0 : selectAction(m_learner.row(next), m_policy, m_rng);
   m_learner.update(m_state, m_action, t.reward, next, nextAction, t.terminated);
   if (t.terminated || t.truncated) {
     m_learner.beginEpisode();

@@ -35,6 +35,7 @@ struct FuzzyRlConfig {
   double speed = 0.6;                                       ///< constant forward speed, cm/step (§3.3.3)
   TdConfig td;
   PolicyConfig policy;                                      ///< ε-greedy with ε = 0.1 by default
+  std::optional<PolicyConfig> testPolicy;                   ///< the policy in held-out tests; none: `policy`
   bool learn = true;                                        ///< update the table from rewards
   std::optional<std::vector<double>> initialTable;          ///< a trained table to start from
   double wheelSeparationCm = 6.8;
@@ -54,6 +55,7 @@ class FuzzyRlController final : public Controller {
   void reset(std::uint64_t seed) override;
   WheelCommand act(const Observation& observation) override;
   void learn(const Transition& transition) override;
+  void setTesting(bool testing) override { m_policy = testing && m_params.testPolicy ? *m_params.testPolicy : m_params.policy; }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<FuzzyRlController>(*this); }
   std::string_view name() const override { return "fuzzy_rl"; }
   /// The Q-table, when the controller learns.
@@ -78,6 +80,7 @@ class FuzzyRlController final : public Controller {
   std::vector<long> m_visits;  ///< steps per main state while learning (the model's coverage)
   TdLearner m_learner;
   Rng m_rng;
+  PolicyConfig m_policy;    ///< the policy in use: params().policy, or its test policy in tests
   int m_state = 0;          ///< the main state of the pending step
   int m_action = 0;         ///< its action
   bool m_chosen = false;    ///< learn() already chose the action for the next act()

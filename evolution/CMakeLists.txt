@@ -2,6 +2,7 @@
 # algorithm (the GNP generation and its operators), the population, the batch evaluator.
 add_library(gnplab_evolution
   gnp_evaluator.cpp
+  hill_climbing.cpp
   gnp_evolution.cpp
   gnp_operators.cpp
 )

@@ -2,6 +2,8 @@
 /// Fitness functions: named pieces a scenario chooses (DESIGN.md), apart from the task reward
 /// that a learner sees. An accumulator is fed every step of an episode and gives the
 /// episode's fitness; an individual's fitness is the sum over its training environments.
+#include <cmath>
+
 #include "sim/enum_names.hpp"
 #include "sim/episode.hpp"
 #include "sim/speed_table.hpp"
@@ -11,11 +13,25 @@ namespace gnplab::evolution {
 
 enum class FitnessKind {
   BallPursuitSpeed,  ///< SPEC §4.1 (§3.4): correct speed, ending closer, reaching sooner
+  WallsPursuitSpeed, ///< SPEC §6 (Pseudo code 13): pursuit away from walls, speed by distance, no wall contact
 };
-inline constexpr std::array<EnumName<FitnessKind>, 1> kFitnessNames{{{FitnessKind::BallPursuitSpeed, "ball_pursuit_speed"}}};
+inline constexpr std::array<EnumName<FitnessKind>, 2> kFitnessNames{
+    {{FitnessKind::BallPursuitSpeed, "ball_pursuit_speed"}, {FitnessKind::WallsPursuitSpeed, "walls_pursuit_speed"}}};
 
-/// The weights are [ours]: one point per step at the speed table's speed, per cm the robot
-/// ended closer to the ball than it started, and per step left when it reached the ball.
+/// Table 5.1's ball reward: |angle from ball| Small → 8, Medium → 4, Large → 0, by the centre
+/// of mass. The thesis's membership plot is lost: [ours] Small is full up to 10° and gone at
+/// 30°, Medium peaks at 30° and is gone at 10° and 90°, Large is full from 90°.
+inline double fuzzyBallReward(double ballAngleDeg) {
+  const double a = std::abs(ballAngleDeg);
+  const double small = a <= 10 ? 1.0 : a >= 30 ? 0.0 : (30 - a) / 20;
+  const double medium = a <= 10 || a >= 90 ? 0.0 : a <= 30 ? (a - 10) / 20 : (90 - a) / 60;
+  const double large = a <= 30 ? 0.0 : a >= 90 ? 1.0 : (a - 30) / 60;
+  return (8.0 * small + 4.0 * medium) / (small + medium + large);
+}
+
+/// The weights are [ours] for ball_pursuit_speed: one point per step at the speed table's
+/// speed, per cm the robot ended closer to the ball than it started, and per step left when it
+/// reached the ball. walls_pursuit_speed uses the thesis's numbers (Pseudo code 13).
 struct FitnessConfig {
   FitnessKind kind = FitnessKind::BallPursuitSpeed;
   double speedStepWeight = 1.0;
@@ -25,6 +41,28 @@ struct FitnessConfig {
   double reachDistanceCm = kReachDistanceCm; ///< reached: the ball centre within this distance
 };
 
+/// SPEC §6, Pseudo code 13, per step (every step has a processing node in charge in the
+/// execution-time model): `before` and `after` are the observations around the step.
+///  1. within 20 cm of the nearest wall and heading away from it (|angle| ≥ 90°): 20 + ball
+///     reward; within 20 cm heading towards it: nothing; further away: the ball reward;
+///  2. + 6 at the speed table's speed for the distance;
+///  3. − 50 within 15 cm of the nearest wall;
+///  4. − 15 when the robot moved away from the ball.
+inline double wallsPursuitStepFitness(const Observation& before, const Observation& after, double speedTolerance) {
+  double f = 0.0;
+  if (after.wallDistanceCm < 20.0) {
+    if (std::abs(after.wallAngleDeg) >= 90.0) f += 20.0 + fuzzyBallReward(after.ballAngleDeg);
+  } else {
+    f += fuzzyBallReward(after.ballAngleDeg);
+  }
+  if (isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, speedTolerance)) f += 6.0;
+  if (after.wallDistanceCm < 15.0) f -= 50.0;
+  if (after.ballDistanceCm > before.ballDistanceCm) f -= 15.0;
+  return f;
+}
+/// Pseudo code 13's end of an episode: 500 − 10·distance from ball.
+constexpr double wallsPursuitFinalFitness(double ballDistanceCm) { return 500.0 - 10.0 * ballDistanceCm; }
+
 /// The fitness of one episode, step by step; allocation-free.
 class FitnessAccumulator {
  public:
@@ -33,18 +71,23 @@ class FitnessAccumulator {
   /// Before the first step: the observation at the start and the step limit.
   void begin(const Observation& start, long maxSteps) {
     m_startDistance = start.ballDistanceCm;
+    m_previous = start;
     m_maxSteps = maxSteps;
     m_speedSteps = 0;
     m_reachedAt = -1;
     m_steps = 0;
+    m_sum = 0.0;
   }
   void add(const Observation& after) {
     ++m_steps;
     if (isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, m_config.speedTolerance)) ++m_speedSteps;
     if (m_reachedAt < 0 && after.ballDistanceCm <= m_config.reachDistanceCm) m_reachedAt = m_steps;
+    if (m_config.kind == FitnessKind::WallsPursuitSpeed) m_sum += wallsPursuitStepFitness(m_previous, after, m_config.speedTolerance);
+    m_previous = after;
     m_lastDistance = after.ballDistanceCm;
   }
   double fitness() const {
+    if (m_config.kind == FitnessKind::WallsPursuitSpeed) return m_sum + (m_steps > 0 ? wallsPursuitFinalFitness(m_lastDistance) : 0.0);
     const double closer = m_steps > 0 ? m_startDistance - m_lastDistance : 0.0;
     const double stepsLeft = m_reachedAt >= 0 ? static_cast<double>(m_maxSteps - m_reachedAt) : 0.0;
     return m_config.speedStepWeight * static_cast<double>(m_speedSteps) + m_config.closerCmWeight * closer +
@@ -55,7 +98,8 @@ class FitnessAccumulator {
 
  private:
   FitnessConfig m_config;
-  double m_startDistance = 0.0, m_lastDistance = 0.0;
+  Observation m_previous;
+  double m_startDistance = 0.0, m_lastDistance = 0.0, m_sum = 0.0;
   long m_maxSteps = 0, m_speedSteps = 0, m_reachedAt = -1, m_steps = 0;
 };
 

@@ -11,6 +11,7 @@ GnpEvaluator::GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int
   gnp::GnpConfig config = prototype;
   config.individual = gnp::randomIndividual(*prototype.library, rng);
   for (int t = 0; t < resolveThreads(threads); ++t) m_workspaces.push_back({makeWorld(m_problem.world), gnp::GnpController(config), 0});
+  for (Workspace& w : m_workspaces) w.controller.recordConnectionUse(true);  // a flag per transition: free
 }
 
 double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation,
@@ -37,14 +38,30 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
 }
 
 void GnpEvaluator::evaluate(std::vector<gnp::Individual>& population, std::vector<double>& fitness, std::uint64_t runSeed,
-                            std::uint64_t generation) {
+                            std::uint64_t generation, const std::vector<bool>* known) {
   fitness.resize(population.size());
   parallelBatch(
       population.size(), threads(),
       [&](std::size_t i, int thread) {
+        if (known != nullptr && (*known)[i]) return;
         fitness[i] = run(m_workspaces[static_cast<std::size_t>(thread)], population[i], runSeed, generation, i);
       },
       [&](std::size_t i) { return "generation " + std::to_string(generation) + ", individual " + std::to_string(i); });
+}
+
+void GnpEvaluator::evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
+                                 std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
+                                 std::uint64_t index) {
+  fitness.resize(candidates.size());
+  used.resize(candidates.size());
+  parallelBatch(
+      candidates.size(), threads(),
+      [&](std::size_t i, int thread) {
+        Workspace& w = m_workspaces[static_cast<std::size_t>(thread)];
+        fitness[i] = run(w, candidates[i], runSeed, generation, index);
+        used[i].assign(w.controller.connectionsUsed().begin(), w.controller.connectionsUsed().end());
+      },
+      [&](std::size_t i) { return "generation " + std::to_string(generation) + ", hill-climbing candidate " + std::to_string(i); });
 }
 
 double GnpEvaluator::evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index) {

@@ -30,9 +30,15 @@ class GnpEvaluator {
   const Problem& problem() const { return m_problem; }
 
   /// fitness[i] = the sum over the training environments of individual i's episode fitness.
-  /// What GNP-RL learned during the episodes is written back into the individuals.
+  /// What GNP-RL learned during the episodes is written back into the individuals. With
+  /// `known`, an individual whose known[i] is set keeps fitness[i] as it is (an elite).
   void evaluate(std::vector<gnp::Individual>& population, std::vector<double>& fitness, std::uint64_t runSeed,
-                std::uint64_t generation);
+                std::uint64_t generation, const std::vector<bool>* known = nullptr);
+  /// Hill climbing's candidates, all on the episode seeds of (generation, index), so they are
+  /// compared like with like; used[i] = the connections candidate i's episodes read.
+  void evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
+                     std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
+                     std::uint64_t index);
   /// One individual on workspace 0 (the caller's thread).
   double evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index);
   /// World steps simulated so far.

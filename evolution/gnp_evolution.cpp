@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
 #include "evolution/gnp_operators.hpp"
+#include "evolution/hill_climbing.hpp"
 
 namespace gnplab::evolution {
 
@@ -13,6 +15,7 @@ namespace {
 
 constexpr std::uint64_t kInitialStream = 0x1417;  ///< seed path tags: the random first population
 constexpr std::uint64_t kBreedStream = 0xb7ee;    ///< and each generation's breeding
+constexpr std::uint64_t kHillClimbStream = 0x4111c11b;  ///< hill climbing's episode seeds
 
 }  // namespace
 
@@ -37,10 +40,31 @@ std::vector<std::size_t> GnpEvolution::ranking() const {
 GenerationStats GnpEvolution::runGeneration() {
   const auto t0 = std::chrono::steady_clock::now();
   ++m_generation;
-  m_evaluator.evaluate(m_population, m_fitness, m_seed, static_cast<std::uint64_t>(m_generation));
+  m_known.resize(m_population.size(), false);
+  m_next.resize(m_population.size(), 0.0);
+  m_evaluator.evaluate(m_population, m_next, m_seed, static_cast<std::uint64_t>(m_generation), &m_known);
+  std::swap(m_fitness, m_next);
   std::swap(m_evaluated, m_population);
   GenerationStats stats;
   stats.generation = m_generation;
+  stats.bestBeforeHillClimbing = *std::max_element(m_fitness.begin(), m_fitness.end());
+  if (m_config.hillClimbs(m_generation)) {
+    stats.hillClimbed = true;
+    const std::vector<std::size_t> order = ranking();
+    const std::size_t n = std::min(order.size(), static_cast<std::size_t>(std::max(0, m_config.hillClimbElites)));
+    for (std::size_t r = 0; r < n; ++r) {
+      HillClimbResult climbed = hillClimb(m_evaluated[order[r]], *m_library, m_evaluator, deriveSeed(m_seed, {kHillClimbStream}),
+                                          static_cast<std::uint64_t>(m_generation), r, m_config.hillClimbSkipUnused);
+      m_evaluated[order[r]] = std::move(climbed.individual);
+      m_fitness[order[r]] = climbed.fitness;
+      stats.hillClimbEvaluations += climbed.evaluations;
+      stats.hillClimbSkipped += climbed.skippedEvaluations;
+    }
+  }
+  const std::vector<std::size_t> order = ranking();
+  for (std::size_t k = 0; k < stats.top.size(); ++k) {
+    stats.top[k] = k < order.size() ? m_fitness[order[k]] : std::numeric_limits<double>::quiet_NaN();
+  }
   stats.best = *std::max_element(m_fitness.begin(), m_fitness.end());
   stats.worst = *std::min_element(m_fitness.begin(), m_fitness.end());
   stats.mean = std::accumulate(m_fitness.begin(), m_fitness.end(), 0.0) / static_cast<double>(m_fitness.size());
@@ -56,8 +80,17 @@ void GnpEvolution::breed() {
   const auto offspring = [&](gnp::Individual child) {
     if (!m_config.inheritValues) std::fill(child.q.begin(), child.q.end(), 0.0);
     m_population.push_back(std::move(child));
+    m_known.push_back(false);
+    m_next.push_back(0.0);
   };
-  for (int e = 0; e < m_config.elites; ++e) m_population.push_back(m_evaluated[order[static_cast<std::size_t>(e) % order.size()]]);
+  m_known.clear();
+  m_next.clear();
+  for (int e = 0; e < m_config.elites; ++e) {
+    const std::size_t i = order[static_cast<std::size_t>(e) % order.size()];
+    m_population.push_back(m_evaluated[i]);
+    m_known.push_back(!m_config.reevaluateElites);
+    m_next.push_back(m_fitness[i]);
+  }
   for (int m = 0; m < m_config.mutants; ++m) {
     gnp::Individual child = m_evaluated[tournament(m_fitness, m_config.tournament, rng)];
     mutate(child, *m_library, m_config.mutationProbability, rng);

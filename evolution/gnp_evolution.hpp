@@ -3,6 +3,7 @@
 /// mutants of tournament winners and crossover children of pairs of them. Breeding draws from
 /// (run seed, generation) only, in a fixed order, so a run is reproducible whatever the
 /// thread count of its evaluator.
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -21,14 +22,29 @@ struct EvolutionConfig {
   /// Lamarckian GNP-RL [ours, Mabu 2007's choice]: offspring start from their parents' learned
   /// sub-node values; false resets them to 0 in every mutant and child (elites keep theirs).
   bool inheritValues = true;
+  /// Elites are evaluated again each generation (GNP-RL's values change as they learn); false
+  /// keeps their fitness (SPEC §6: a greedy trained node makes them deterministic).
+  bool reevaluateElites = true;
+  /// Hill climbing (SPEC §6, Pseudo code 14) on the fittest `hillClimbElites` at generation 1
+  /// and every `hillClimbEvery` generations after (the thesis's code: 5); 0 = never.
+  int hillClimbEvery = 0;
+  int hillClimbElites = 3;
+  bool hillClimbSkipUnused = true;  ///< skip candidates for connections never read (exact; see hill_climbing.hpp)
 
   int populationSize() const { return elites + mutants + crossovers; }
+  /// Whether generation g (1-based) hill-climbs.
+  bool hillClimbs(int g) const { return hillClimbEvery > 0 && (g - 1) % hillClimbEvery == 0; }
 };
 
 /// One generation's fitness figures.
 struct GenerationStats {
   int generation = 0;  ///< 1-based
   double best = 0.0, mean = 0.0, worst = 0.0;
+  std::array<double, 3> top{};  ///< the three fittest (Figures 5.12, 5.13); NaN beyond the population
+  bool hillClimbed = false;
+  double bestBeforeHillClimbing = 0.0;  ///< the best as evaluated, before this generation's hill climbing
+  long hillClimbEvaluations = 0;  ///< candidates simulated
+  long hillClimbSkipped = 0;      ///< candidates not simulated (their connection was never read)
   double wallTimeS = 0.0;  ///< of this generation
 };
 
@@ -58,6 +74,8 @@ class GnpEvolution {
   std::uint64_t m_seed;
   int m_generation = 0;
   std::vector<gnp::Individual> m_population;  ///< to be evaluated next
+  std::vector<bool> m_known;                   ///< per m_population: its fitness is known (a kept elite)
+  std::vector<double> m_next;                  ///< those known fitness values
   std::vector<gnp::Individual> m_evaluated;
   std::vector<double> m_fitness;
 };

@@ -18,6 +18,7 @@ add_executable(gnplab_tests
   controllers/gnp/gnp_controller_test.cpp
   controllers/rl/td_learner_test.cpp
   evolution/gnp_evolution_test.cpp
+  evolution/hill_climbing_test.cpp
   render/heat_map_test.cpp
   render/plot_test.cpp
   render/png_test.cpp

@@ -7,8 +7,8 @@ G=build/gnplab
 W=out/docs
 mkdir -p "$W" docs
 
-$G run scenarios/default.yaml --out "$W/default" --quiet
-$G run scenarios/default.yaml --out "$W/default_box2d" --backend box2d --quiet
+$G run scenarios/chase_baseline.yaml --out "$W/default" --quiet
+$G run scenarios/chase_baseline.yaml --out "$W/default_box2d" --backend box2d --quiet
 cp "$W/default/trace.png" docs/default_trace.png
 cp "$W/default/windows_ball_angle.png" docs/default_windows_ball_angle.png
 $G render "$W/default/trace.csv" "$W/default_box2d/trace.csv" --label kinematic --label box2d \

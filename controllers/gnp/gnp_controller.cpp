@@ -1,9 +1,11 @@
 #include "controllers/gnp/gnp_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "controllers/rl/td_learner.hpp"
+#include "sim/angles.hpp"
 #include "sim/speed_table.hpp"
 
 namespace gnplab::gnp {
@@ -37,6 +39,13 @@ GnpController::GnpController(const GnpController& other)
 void GnpController::setIndividual(const Individual& individual) {
   m_individual.connections.assign(individual.connections.begin(), individual.connections.end());
   m_individual.q.assign(individual.q.begin(), individual.q.end());
+  if (m_recordUse) std::fill(m_used.begin(), m_used.end(), 0);
+}
+
+void GnpController::setTesting(bool testing) {
+  for (const auto& c : m_controllers) {
+    if (c) c->setTesting(testing);
+  }
 }
 
 void GnpController::reset(std::uint64_t seed) {
@@ -85,6 +94,7 @@ int GnpController::visit(int node) {
 int GnpController::judge(int node, int sub, const Observation& o) {
   const auto f = static_cast<std::size_t>(m_library->nodes()[static_cast<std::size_t>(node)].functions[static_cast<std::size_t>(sub)]);
   const JudgmentFunction& j = m_library->judgments()[f];
+  if (j.nearWallCm) return o.wallDistanceCm < *j.nearWallCm ? wallNumber(o.nearestWall) : 0;
   const double x = observationValue(o, j.input);
   if (!j.fuzzy) {
     int branch = 0;
@@ -114,7 +124,17 @@ void GnpController::process(int node, int sub, const Observation& o) {
     case ActionKind::Turn: m_drive.turnDeg += p.turnDeg; break;
     case ActionKind::SetSpeed: m_drive.speed = p.speed; break;
     case ActionKind::SpeedTable: m_drive.speed = desiredSpeedForDistance(o.ballDistanceCm); break;
-    case ActionKind::Controller: m_drive = toDrive(m_controllers[f]->act(o), m_wheelSeparationCm); break;
+    case ActionKind::Controller: {
+      const Drive d = toDrive(m_controllers[f]->act(o), m_wheelSeparationCm);
+      m_drive.turnDeg = d.turnDeg;
+      if (!p.steeringOnly) m_drive.speed = d.speed;
+      break;
+    }
+    case ActionKind::AvoidWall: {
+      const double error = normalizeDeg180(m_targetHeadingDeg - o.robotHeadingDeg);  // positive: turn left
+      m_drive.turnDeg = std::clamp(error, -p.maxTurnDeg, p.maxTurnDeg);
+      break;
+    }
   }
   m_inCharge = node;
 }
@@ -126,6 +146,9 @@ int GnpController::step(const Observation& o) {
   if (m_library->nodes()[static_cast<std::size_t>(node)].kind == NodeKind::Judgment) {
     m_current = connection(node, sub, judge(node, sub, o));
   } else {
+    const ProcessingFunction& p = m_library->processing()[static_cast<std::size_t>(
+        m_library->nodes()[static_cast<std::size_t>(node)].functions[static_cast<std::size_t>(sub)])];
+    if (p.kind == ActionKind::AvoidWall) m_targetHeadingDeg = avoidanceHeadingDeg(p.wall, o.wallAngle(p.wall));
     process(node, sub, o);
     m_chargeSub = sub;
     m_current = connection(node, sub, 0);
@@ -137,6 +160,9 @@ WheelCommand GnpController::act(const Observation& o) {
   if (!m_speedKnown) {  // a robot keeps its speed until a node sets another
     m_drive.speed = o.robotSpeed;
     m_speedKnown = true;
+    // Before any node has commanded, "the previous command" of a step that passes (a judgment
+    // cycle hit max_judgments) is to carry on as the robot moves: straight on at its speed.
+    m_command = toWheels(Drive{0.0, m_drive.speed}, m_wheelSeparationCm);
   }
   m_drive.turnDeg = 0.0;
   const TimeConfig& time = m_library->time();

@@ -53,10 +53,20 @@ class GnpController final : public Controller {
   int nodeInCharge() const { return m_inCharge; }
   /// Node transitions made so far in this episode (the benchmark counts them).
   long transitions() const { return m_transitions; }
+  /// Held-out testing: the embedded controllers switch to their test policies.
+  void setTesting(bool testing) override;
+  /// Record which connections of the individual the episodes read from now on (until
+  /// setIndividual): a connection never read cannot change the run, so hill climbing need not
+  /// try other ends for it. Off by default.
+  void recordConnectionUse(bool on) { m_recordUse = on; m_used.assign(m_individual.connections.size(), 0); }
+  /// Per connection: read since recording began.
+  const std::vector<std::uint8_t>& connectionsUsed() const { return m_used; }
 
  private:
-  int connection(int node, int sub, int branch) const {
-    return m_individual.connections[static_cast<std::size_t>(m_library->connectionOffset(node, sub) + branch)];
+  int connection(int node, int sub, int branch) {
+    const auto c = static_cast<std::size_t>(m_library->connectionOffset(node, sub) + branch);
+    if (m_recordUse) m_used[c] = 1;
+    return m_individual.connections[c];
   }
   int visit(int node);  ///< the sub-node to run (GNP-RL), learning from the reward since the last visit
   int judge(int node, int sub, const Observation& o);
@@ -81,6 +91,9 @@ class GnpController final : public Controller {
   Drive m_drive;
   WheelCommand m_command;
   long m_transitions = 0;
+  double m_targetHeadingDeg = 0.0;  ///< AvoidWall: the heading chosen when the node took charge
+  bool m_recordUse = false;
+  std::vector<std::uint8_t> m_used;
 };
 
 }  // namespace gnplab::gnp

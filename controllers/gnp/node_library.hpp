@@ -14,6 +14,7 @@
 
 #include "controllers/controller.hpp"
 #include "controllers/fuzzy/linguistic_variable.hpp"
+#include "sim/field.hpp"
 #include "sim/observation_source.hpp"
 
 namespace gnplab::gnp {
@@ -30,8 +31,14 @@ struct JudgmentFunction {
   std::vector<double> thresholds;          ///< crisp regions
   std::optional<LinguisticVariable> fuzzy; ///< fuzzy regions (then thresholds is empty)
   std::vector<std::string> branchNames;    ///< one per branch: "< -10", "NL", ...
+  /// The wall judgment of SPEC §6 (then neither regions above): which wall the robot is within
+  /// this distance of, cm: branch 0 none, branch k Wall k (the nearest of them).
+  std::optional<double> nearWallCm;
 
-  int branches() const { return fuzzy ? fuzzy->size() : static_cast<int>(thresholds.size()) + 1; }
+  int branches() const {
+    if (nearWallCm) return 1 + kWallCount;
+    return fuzzy ? fuzzy->size() : static_cast<int>(thresholds.size()) + 1;
+  }
 };
 
 /// What a processing function does to the step's drive. The turn of a step adds up over the
@@ -41,6 +48,7 @@ enum class ActionKind {
   SetSpeed,    ///< drive at `speed` from now on
   SpeedTable,  ///< drive at the speed table's speed for the ball distance (SPEC §6)
   Controller,  ///< whatever the embedded controller commands (any controller of the registry)
+  AvoidWall,   ///< SPEC §6: turn to the heading away from `wall` that the angle from it calls for
 };
 
 struct ProcessingFunction {
@@ -52,7 +60,18 @@ struct ProcessingFunction {
   std::function<std::unique_ptr<Controller>()> makeController;
   std::string controllerType;  ///< Controller: its registry name
   int executionSteps = 1;      ///< the §5.1 time model: world steps in charge
+  bool steeringOnly = false;   ///< Controller: take its turn only and keep the speed other nodes set
+  Wall wall = Wall::Top;       ///< AvoidWall: the wall to turn away from
+  double maxTurnDeg = 25.0;    ///< AvoidWall: the largest heading change per step, degrees [ours: the largest RL action]
 };
+
+/// SPEC §6's avoidance heading for a wall: of the two headings 45° either side of straight away
+/// from it (Wall 1: 225° and 315°), the one on the side the robot is heading to — 315° for a
+/// robot heading up and to the right (the wall on its left, angle from wall < 0).
+constexpr double avoidanceHeadingDeg(Wall wall, double angleFromWallDeg) {
+  const double away = Field::wallDirectionDeg(wall) + (angleFromWallDeg < 0 ? 225.0 : 135.0);
+  return away >= 360.0 ? away - 360.0 : away;
+}
 
 /// One node of the shared list.
 struct NodeGene {

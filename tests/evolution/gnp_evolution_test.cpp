@@ -12,8 +12,8 @@ namespace {
 
 std::shared_ptr<const gnp::NodeLibrary> pursuitLibrary(int subNodes) {
   using namespace gnp;
-  JudgmentFunction angle{"ball_angle", ObservationSource::BallAngle, {-10, 10}, std::nullopt, {"left", "ahead", "right"}};
-  JudgmentFunction distance{"ball_distance", ObservationSource::BallDistance, {20, 50}, std::nullopt, {"near", "mid", "far"}};
+  JudgmentFunction angle{"ball_angle", ObservationSource::BallAngle, {-10, 10}, std::nullopt, {"left", "ahead", "right"}, std::nullopt};
+  JudgmentFunction distance{"ball_distance", ObservationSource::BallDistance, {20, 50}, std::nullopt, {"near", "mid", "far"}, std::nullopt};
   std::vector<ProcessingFunction> p{{"turn_left", ActionKind::Turn, 10, 0, {}, {}, 1},
                                     {"turn_right", ActionKind::Turn, -10, 0, {}, {}, 1},
                                     {"high_speed", ActionKind::SetSpeed, 0, 2.0, {}, {}, 1},

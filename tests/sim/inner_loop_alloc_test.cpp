@@ -76,7 +76,7 @@ TEST(InnerLoop, LearningFuzzyRlStepsAllocateNothing) {
   EXPECT_EQ(allocationsDuringEpisode("ch4_fuzzy_rl_walls.yaml", 3000), 0) << "three inputs, 105 states";
 }
 
-TEST(InnerLoop, ChaseStepsAllocateNothing) { EXPECT_EQ(allocationsDuringEpisode("default.yaml", 3000), 0); }
+TEST(InnerLoop, ChaseStepsAllocateNothing) { EXPECT_EQ(allocationsDuringEpisode("chase_baseline.yaml", 3000), 0); }
 
 TEST(InnerLoop, GnpStepsAllocateNothing) {
   EXPECT_EQ(allocationsDuringEpisode("sec3_4_gnp.yaml", 3000), 0);

@@ -39,10 +39,10 @@ TEST_F(Cli, HelpDescribesEveryCommandAndOption) {
 TEST_F(Cli, DefaultScenarioClosesOnTheBallOnBothBackends) {
   for (const char* backend : {"kinematic", "box2d"}) {
     const fs::path out = dir / backend;
-    const Result r = runGnplab("run " + kScenarios + "default.yaml --out " + out.string() + " --backend " + backend);
+    const Result r = runGnplab("run " + kScenarios + "chase_baseline.yaml --out " + out.string() + " --backend " + backend);
     ASSERT_EQ(r.status, 0) << r.output;
     const std::string summary = readFile(out / "summary.json");
-    for (const char* key : {"\"scenario\": \"default\"", "\"backend\": \"", "\"seed\": 1", "\"steps\": 600", "\"wall_time_s\"",
+    for (const char* key : {"\"scenario\": \"chase_baseline\"", "\"backend\": \"", "\"seed\": 1", "\"steps\": 600", "\"wall_time_s\"",
                             "\"mean_abs_ball_angle_deg\"", "\"desired_speed_fraction\"", "\"wall_close_steps\"",
                             "\"wall_collisions\"", "\"final_ball_distance_cm\"", "\"windows\""}) {
       EXPECT_NE(summary.find(key), std::string::npos) << key << " in " << summary;
@@ -58,7 +58,7 @@ TEST_F(Cli, DefaultScenarioClosesOnTheBallOnBothBackends) {
 }
 
 TEST_F(Cli, SeedAndStepsOverridesAreRecorded) {
-  const Result r = runGnplab("run " + kScenarios + "default.yaml --out " + (dir / "o").string() + " --seed 42 --steps 10 --quiet");
+  const Result r = runGnplab("run " + kScenarios + "chase_baseline.yaml --out " + (dir / "o").string() + " --seed 42 --steps 10 --quiet");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output, "");
   const std::string summary = readFile(dir / "o" / "summary.json");
@@ -77,7 +77,7 @@ TEST_F(Cli, InvalidScenarioExitsTwoAndWritesNothing) {
 
 TEST_F(Cli, FailedRunLeavesEarlierResultsIntact) {
   const fs::path out = dir / "out";
-  ASSERT_EQ(runGnplab("run " + kScenarios + "default.yaml --out " + out.string() + " --quiet").status, 0);
+  ASSERT_EQ(runGnplab("run " + kScenarios + "chase_baseline.yaml --out " + out.string() + " --quiet").status, 0);
   const std::string before = readFile(out / "summary.json");
   const fs::path bad = write("bad.yaml", "version: 1\nstart: {robot: {x: -5}}\n");
   EXPECT_EQ(runGnplab("run " + bad.string() + " --out " + out.string()).status, 2);
@@ -88,7 +88,7 @@ TEST_F(Cli, FailedRunLeavesEarlierResultsIntact) {
 }
 
 TEST_F(Cli, BadOptionsAreUsageErrors) {
-  const std::string s = kScenarios + "default.yaml";
+  const std::string s = kScenarios + "chase_baseline.yaml";
   EXPECT_EQ(runGnplab("run " + s).status, 2);  // no --out
   EXPECT_EQ(runGnplab("run " + s + " --out x --backend ode").status, 2);
   EXPECT_EQ(runGnplab("run " + s + " --out x --seed -3").status, 2);
@@ -134,7 +134,7 @@ TEST_F(Cli, ValidateChecksEveryShippedScenario) {
 
 TEST_F(Cli, RunDrawsTheTraceAndTheWindowPlot) {
   const fs::path out = dir / "o";
-  const Result r = runGnplab("run " + kScenarios + "default.yaml --out " + out.string());
+  const Result r = runGnplab("run " + kScenarios + "chase_baseline.yaml --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const gnplab::Image trace = readPng(out / "trace.png");
   EXPECT_GT(trace.width, 880);  // the pitch at 4 px/cm plus margins
@@ -171,7 +171,7 @@ TEST_F(Cli, WhenPicturesFailTheNumbersAreStillWritten) {
 
 TEST_F(Cli, RenderRedrawsSavedTracesIntoOneImage) {
   for (const char* backend : {"kinematic", "box2d"}) {
-    ASSERT_EQ(runGnplab("run " + kScenarios + "default.yaml --quiet --steps 100 --backend " + backend + " --out " +
+    ASSERT_EQ(runGnplab("run " + kScenarios + "chase_baseline.yaml --quiet --steps 100 --backend " + backend + " --out " +
                         (dir / backend).string()).status, 0);
   }
   const fs::path single = dir / "single.png";
@@ -209,7 +209,7 @@ TEST_F(Cli, ExportFllWritesFilesFuzzyliteLoads) {
     EXPECT_EQ(engine->numberOfInputVariables(), 2u);
     EXPECT_EQ(engine->getRuleBlock(0)->numberOfRules(), 28u);
   }
-  EXPECT_EQ(runGnplab("export-fll " + kScenarios + "default.yaml --out " + (dir / "x").string()).status, 2);
+  EXPECT_EQ(runGnplab("export-fll " + kScenarios + "chase_baseline.yaml --out " + (dir / "x").string()).status, 2);
 }
 
 namespace {

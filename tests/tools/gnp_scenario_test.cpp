@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "tests/support/cli_support.hpp"
 #include "tools/gnplab/evolution_run.hpp"
@@ -132,6 +133,32 @@ TEST_F(GnpCli, AnEvolutionRunWritesItsNumbersPicturesAndIndividual) {
   EXPECT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(test::readFile(dir / "again" / "trace_start.csv"), test::readFile(out / "trace_start.csv"))
       << "the same individual, the same seed: the same trace";
+}
+
+TEST(ChapterFiveScenarios, TheMainJobAndTheNoHillClimbingRunAreTheChapterFiveScenario) {
+  // default.yaml is ch5_gnp_fuzzy_rl.yaml under another name; the comparison run differs only
+  // in hill climbing. Compare the files' settings (comments and the differing lines aside).
+  const auto settings = [](const std::string& file, std::vector<std::string> skip) {
+    std::string out;
+    std::istringstream in(test::readFile(std::string(GNPLAB_SOURCE_DIR "/scenarios/") + file));
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      bool skipped = false;
+      for (const std::string& s : skip) skipped = skipped || line.rfind(s, 0) == 0;
+      if (!skipped) out += line + "\n";
+    }
+    return out;
+  };
+  const std::string ch5 = settings("ch5_gnp_fuzzy_rl.yaml", {"name:"});
+  EXPECT_EQ(settings("default.yaml", {"name:"}), ch5);
+  EXPECT_EQ(settings("ch5_gnp_fuzzy_rl_no_hill_climbing.yaml", {"name:", "  hill_climbing:"}),
+            settings("ch5_gnp_fuzzy_rl.yaml", {"name:", "  hill_climbing:"}));
+  const Scenario none = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl_no_hill_climbing.yaml");
+  EXPECT_EQ(none.evolution->generation.hillClimbEvery, 0);
+  const Scenario with = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl.yaml");
+  EXPECT_EQ(with.evolution->generation.hillClimbEvery, 5);
+  EXPECT_EQ(with.evolution->generation.populationSize(), 200);
+  EXPECT_EQ(with.controller.gnp->library->size(), 1 + 2 * 2 + 2 * 6) << "a start node and two of each node type";
 }
 
 }  // namespace gnplab

@@ -31,6 +31,7 @@ double choiceScore(ChoiceMeasure measure, const MetricValues& test) {
     case ChoiceMeasure::PursuitScore: return speed + (1.0 - angle / 180.0);
     case ChoiceMeasure::BallAngle: return -angle;
     case ChoiceMeasure::DesiredSpeed: return speed;
+    case ChoiceMeasure::WallsPursuitScore: return speed + (1.0 - angle / 180.0) - test[metricIndex("wall_contact_steps")] / 100.0;
   }
   return 0.0;
 }
@@ -76,8 +77,32 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
 
 std::string generationCsvLine(const evolution::GenerationStats& s) {
   std::string line = std::to_string(s.generation);
-  for (double v : {s.best, s.mean, s.worst, s.wallTimeS}) appendCsvNumber(line, v);
+  for (double v : {s.best, s.mean, s.worst, s.top[1], s.top[2], s.bestBeforeHillClimbing}) appendCsvNumber(line, v);
+  line += s.hillClimbed ? ",yes," : ",no,";
+  line += std::to_string(s.hillClimbEvaluations) + "," + std::to_string(s.hillClimbSkipped);
+  appendCsvNumber(line, s.wallTimeS);
   return line + "\n";
+}
+
+std::string nodesByWallCsv(const RunResult& run, const gnp::NodeLibrary& library) {
+  std::string out = "node,function";
+  for (const char* span : {"tests", "training"}) {
+    out.append(",").append(span).append("_none");
+    for (int w = 1; w <= kWallCount; ++w) out.append(",").append(span).append("_wall").append(std::to_string(w));
+  }
+  out += "\n";
+  const auto tests = run.partStepsByWall(true), training = run.partStepsByWall(false);
+  for (int n = 0; n < library.size(); ++n) {
+    out += std::to_string(n) + "," + csvField(library.functionName(n, 0));
+    for (const auto* counts : {&tests, &training}) {
+      for (int w = 0; w <= kWallCount; ++w) {
+        const auto p = static_cast<std::size_t>(n);
+        out.append(",").append(std::to_string(p < counts->size() ? (*counts)[p][static_cast<std::size_t>(w)] : 0));
+      }
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 std::string testedIndividualsCsv(const EvolutionResult& result) {
@@ -119,6 +144,7 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
   write("individual.yaml", gnpIndividualYaml(chosen.individual, library, chosen.fitness));
   write("individual.dot", gnp::toDot(chosen.individual, library, individualTitle(scenario, chosen)));
   write("tested_individuals.csv", testedIndividualsCsv(result));
+  write("nodes_by_wall.csv", nodesByWallCsv(result.chosenRun, library));
   if (scenario.metrics.windowSteps > 0) write("windows.csv", windowsCsv(result.chosenRun));
   Json j = summaryJsonHead(scenario);
   j["seed"] = scenario.seed;
@@ -134,6 +160,18 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
   j["choose_by"] = enumName(kChoiceMeasureNames, e.choose);
   j["chosen"] = {{"individual", chosen.index}, {"fitness_rank", chosen.fitnessRank}, {"fitness", chosen.fitness},
                  {"score", chosen.score}, {"test_metrics", metricsJson(chosen.test)}};
+  // Which node was in charge near each wall in the held-out tests (the node log, summarised).
+  const auto byWall = result.chosenRun.partStepsByWall(true);
+  Json nearWalls = Json::object();
+  for (int w = 1; w <= kWallCount; ++w) {
+    std::size_t most = 0;
+    long steps = 0;
+    for (std::size_t p = 0; p < byWall.size(); ++p) {
+      if (byWall[p][static_cast<std::size_t>(w)] > steps) steps = byWall[p][static_cast<std::size_t>(w)], most = p;
+    }
+    nearWalls["wall" + std::to_string(w)] = steps > 0 ? Json{{"node", library.nodeLabel(static_cast<int>(most))}, {"steps", steps}} : Json(nullptr);
+  }
+  j["in_charge_near_walls"] = std::move(nearWalls);
   j["metrics"] = metricsJson(result.chosenRun.meanTotal(false));
   j["test_metrics"] = metricsJson(result.chosenRun.meanTotal(true));
   write("summary.json", j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
@@ -149,14 +187,30 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
                " individuals, " + std::string(backendName(scenario.world.backend)) + ")";
   plot.xLabel = "generation";
   plot.yLabel = "fitness";
-  PlotSeries best{"best", {}, {}, false, std::nullopt}, mean{"mean", {}, {}, false, std::nullopt}, worst{"worst", {}, {}, false, std::nullopt};
-  for (const evolution::GenerationStats& g : result.generations) {
-    for (PlotSeries* s : {&best, &mean, &worst}) s->x.push_back(g.generation);
-    best.y.push_back(g.best);
-    mean.y.push_back(g.mean);
-    worst.y.push_back(g.worst);
+  const bool climbs = scenario.evolution->generation.hillClimbEvery > 0;
+  if (climbs) {
+    // Figures 5.12, 5.13: the three fittest, the hill-climbing generations marked. The
+    // population's worst would squash them: it is in fitness.csv's twin, generations.csv.
+    PlotSeries top[3] = {{"1st", {}, {}, false, std::nullopt}, {"2nd", {}, {}, false, std::nullopt}, {"3rd", {}, {}, false, std::nullopt}};
+    for (const evolution::GenerationStats& g : result.generations) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        top[k].x.push_back(g.generation);
+        top[k].y.push_back(g.top[k]);
+      }
+      if (g.hillClimbed) plot.markers.push_back({static_cast<double>(g.generation), g.generation == 1 ? "hill climbing" : ""});
+    }
+    plot.series = {top[0], top[1], top[2]};
+    plot.title = scenario.name + ": top 3 fitness, hill climbing marked (" + std::string(backendName(scenario.world.backend)) + ")";
+  } else {
+    PlotSeries best{"best", {}, {}, false, std::nullopt}, mean{"mean", {}, {}, false, std::nullopt}, worst{"worst", {}, {}, false, std::nullopt};
+    for (const evolution::GenerationStats& g : result.generations) {
+      for (PlotSeries* s : {&best, &mean, &worst}) s->x.push_back(g.generation);
+      best.y.push_back(g.best);
+      mean.y.push_back(g.mean);
+      worst.y.push_back(g.worst);
+    }
+    plot.series = {best, mean, worst};
   }
-  plot.series = {best, mean, worst};
   writePng(outDir / "fitness.png", renderPlot(context, plot, scenario.render.plot));
   writeFileAtomically(outDir / "fitness.csv", plotCsv(plot));
   const gnp::NodeLibrary& library = *scenario.controller.gnp->library;

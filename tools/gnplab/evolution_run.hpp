@@ -42,11 +42,16 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
 /// The choice measure of test metrics (larger is better).
 double choiceScore(ChoiceMeasure measure, const MetricValues& test);
 
+/// nodes_by_wall.csv: per node, the steps it was in charge with the robot near no wall and
+/// within metrics.wall_close_cm of each wall, in the held-out tests and in training.
+std::string nodesByWallCsv(const RunResult& run, const gnp::NodeLibrary& library);
 /// Table 3.5's file: the re-tested individuals, ranked.
 std::string testedIndividualsCsv(const EvolutionResult& result);
 /// One line of generations.csv, newline included (the header: kGenerationsCsvHeader).
 std::string generationCsvLine(const evolution::GenerationStats& stats);
-inline constexpr std::string_view kGenerationsCsvHeader = "generation,best,mean,worst,wall_time_s";
+inline constexpr std::string_view kGenerationsCsvHeader =
+    "generation,best,mean,worst,second,third,best_before_hill_climbing,hill_climbed,hill_climb_evaluations,hill_climb_skipped,"
+    "wall_time_s";
 
 /// Write what the run leaves besides the streamed files: scenario.resolved.yaml,
 /// individual.yaml/.dot, tested_individuals.csv, fitness.csv, summary.json.

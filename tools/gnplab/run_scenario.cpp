@@ -117,6 +117,7 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
   EpisodeResult out;
   out.environment = env.name;
   out.test = test;
+  out.partStepsByWall.assign(static_cast<std::size_t>(controller.partCount()), {});
   try {
     Rng placementRng = ballPlacementRng(seed);
     out.end = runEpisode(world, controller, env.steps, reward, termination, scenario.task.ballPlacement.forEpisode(test), placementRng,
@@ -124,6 +125,10 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
       record(v.state, v.command);
       metrics.add(v.after, v.state);
       if (nodes) nodes->add({v.state.step, controller.partInCharge()});
+      if (const int part = controller.partInCharge(); part >= 0) {
+        const int wall = v.after.wallDistanceCm < scenario.metrics.wallCloseCm ? wallNumber(v.after.nearestWall) : 0;
+        ++out.partStepsByWall[static_cast<std::size_t>(part)][static_cast<std::size_t>(wall)];
+      }
     });
   } catch (const std::exception& e) {
     throw std::runtime_error((test ? "test environment '" : "environment '") + env.name + "', step " +
@@ -174,6 +179,7 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
       // Episode k of the run draws from its own stream of the run seed. A test runs on a copy:
       // whatever it does to the controller is not kept, and tests do not depend on each other.
       const std::unique_ptr<Controller> copy = test ? controller.clone() : nullptr;
+      if (copy) copy->setTesting(true);
       result.episodes.push_back(runEpisodeOf(*world, test ? *copy : controller, env, scenario, test, deriveSeed(scenario.seed, {index++}),
                                              files, recording.keepTraces));
     }
@@ -183,6 +189,18 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
   result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.artefacts = controller.artefacts();
   return result;
+}
+
+std::vector<std::array<long, 1 + kWallCount>> RunResult::partStepsByWall(bool test) const {
+  std::vector<std::array<long, 1 + kWallCount>> sum;
+  for (const EpisodeResult& e : episodes) {
+    if (e.test != test) continue;
+    sum.resize(e.partStepsByWall.size());
+    for (std::size_t p = 0; p < e.partStepsByWall.size(); ++p) {
+      for (std::size_t w = 0; w < sum[p].size(); ++w) sum[p][w] += e.partStepsByWall[p][w];
+    }
+  }
+  return sum;
 }
 
 std::vector<SpanMetrics> RunResult::trainingWindows() const {

@@ -23,6 +23,9 @@ struct EpisodeResult {
   SpanMetrics total;
   SpanMetrics late;                  ///< from metrics.late_from_step on
   std::vector<SpanMetrics> windows;  ///< when metrics.window_steps > 0
+  /// A controller made of parts: per part, the steps it was in charge with the robot near no
+  /// wall ([0]) or within metrics.wall_close_cm of Wall k ([k]); empty for other controllers.
+  std::vector<std::array<long, 1 + kWallCount>> partStepsByWall;
 };
 
 struct RunResult {
@@ -36,6 +39,8 @@ struct RunResult {
   /// The mean of each metric over the training (test = false) or test episodes.
   MetricValues meanTotal(bool test) const { return mean(test, &EpisodeResult::total); }
   MetricValues meanLate() const { return mean(false, &EpisodeResult::late); }  ///< over the training episodes
+  /// partStepsByWall summed over the test (or training) episodes; empty without parts.
+  std::vector<std::array<long, 1 + kWallCount>> partStepsByWall(bool test) const;
   /// The windows of the training episodes one after another, numbered by the step of the run
   /// (a learner's episodes continue one learning run: Figures 4.6 and 4.8 over all of them).
   std::vector<SpanMetrics> trainingWindows() const;

@@ -103,6 +103,13 @@ ControllerConfig readFuzzyRl(const ConfigNode& n, const ControllerContext& ctx) 
   p.policy.kind = n.choice("policy", p.policy.kind, kPolicyNames);
   p.policy.epsilon = n.number("epsilon", p.policy.epsilon, 0.0, 1.0);
   p.policy.temperature = n.number("temperature", p.policy.temperature, 1e-6, 1e6);
+  if (n.has("test_policy")) {
+    // In held-out tests: e.g. greedy while a GNP evolves around the node, ε-greedy when tested.
+    PolicyConfig test = p.policy;
+    test.kind = n.choice("test_policy", test.kind, kPolicyNames);
+    test.epsilon = n.number("test_epsilon", test.epsilon, 0.0, 1.0);
+    p.testPolicy = test;
+  }
   p.learn = n.flag("learn", p.learn);
   if (n.has("q_table")) {
     const std::filesystem::path file = n.text("q_table", "");

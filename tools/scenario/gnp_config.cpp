@@ -22,10 +22,20 @@ JudgmentFunction readJudgment(const ConfigNode& n) {
   JudgmentFunction j;
   n.require("name");
   j.name = n.text("name", "");
+  if (n.has("near_wall_cm")) {
+    // SPEC §6's wall judgment: which wall the robot is close to, from its coordinates.
+    for (const char* key : {"input", "thresholds", "fuzzy"}) {
+      if (n.has(key)) n.fail(key, "a wall judgment (near_wall_cm) takes no other input or regions");
+    }
+    j.nearWallCm = n.number("near_wall_cm", 20.0, 0.0, 1e6);
+    j.branchNames = {"none"};
+    for (Wall w : kWalls) j.branchNames.push_back("Wall " + std::to_string(wallNumber(w)));
+    return j;
+  }
   n.require("input");
   j.input = observationSourceAt(n, "input", n.text("input", ""), "the judgment input");
   const bool crisp = n.has("thresholds"), fuzzy = n.has("fuzzy");
-  if (crisp == fuzzy) n.failHere("give either thresholds (crisp regions) or fuzzy (a linguistic variable's terms)");
+  if (crisp == fuzzy) n.failHere("give either thresholds (crisp regions), fuzzy (a linguistic variable's terms) or near_wall_cm");
   if (crisp) {
     for (const ConfigNode& t : n.sequence("thresholds")) j.thresholds.push_back(t.asNumber(-1e6, 1e6));
     if (j.thresholds.empty()) n.fail("thresholds", "expected at least one threshold");
@@ -71,9 +81,18 @@ ProcessingFunction readProcessing(const ConfigNode& n, const ControllerContext& 
     p.kind = ActionKind::Controller;
     p.controllerType = inner.type;
     p.makeController = inner.make;
+    p.steeringOnly = n.flag("steering_only", p.steeringOnly);
     ++kinds;
   }
-  if (kinds != 1) n.failHere("give exactly one of turn_deg, speed, speed_table or controller");
+  if (n.has("avoid_wall")) {
+    p.kind = ActionKind::AvoidWall;
+    p.wall = wallFromNumber(static_cast<int>(n.integer("avoid_wall", 1, 1, kWallCount)));
+    p.maxTurnDeg = n.number("max_turn_deg", p.maxTurnDeg, 0.1, 180.0);
+    ++kinds;
+  }
+  if (kinds != 1) n.failHere("give exactly one of turn_deg, speed, speed_table, controller or avoid_wall");
+  if (p.kind != ActionKind::Controller && n.has("steering_only")) n.fail("steering_only", "only a controller node takes steering_only");
+  if (p.kind != ActionKind::AvoidWall && n.has("max_turn_deg")) n.fail("max_turn_deg", "only an avoid_wall node takes max_turn_deg");
   p.executionSteps = static_cast<int>(n.integer("execution_steps", p.executionSteps, 1, 1000));
   return p;
 }
@@ -107,7 +126,7 @@ ControllerConfig readGnpController(const ConfigNode& n, const ControllerContext&
   std::vector<JudgmentFunction> judgments;
   std::vector<int> judgmentCounts;
   for (const ConfigNode& j : n.sequence("judgments")) {
-    if (!j.isMap()) j.failHere("expected a mapping {name, input, thresholds or fuzzy, nodes}");
+    if (!j.isMap()) j.failHere("expected a mapping {name, input and thresholds or fuzzy, or near_wall_cm; nodes}");
     judgments.push_back(readJudgment(j));
     judgmentCounts.push_back(static_cast<int>(j.integer("nodes", 1, 0, kMaxNodesPerFunction)));
     j.finish();
@@ -116,7 +135,7 @@ ControllerConfig readGnpController(const ConfigNode& n, const ControllerContext&
   std::vector<int> processingCounts;
   n.require("processing");
   for (const ConfigNode& p : n.sequence("processing")) {
-    if (!p.isMap()) p.failHere("expected a mapping {name, turn_deg | speed | speed_table | controller, nodes}");
+    if (!p.isMap()) p.failHere("expected a mapping {name, turn_deg | speed | speed_table | controller | avoid_wall, nodes}");
     processing.push_back(readProcessing(p, ctx));
     processingCounts.push_back(static_cast<int>(p.integer("nodes", 1, 0, kMaxNodesPerFunction)));
     p.finish();

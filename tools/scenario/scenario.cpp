@@ -270,12 +270,27 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
   g.mutationProbability = n.number("mutation_probability", g.mutationProbability, 0.0, 1.0);
   g.crossoverProbability = n.number("crossover_probability", g.crossoverProbability, 0.0, 1.0);
   g.inheritValues = n.flag("inherit_values", g.inheritValues);
+  g.reevaluateElites = n.flag("reevaluate_elites", g.reevaluateElites);
+  if (n.has("hill_climbing")) {
+    const ConfigNode h = n.map("hill_climbing");
+    g.hillClimbEvery = static_cast<int>(h.integer("every", 5, 0, 1'000'000));
+    g.hillClimbElites = static_cast<int>(h.integer("elites", g.hillClimbElites, 1, g.populationSize()));
+    g.hillClimbSkipUnused = h.flag("skip_unused", g.hillClimbSkipUnused);
+    h.finish();
+  }
   e.threads = static_cast<int>(n.integer("threads", e.threads, 0, 256));
   const ConfigNode f = n.map("fitness");
   e.fitness.kind = f.choice("name", e.fitness.kind, evolution::kFitnessNames);
-  e.fitness.speedStepWeight = f.number("speed_step_weight", e.fitness.speedStepWeight, -kHuge, kHuge);
-  e.fitness.closerCmWeight = f.number("closer_cm_weight", e.fitness.closerCmWeight, -kHuge, kHuge);
-  e.fitness.stepsLeftWeight = f.number("steps_left_weight", e.fitness.stepsLeftWeight, -kHuge, kHuge);
+  if (e.fitness.kind != evolution::FitnessKind::BallPursuitSpeed) {
+    for (const char* key : {"speed_step_weight", "closer_cm_weight", "steps_left_weight"}) {
+      if (f.has(key)) f.fail(key, "only ball_pursuit_speed takes weights: walls_pursuit_speed is Pseudo code 13's numbers");
+    }
+  }
+  if (e.fitness.kind == evolution::FitnessKind::BallPursuitSpeed) {
+    e.fitness.speedStepWeight = f.number("speed_step_weight", e.fitness.speedStepWeight, -kHuge, kHuge);
+    e.fitness.closerCmWeight = f.number("closer_cm_weight", e.fitness.closerCmWeight, -kHuge, kHuge);
+    e.fitness.stepsLeftWeight = f.number("steps_left_weight", e.fitness.stepsLeftWeight, -kHuge, kHuge);
+  }
   e.fitness.speedTolerance = s.metrics.speedTolerance;
   e.fitness.reachDistanceCm = s.metrics.reachDistanceCm;
   f.finish();

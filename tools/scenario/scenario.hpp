@@ -44,10 +44,12 @@ enum class ChoiceMeasure {
   PursuitScore,       ///< desired-speed fraction + (1 − mean |angle from ball| / 180), in [0, 2] [ours]
   BallAngle,          ///< the smallest mean |angle from ball|
   DesiredSpeed,       ///< the largest desired-speed fraction
+  WallsPursuitScore,  ///< the pursuit score − steps touching a wall / 100 [ours]: 100 steps pinned cost a whole point
 };
-inline constexpr std::array<EnumName<ChoiceMeasure>, 3> kChoiceMeasureNames{{{ChoiceMeasure::PursuitScore, "pursuit_score"},
+inline constexpr std::array<EnumName<ChoiceMeasure>, 4> kChoiceMeasureNames{{{ChoiceMeasure::PursuitScore, "pursuit_score"},
                                                                           {ChoiceMeasure::BallAngle, "mean_abs_ball_angle_deg"},
-                                                                          {ChoiceMeasure::DesiredSpeed, "desired_speed_fraction"}}};
+                                                                          {ChoiceMeasure::DesiredSpeed, "desired_speed_fraction"},
+                                                                          {ChoiceMeasure::WallsPursuitScore, "walls_pursuit_score"}}};
 
 /// An evolution run (the scenario key `evolution`; the controller is the GNP whose node list
 /// the individuals share).

@@ -6,9 +6,14 @@
 
 #include <cmath>
 
+#include <set>
+
+#include "controllers/constant_controller.hpp"
+#include "controllers/fuzzy_rl_controller.hpp"
 #include "controllers/gnp/dot.hpp"
 #include "render/graph_image.hpp"
 #include "render/png.hpp"
+#include "tools/scenario/scenario.hpp"
 
 namespace gnplab::gnp {
 
@@ -16,8 +21,8 @@ namespace {
 
 /// Angle judgment (left < −10 ≤ ahead < 10 ≤ right) and four processing functions.
 std::shared_ptr<const NodeLibrary> smallLibrary(int subNodes, TimeConfig time = {}, int executionSteps = 1) {
-  JudgmentFunction angle{"ball_angle", ObservationSource::BallAngle, {-10, 10}, std::nullopt, {"left", "ahead", "right"}};
-  JudgmentFunction distance{"ball_distance", ObservationSource::BallDistance, {30}, std::nullopt, {"near", "far"}};
+  JudgmentFunction angle{"ball_angle", ObservationSource::BallAngle, {-10, 10}, std::nullopt, {"left", "ahead", "right"}, std::nullopt};
+  JudgmentFunction distance{"ball_distance", ObservationSource::BallDistance, {30}, std::nullopt, {"near", "far"}, std::nullopt};
   std::vector<ProcessingFunction> processing;
   processing.push_back({"turn_left", ActionKind::Turn, 10, 0, {}, {}, executionSteps});
   processing.push_back({"turn_right", ActionKind::Turn, -10, 0, {}, {}, executionSteps});
@@ -102,6 +107,13 @@ TEST(GnpController, TheExecutionTimeModelKeepsAProcessingNodeInCharge) {
   EXPECT_EQ(l.transitions(), 5);
   EXPECT_EQ(w.left, 0.0);
   EXPECT_EQ(w.right, 0.0);
+  // Before any node has commanded, the step that passes carries on straight at the robot's speed.
+  Observation moving = ballAt(0);
+  moving.robotSpeed = 1.2;
+  l.reset(2);
+  const WheelCommand carryOn = l.act(moving);
+  EXPECT_DOUBLE_EQ(carryOn.left, 1.2);
+  EXPECT_DOUBLE_EQ(carryOn.right, 1.2);
 }
 
 TEST(GnpController, GnpRlPicksTheBetterSubNodeAndLearnsFromTheReward) {
@@ -135,7 +147,7 @@ TEST(GnpController, AFuzzyJudgmentDrawsBranchesInProportionToTheDegrees) {
   // Two terms crossing at 0: at x = −5 their degrees are 0.75 and 0.25.
   LinguisticVariable v("ball_angle_deg", -180, 180,
                        {{"L", {MembershipShape::LeftShoulder, {-10, 10, 0, 0}}}, {"R", {MembershipShape::RightShoulder, {-10, 10, 0, 0}}}});
-  JudgmentFunction fuzzy{"angle_fuzzy", ObservationSource::BallAngle, {}, v, {"L", "R"}};
+  JudgmentFunction fuzzy{"angle_fuzzy", ObservationSource::BallAngle, {}, v, {"L", "R"}, std::nullopt};
   std::vector<ProcessingFunction> processing{{"left", ActionKind::Turn, 10, 0, {}, {}, 1}, {"right", ActionKind::Turn, -10, 0, {}, {}, 1}};
   const auto lib = std::make_shared<const NodeLibrary>(std::vector<JudgmentFunction>{fuzzy}, std::vector<int>{1}, processing,
                                                        std::vector<int>{1, 1}, 1, TimeConfig{TimeModel::Budget, 1, 3, 4, 8});
@@ -165,6 +177,83 @@ TEST(GnpDot, TheReachableGraphIsExportedAndDrawn) {
   const Image png = decodePng(renderDotPng(dot));
   EXPECT_GT(png.width, 100);
   EXPECT_GT(png.height, 100);
+}
+
+TEST(ChapterFiveNodes, AvoidanceHeadingsAreThoseOfSpec6) {
+  // Wall 1: 225° or 315°; Wall 2: 135° or 225°; Wall 3: 45° or 135°; Wall 4: 45° or 315°.
+  EXPECT_EQ(avoidanceHeadingDeg(Wall::Top, -45), 315) << "heading up and right, the wall on the left";
+  EXPECT_EQ(avoidanceHeadingDeg(Wall::Top, 45), 225);
+  EXPECT_EQ(avoidanceHeadingDeg(Wall::Right, 45), 135) << "heading right and up, the wall on the right";
+  EXPECT_EQ(avoidanceHeadingDeg(Wall::Right, -45), 225);
+  EXPECT_EQ(avoidanceHeadingDeg(Wall::Bottom, 45), 45) << "heading down and right, the wall on the right";
+  EXPECT_EQ(avoidanceHeadingDeg(Wall::Bottom, -45), 135);
+  EXPECT_EQ(avoidanceHeadingDeg(Wall::Left, 45), 315) << "heading left and down, the wall on the right";
+  EXPECT_EQ(avoidanceHeadingDeg(Wall::Left, -45), 45);
+}
+
+TEST(ChapterFiveNodes, WallJudgmentAvoidanceAndSteeringOnlyPursuit) {
+  JudgmentFunction wall{"near_wall", ObservationSource::BallAngle, {}, std::nullopt, {"none", "Wall 1", "Wall 2", "Wall 3", "Wall 4"}, 20.0};
+  ProcessingFunction avoid{"avoid_wall1", ActionKind::AvoidWall, 0, 0, {}, {}, 5};
+  avoid.wall = Wall::Top;
+  avoid.maxTurnDeg = 25;
+  ProcessingFunction pursue{"pursue", ActionKind::Controller, 0, 0, [] { return std::make_unique<ConstantController>(ConstantConfig{0.5, 1.0}); },
+                            "constant", 1};
+  pursue.steeringOnly = true;
+  ProcessingFunction speed{"speed_control", ActionKind::SpeedTable, 0, 0, {}, {}, 1};
+  const auto lib = std::make_shared<const NodeLibrary>(std::vector<JudgmentFunction>{wall}, std::vector<int>{1},
+                                                       std::vector<ProcessingFunction>{avoid, pursue, speed}, std::vector<int>{1, 1, 1}, 1,
+                                                       TimeConfig{TimeModel::ExecutionTime, 1, 3, 8, 8});
+  // 0 start → 1 wall judgment: none → 4 speed → 3 pursue → 1; Wall 1 → 2 avoid → 1; others → 4.
+  GnpController c({lib, wire(*lib, {{0, {1}}, {1, {4, 2, 4, 4, 4}}, {2, {1}}, {3, {1}}, {4, {3}}}), {}, 6.8});
+  c.reset(1);
+  Observation o = ballAt(0, 60);
+  o.wallDistanceCm = 50;  // near no wall
+  o.robotSpeed = 1.0;
+  EXPECT_EQ(toDrive(c.act(o), 6.8).speed, 2.0) << "none: the speed node, 2.0 beyond 50 cm";
+  EXPECT_EQ(c.nodeInCharge(), 4);
+  const Drive p = toDrive(c.act(o), 6.8);
+  EXPECT_EQ(c.nodeInCharge(), 3);
+  EXPECT_NEAR(p.turnDeg, toDrive(WheelCommand{0.5, 1.0}, 6.8).turnDeg, 1e-12) << "the embedded controller's turn";
+  EXPECT_EQ(p.speed, 2.0) << "steering only: the speed stays the speed node's";
+  // Near Wall 1, heading 60° (up and right: the wall on the left, angle −30): turn towards 315°,
+  // at most 25°/step, for the node's 5 steps, the target held though the angle changes sign.
+  o.nearestWall = Wall::Top;
+  o.wallDistanceCm = 10;
+  o.wallAnglesDeg = {-30, 0, 0, 0};
+  o.robotHeadingDeg = 60;
+  EXPECT_NEAR(toDrive(c.act(o), 6.8).turnDeg, -25.0, 1e-12);
+  EXPECT_EQ(c.nodeInCharge(), 2);
+  for (double heading : {35.0, 10.0, 345.0}) {
+    o.robotHeadingDeg = heading;
+    o.wallAnglesDeg = {heading < 180 ? heading - 90 : heading - 450, 0, 0, 0};
+    EXPECT_NEAR(toDrive(c.act(o), 6.8).turnDeg, -25.0, 1e-12) << heading;
+  }
+  o.robotHeadingDeg = 320;  // 5° short of 315°: the last step turns only that far
+  EXPECT_NEAR(toDrive(c.act(o), 6.8).turnDeg, -5.0, 1e-12);
+  EXPECT_EQ(c.nodeInCharge(), 2) << "still the avoidance node: its 5 steps";
+}
+
+TEST(ChapterFiveNodes, ATrainedNodeIsGreedyInTrainingAndFollowsItsTestPolicyInTests) {
+  const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl.yaml");
+  const ProcessingFunction& node = s.controller.gnp->library->processing().back();
+  ASSERT_EQ(node.name, "fuzzy_rl_pursuit");
+  EXPECT_TRUE(node.steeringOnly);
+  const std::unique_ptr<Controller> made = node.makeController();
+  auto& rl = dynamic_cast<FuzzyRlController&>(*made);
+  EXPECT_EQ(rl.params().policy.kind, PolicyKind::Greedy);
+  ASSERT_TRUE(rl.params().testPolicy.has_value());
+  EXPECT_EQ(rl.params().testPolicy->kind, PolicyKind::EpsilonGreedy);
+  EXPECT_FALSE(rl.params().learn);
+  // Greedy: the same observation gives the same turn every time; ε-greedy sometimes another.
+  const auto turns = [&](bool testing) {
+    rl.setTesting(testing);
+    rl.reset(3);
+    std::set<double> seen;
+    for (int i = 0; i < 200; ++i) seen.insert(toDrive(rl.act(ballAt(-60)), 6.8).turnDeg);
+    return seen.size();
+  };
+  EXPECT_EQ(turns(false), 1u);
+  EXPECT_GT(turns(true), 1u);
 }
 
 }  // namespace gnplab::gnp

@@ -1,0 +1,30 @@
+#pragma once
+/// Hill climbing on an individual's connections (SPEC §6, Pseudo code 14): for each node, for
+/// each of its connections in turn, try every node but the start node as its end, evaluate,
+/// and keep the best (ties go to the later candidate, as the code's ≥ does). The candidates of
+/// one connection are evaluated in parallel on the same episode seeds, so the result does not
+/// depend on the thread count.
+///
+/// A connection that the individual's episodes never read cannot change them: every candidate
+/// for it has the parent's fitness exactly, so with `skipUnused` it is set to the last candidate
+/// (where the full search, ties going later, would put it) without simulating any (a test
+/// checks both searches give the same individual and fitness).
+#include <cstdint>
+
+#include "controllers/gnp/individual.hpp"
+#include "evolution/gnp_evaluator.hpp"
+
+namespace gnplab::evolution {
+
+struct HillClimbResult {
+  gnp::Individual individual;
+  double fitness = 0.0;
+  long evaluations = 0;        ///< candidates simulated
+  long skippedEvaluations = 0; ///< candidates not simulated: their connection was never read
+};
+
+/// Climb from `start` (evaluated first, on the seeds of (generation, index)).
+HillClimbResult hillClimb(const gnp::Individual& start, const gnp::NodeLibrary& library, GnpEvaluator& evaluator,
+                          std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index, bool skipUnused = true);
+
+}  // namespace gnplab::evolution

@@ -1,0 +1,124 @@
+// Chapter 5 (SPEC §6): the fitness of Pseudo code 13, hill climbing (Pseudo code 14) and the
+// evolution around them, on the shipped ch5 scenario's node set.
+#include "evolution/hill_climbing.hpp"
+
+#include <gtest/gtest.h>
+
+#include "evolution/gnp_evolution.hpp"
+#include "tools/scenario/scenario.hpp"
+
+namespace gnplab::evolution {
+
+namespace {
+
+const Scenario& chapterFive() {
+  static const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl.yaml");
+  return s;
+}
+
+Problem chapterFiveProblem() {
+  const Scenario& s = chapterFive();
+  return Problem{s.world, s.task, s.evolution->fitness};
+}
+
+Observation at(double wallDistance, double wallAngle, double ballAngle, double ballDistance, double speed) {
+  Observation o;
+  o.wallDistanceCm = wallDistance;
+  o.wallAngleDeg = wallAngle;
+  o.ballAngleDeg = ballAngle;
+  o.ballDistanceCm = ballDistance;
+  o.robotSpeed = speed;
+  return o;
+}
+
+}  // namespace
+
+TEST(WallsPursuitFitness, TheBallRewardOfTable5_1) {
+  EXPECT_DOUBLE_EQ(fuzzyBallReward(0), 8.0) << "Small";
+  EXPECT_DOUBLE_EQ(fuzzyBallReward(-10), 8.0);
+  EXPECT_DOUBLE_EQ(fuzzyBallReward(30), 4.0) << "Medium";
+  EXPECT_DOUBLE_EQ(fuzzyBallReward(-90), 0.0) << "Large";
+  EXPECT_DOUBLE_EQ(fuzzyBallReward(180), 0.0);
+  EXPECT_DOUBLE_EQ(fuzzyBallReward(20), 6.0) << "half Small, half Medium";
+  EXPECT_DOUBLE_EQ(fuzzyBallReward(60), 2.0) << "half Medium, half Large";
+}
+
+TEST(WallsPursuitFitness, EachTermOfPseudoCode13) {
+  const double tol = 0.25;
+  // Far from every wall, ball dead ahead, at the table's speed (2.0 beyond 50 cm), closing in.
+  const Observation before = at(60, 0, 0, 80, 2.0);
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(60, 0, 0, 78, 2.0), tol), 8.0 + 6.0) << "1 (far): ball reward; 2: speed";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(60, 0, 0, 78, 1.0), tol), 8.0) << "2: not the table's speed";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(60, 0, 0, 82, 1.0), tol), 8.0 - 15.0) << "4: moved away from the ball";
+  // Within 20 cm of a wall: heading away gets 20 + the ball reward, heading towards it nothing.
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(18, 120, 90, 78, 1.0), tol), 20.0 + 0.0) << "1 (near, away)";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(18, 90, 0, 78, 1.0), tol), 20.0 + 8.0) << "|angle| = 90 counts as away";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(18, 30, 0, 78, 1.0), tol), 0.0) << "1 (near, towards)";
+  // Within 15 cm: −50 on top.
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(10, 30, 0, 78, 1.0), tol), -50.0) << "3";
+  EXPECT_DOUBLE_EQ(wallsPursuitFinalFitness(12.5), 500.0 - 125.0) << "5: at the end";
+  // The accumulator adds the steps and the end.
+  FitnessConfig c;
+  c.kind = FitnessKind::WallsPursuitSpeed;
+  FitnessAccumulator f(c);
+  f.begin(before, 2);
+  f.add(at(60, 0, 0, 78, 2.0));
+  f.add(at(10, 30, 0, 79, 1.5));
+  EXPECT_DOUBLE_EQ(f.fitness(), 14.0 + (-50.0 - 15.0) + 500.0 - 790.0);
+}
+
+TEST(HillClimbing, NeverLowersTheFitnessAndSkipsOnlyWhatCannotMatter) {
+  const Scenario& s = chapterFive();
+  const gnp::NodeLibrary& library = *s.controller.gnp->library;
+  GnpEvaluator evaluator(chapterFiveProblem(), *s.controller.gnp, 2);
+  Rng rng(3);
+  const gnp::Individual start = gnp::randomIndividual(library, rng);
+  const HillClimbResult fast = hillClimb(start, library, evaluator, 7, 1, 0, true);
+  const HillClimbResult full = hillClimb(start, library, evaluator, 7, 1, 0, false);
+  std::vector<gnp::Individual> one{start};
+  std::vector<double> f;
+  std::vector<std::vector<std::uint8_t>> used;
+  evaluator.evaluateAlike(one, f, used, 7, 1, 0);
+  EXPECT_GE(fast.fitness, f.front());
+  EXPECT_EQ(fast.individual, full.individual) << "skipping never-read connections changes nothing";
+  EXPECT_EQ(fast.fitness, full.fitness);
+  EXPECT_GT(fast.skippedEvaluations, 0);
+  EXPECT_EQ(fast.evaluations + fast.skippedEvaluations, full.evaluations);
+  std::printf("hill climbing: fitness %.1f -> %.1f, %ld candidates simulated, %ld skipped (full search: %ld)\n", f.front(), fast.fitness,
+              fast.evaluations, fast.skippedEvaluations, full.evaluations);
+}
+
+TEST(HillClimbing, TheSameForOneAndTwoThreads) {
+  const Scenario& s = chapterFive();
+  const gnp::NodeLibrary& library = *s.controller.gnp->library;
+  GnpEvaluator one(chapterFiveProblem(), *s.controller.gnp, 1), two(chapterFiveProblem(), *s.controller.gnp, 2);
+  Rng rng(4);
+  const gnp::Individual start = gnp::randomIndividual(library, rng);
+  const HillClimbResult a = hillClimb(start, library, one, 9, 6, 1), b = hillClimb(start, library, two, 9, 6, 1);
+  EXPECT_EQ(a.individual, b.individual);
+  EXPECT_EQ(a.fitness, b.fitness);
+}
+
+TEST(HillClimbing, AnEvolutionClimbsItsElitesOnTheGenerationsItSays) {
+  const Scenario& s = chapterFive();
+  EvolutionConfig c = s.evolution->generation;
+  c.generations = 7;
+  c.elites = 3;
+  c.mutants = 17;
+  c.crossovers = 20;
+  GnpEvaluator evaluator(chapterFiveProblem(), *s.controller.gnp, 2);
+  GnpEvolution evolution(c, s.controller.gnp->library, evaluator, 5);
+  std::vector<GenerationStats> stats;
+  while (!evolution.done()) stats.push_back(evolution.runGeneration());
+  for (const GenerationStats& g : stats) {
+    EXPECT_EQ(g.hillClimbed, g.generation == 1 || g.generation == 6) << g.generation;
+    EXPECT_GE(g.top[0], g.top[1]);
+    EXPECT_GE(g.top[1], g.top[2]);
+  }
+  for (std::size_t k = 1; k < stats.size(); ++k) {
+    EXPECT_GE(stats[k].best, stats[k - 1].best) << "kept elites keep their fitness: the best never falls";
+  }
+  EXPECT_GT(stats[0].hillClimbEvaluations, 0);
+}
+
+}  // namespace gnplab::evolution
