@@ -41,8 +41,9 @@ struct FitnessConfig {
   double reachDistanceCm = kReachDistanceCm; ///< reached: the ball centre within this distance
 };
 
-/// SPEC §6, Pseudo code 13, per step (every step has a processing node in charge in the
-/// execution-time model): `before` and `after` are the observations around the step.
+/// SPEC §6, Pseudo code 13, per step in which a processing node acted (in the execution-time
+/// model a node in charge acts on each of its steps; a step that passed because a judgment
+/// cycle hit max_judgments scores nothing): `before` and `after` are the observations around it.
 ///  1. within 20 cm of the nearest wall and heading away from it (|angle| ≥ 90°): 20 + ball
 ///     reward; within 20 cm heading towards it: nothing; further away: the ball reward;
 ///  2. + 6 at the speed table's speed for the distance;
@@ -78,11 +79,15 @@ class FitnessAccumulator {
     m_steps = 0;
     m_sum = 0.0;
   }
-  void add(const Observation& after) {
+  /// After a step; `processingActed`: a processing node acted in it (Pseudo code 13 scores
+  /// only such steps; ball_pursuit_speed counts every step).
+  void add(const Observation& after, bool processingActed = true) {
     ++m_steps;
     if (isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, m_config.speedTolerance)) ++m_speedSteps;
     if (m_reachedAt < 0 && after.ballDistanceCm <= m_config.reachDistanceCm) m_reachedAt = m_steps;
-    if (m_config.kind == FitnessKind::WallsPursuitSpeed) m_sum += wallsPursuitStepFitness(m_previous, after, m_config.speedTolerance);
+    if (m_config.kind == FitnessKind::WallsPursuitSpeed && processingActed) {
+      m_sum += wallsPursuitStepFitness(m_previous, after, m_config.speedTolerance);
+    }
     m_previous = after;
     m_lastDistance = after.ballDistanceCm;
   }

@@ -28,7 +28,7 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
     fitness.begin(observe(w.world->state(), w.world->field()), env.steps);
     const EpisodeEnd end = runEpisode(*w.world, w.controller, env.steps, m_problem.task.reward, m_problem.task.termination,
                                       m_problem.task.ballPlacement.forEpisode(false), placement,
-                                      [&](const StepView& v) { fitness.add(v.after); });
+                                      [&](const StepView& v) { fitness.add(v.after, w.controller.processingActed()); });
     w.steps += end.steps;
     total += fitness.fitness();
   }

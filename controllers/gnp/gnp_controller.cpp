@@ -137,6 +137,7 @@ void GnpController::process(int node, int sub, const Observation& o) {
     }
   }
   m_inCharge = node;
+  m_acted = true;
 }
 
 int GnpController::step(const Observation& o) {
@@ -165,6 +166,7 @@ WheelCommand GnpController::act(const Observation& o) {
     m_command = toWheels(Drive{0.0, m_drive.speed}, m_wheelSeparationCm);
   }
   m_drive.turnDeg = 0.0;
+  m_acted = false;
   const TimeConfig& time = m_library->time();
   const auto& nodes = m_library->nodes();
   if (time.model == TimeModel::Budget) {

@@ -65,6 +65,8 @@ TEST(WallsPursuitFitness, EachTermOfPseudoCode13) {
   f.add(at(60, 0, 0, 78, 2.0));
   f.add(at(10, 30, 0, 79, 1.5));
   EXPECT_DOUBLE_EQ(f.fitness(), 14.0 + (-50.0 - 15.0) + 500.0 - 790.0);
+  f.add(at(10, 30, 0, 80, 1.5), false);
+  EXPECT_DOUBLE_EQ(f.fitness(), 14.0 + (-50.0 - 15.0) + 500.0 - 800.0) << "a step no processing node acted in scores nothing";
 }
 
 TEST(HillClimbing, NeverLowersTheFitnessAndSkipsOnlyWhatCannotMatter) {

@@ -99,12 +99,14 @@ TEST(GnpController, TheExecutionTimeModelKeepsAProcessingNodeInCharge) {
     EXPECT_NEAR(toDrive(c.act(ballAt(step == 0 ? -30 : 30)), 6.8).turnDeg, 10.0, 1e-9) << step;
   }
   EXPECT_NEAR(toDrive(c.act(ballAt(30)), 6.8).turnDeg, -10.0, 1e-9) << "then the graph judges again";
+  EXPECT_TRUE(c.processingActed());
   // A cycle of judgments only is cut after max_judgments: the step passes with the last command.
   const auto loop = smallLibrary(1, TimeConfig{TimeModel::ExecutionTime, 1, 3, 8, 5});
   GnpController l({loop, wire(*loop, {{0, {1}}, {1, {2, 2, 2}}, {2, {1, 1}}}), {}, 6.8});
   l.reset(1);
   const WheelCommand w = l.act(ballAt(0));
   EXPECT_EQ(l.transitions(), 5);
+  EXPECT_FALSE(l.processingActed()) << "no processing node acted in a step that passed";
   EXPECT_EQ(w.left, 0.0);
   EXPECT_EQ(w.right, 0.0);
   // Before any node has commanded, the step that passes carries on straight at the robot's speed.
