@@ -18,7 +18,10 @@ world:
   backend: kinematic
 controller:
   type: gnp
-  time: {model: execution_time, max_judgments: 8}
+  # A judgment-only cycle that hits max_judgments passes the step straight on at the robot's
+  # speed: repeating the last command instead lets a cycle spin the robot in place for ever
+  # (ours; with repeat_command evolution found such spinners, safe from walls and useless).
+  time: {model: execution_time, max_judgments: 8, judgment_cycle: straight_on}
   judgments:
     - {name: ball_angle, input: ball_angle_deg, thresholds: [-45, -10, 10, 45], nodes: 2}
     - {name: near_wall, near_wall_cm: 20, nodes: 2}

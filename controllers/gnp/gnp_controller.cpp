@@ -189,7 +189,10 @@ WheelCommand GnpController::act(const Observation& o) {
         m_remaining = m_library->processing()[f].executionSteps - 1;
         break;
       }
-      if (judgments == time.maxJudgments) return m_command;  // the step passes with the previous command
+      if (judgments == time.maxJudgments) {  // the step passes with the previous command
+        if (time.judgmentCycle == JudgmentCycle::StraightOn) m_command = toWheels(Drive{0.0, m_drive.speed}, m_wheelSeparationCm);
+        return m_command;
+      }
       ++judgments;
       step(o);
     }

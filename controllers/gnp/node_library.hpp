@@ -87,12 +87,21 @@ enum class TimeModel {
 inline constexpr std::array<EnumName<TimeModel>, 2> kTimeModelNames{
     {{TimeModel::Budget, "budget"}, {TimeModel::ExecutionTime, "execution_time"}}};
 
+/// What a step does when a judgment-only cycle hits max_judgments (ExecutionTime) [ours].
+enum class JudgmentCycle {
+  RepeatCommand,  ///< the step passes with the previous command (SPEC §4)
+  StraightOn,     ///< the same speed without its turn: a cycle cannot spin the robot in place for ever
+};
+inline constexpr std::array<EnumName<JudgmentCycle>, 2> kJudgmentCycleNames{
+    {{JudgmentCycle::RepeatCommand, "repeat_command"}, {JudgmentCycle::StraightOn, "straight_on"}}};
+
 struct TimeConfig {
   TimeModel model = TimeModel::Budget;
   int judgmentCost = 1;     ///< Budget: §3.4.2
   int processingCost = 3;   ///< Budget
   int budget = 8;           ///< Budget: per step; what is left carries on from the current node
   int maxJudgments = 8;     ///< ExecutionTime [ours]: judgment transitions per step before it passes
+  JudgmentCycle judgmentCycle = JudgmentCycle::RepeatCommand;  ///< ExecutionTime: how a step that passes moves
 };
 
 /// The shared node list of a run.

@@ -104,6 +104,7 @@ gnp::TimeConfig readTime(const ConfigNode& n) {
   t.processingCost = static_cast<int>(n.integer("processing_cost", t.processingCost, 1, 1000));
   t.budget = static_cast<int>(n.integer("budget", t.budget, 1, 100000));
   t.maxJudgments = static_cast<int>(n.integer("max_judgments", t.maxJudgments, 1, 100000));
+  t.judgmentCycle = n.choice("judgment_cycle", t.judgmentCycle, gnp::kJudgmentCycleNames);
   if (t.model == gnp::TimeModel::Budget && t.judgmentCost == 0) n.fail("judgment_cost", "the budget model needs a cost of at least 1");
   if (t.budget < std::max(t.judgmentCost, t.processingCost)) n.fail("budget", "the budget must cover the cost of any one node");
   n.finish();

@@ -116,6 +116,17 @@ TEST(GnpController, TheExecutionTimeModelKeepsAProcessingNodeInCharge) {
   const WheelCommand carryOn = l.act(moving);
   EXPECT_DOUBLE_EQ(carryOn.left, 1.2);
   EXPECT_DOUBLE_EQ(carryOn.right, 1.2);
+  // After a turn, a cycle repeats the turn (repeat_command) or carries straight on (straight_on).
+  for (JudgmentCycle cycle : {JudgmentCycle::RepeatCommand, JudgmentCycle::StraightOn}) {
+    const auto lib2 = smallLibrary(1, TimeConfig{TimeModel::ExecutionTime, 1, 3, 8, 5, cycle});
+    // start → angle judgment: left → turn_left → distance judgment ⇄ angle judgment (a cycle once ahead)
+    GnpController t({lib2, wire(*lib2, {{0, {1}}, {1, {3, 2, 2}}, {3, {2}}, {2, {1, 1}}}), {}, 6.8});
+    t.reset(1);
+    EXPECT_NEAR(toDrive(t.act(ballAt(-30)), 6.8).turnDeg, 10.0, 1e-9);
+    const Drive next = toDrive(t.act(ballAt(0)), 6.8);  // ahead: distance ⇄ angle, a judgment cycle
+    EXPECT_FALSE(t.processingActed());
+    EXPECT_NEAR(next.turnDeg, cycle == JudgmentCycle::RepeatCommand ? 10.0 : 0.0, 1e-9);
+  }
 }
 
 TEST(GnpController, GnpRlPicksTheBetterSubNodeAndLearnsFromTheReward) {
