@@ -66,7 +66,7 @@ task:
     - {name: near_wall2, robot: {x: 150, y: 40, speed: 1.5, heading_deg: 0}, ball: {x: 212, y: 130}, steps: 300}
     - {name: near_wall3, robot: {x: 160, y: 60, speed: 1.5, heading_deg: 225}, ball: {x: 50, y: 8}, steps: 300}
     - {name: near_wall4, robot: {x: 70, y: 140, speed: 1.5, heading_deg: 180}, ball: {x: 8, y: 40}, steps: 300}
-  random_test_environments: {count: 6, seed: 7, steps: 300}
+  random_test_environments: {count: 6, seed: 7, steps: 300, robot_speed: 1.5}   # moving, as in training
 evolution:
   generations: 200
   elites: 3

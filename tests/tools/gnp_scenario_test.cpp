@@ -159,6 +159,8 @@ TEST(ChapterFiveScenarios, TheMainJobAndTheNoHillClimbingRunAreTheChapterFiveSce
   EXPECT_EQ(with.evolution->generation.hillClimbEvery, 5);
   EXPECT_EQ(with.evolution->generation.populationSize(), 200);
   EXPECT_EQ(with.controller.gnp->library->size(), 1 + 2 * 2 + 2 * 6) << "a start node and two of each node type";
+  ASSERT_EQ(with.task.testEnvironments.size(), 10u);
+  for (const Environment& e : with.task.testEnvironments) EXPECT_EQ(e.start.robotSpeed, 1.5) << e.name << ": moving, as in training";
 }
 
 }  // namespace gnplab

@@ -174,6 +174,7 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
   j["in_charge_near_walls"] = std::move(nearWalls);
   j["metrics"] = metricsJson(result.chosenRun.meanTotal(false));
   j["test_metrics"] = metricsJson(result.chosenRun.meanTotal(true));
+  j["episodes"] = episodesJson(scenario, result.chosenRun);  // the chosen individual's
   write("summary.json", j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
   return written;
 }

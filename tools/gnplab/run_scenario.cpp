@@ -279,6 +279,12 @@ std::string summaryJson(const Scenario& scenario, const RunResult& result) {
   j["metrics"] = metricsJson(result.meanTotal(false));
   j["late_metrics"] = metricsJson(result.meanLate());
   if (!scenario.task.testEnvironments.empty()) j["test_metrics"] = metricsJson(result.meanTotal(true));
+  j["episodes"] = episodesJson(scenario, result);
+  // Invalid UTF-8 in a name is replaced, never written raw: the file stays JSON.
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+nlohmann::ordered_json episodesJson(const Scenario& scenario, const RunResult& result) {
   Json episodes = Json::array();
   for (const EpisodeResult& e : result.episodes) {
     Json ej = {{"environment", e.environment}, {"test", e.test}, {"steps", e.end.steps}, {"terminated", e.end.terminated}};
@@ -292,9 +298,7 @@ std::string summaryJson(const Scenario& scenario, const RunResult& result) {
     }
     episodes.push_back(std::move(ej));
   }
-  j["episodes"] = std::move(episodes);
-  // Invalid UTF-8 in a name is replaced, never written raw: the file stays JSON.
-  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+  return episodes;
 }
 
 std::string stateVisitsCsv(const QTableArtefact& table) {

@@ -73,6 +73,9 @@ nlohmann::ordered_json summaryJsonHead(const Scenario& scenario);
 nlohmann::ordered_json metricsJson(const MetricValues& values);
 /// summary.json text.
 std::string summaryJson(const Scenario& scenario, const RunResult& result);
+/// summary.json's `episodes`: per environment its name, test, steps, terminated, metrics,
+/// late_metrics and (training, with windows) its windows.
+nlohmann::ordered_json episodesJson(const Scenario& scenario, const RunResult& result);
 /// A learned table's coverage: per state its id, name, steps spent there and their fraction.
 std::string stateVisitsCsv(const QTableArtefact& table);
 /// The per-window metrics of the training episodes as CSV.

@@ -167,8 +167,12 @@ TaskConfig readTask(const ConfigNode& root, int version, const Field& f, long de
     const auto seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, static_cast<long long>(kMaxSeed)));
     if (overrides.steps) r.set("steps", std::to_string(*overrides.steps));
     const long steps = r.integer("steps", defaultSteps, 1, kMaxSteps);
+    const double speed = r.number("robot_speed", 0.0, -f.maxWheelSpeed, f.maxWheelSpeed);
     r.finish();
-    for (Environment& e : randomEnvironments(f, count, seed, steps, prefix)) into.push_back(std::move(e));
+    for (Environment& e : randomEnvironments(f, count, seed, steps, prefix)) {
+      e.start.robotSpeed = speed;
+      into.push_back(std::move(e));
+    }
   };
   readRandom("random_environments", "start", t.environments);
   if (t.environments.empty()) {
