@@ -83,5 +83,6 @@ metrics:
   wall_close_cm: 15
 output:
   test_trace_images: true
+  fitness_plot: top3       # Figures 5.12, 5.13
 run:
   seed: 1

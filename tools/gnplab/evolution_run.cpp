@@ -184,12 +184,11 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
   std::vector<std::filesystem::path> written = writeRunPictures(scenario, result.chosenRun, outDir);
   OffscreenContext context;
   LinePlot plot;
-  plot.title = scenario.name + ": fitness per generation (" + std::to_string(scenario.evolution->generation.populationSize()) +
-               " individuals, " + std::string(backendName(scenario.world.backend)) + ")";
+  plot.title = "fitness per generation (" + std::to_string(scenario.evolution->generation.populationSize()) + " individuals, " +
+               std::string(backendName(scenario.world.backend)) + ")";
   plot.xLabel = "generation";
   plot.yLabel = "fitness";
-  const bool climbs = scenario.evolution->generation.hillClimbEvery > 0;
-  if (climbs) {
+  if (scenario.output.fitnessTop3) {
     // Figures 5.12, 5.13: the three fittest, the hill-climbing generations marked. The
     // population's worst would squash them: it is in fitness.csv's twin, generations.csv.
     PlotSeries top[3] = {{"1st", {}, {}, false, std::nullopt}, {"2nd", {}, {}, false, std::nullopt}, {"3rd", {}, {}, false, std::nullopt}};
@@ -201,7 +200,8 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
       if (g.hillClimbed) plot.markers.push_back({static_cast<double>(g.generation), g.generation == 1 ? "hill climbing" : ""});
     }
     plot.series = {top[0], top[1], top[2]};
-    plot.title = scenario.name + ": top 3 fitness, hill climbing marked (" + std::string(backendName(scenario.world.backend)) + ")";
+    plot.title = "top 3 fitness per generation" + std::string(scenario.evolution->generation.hillClimbEvery > 0 ? ", hill climbing marked" : "") +
+                 " (" + std::string(backendName(scenario.world.backend)) + ")";
   } else {
     PlotSeries best{"best", {}, {}, false, std::nullopt}, mean{"mean", {}, {}, false, std::nullopt}, worst{"worst", {}, {}, false, std::nullopt};
     for (const evolution::GenerationStats& g : result.generations) {

@@ -24,12 +24,16 @@ namespace gnplab {
 inline constexpr int kScenarioFormatVersion = 2;  ///< the newest format; 1 still loads
 
 /// What a run writes into its output folder.
+/// output.fitness_plot: what fitness.png draws.
+inline constexpr std::array<EnumName<bool>, 2> kFitnessPlotNames{{{false, "best_mean_worst"}, {true, "top3"}}};
+
 struct OutputConfig {
   bool summaryJson = true;  ///< summary.json
   bool traceCsv = true;     ///< trace.csv (one per environment)
   bool tracePng = true;     ///< trace.png
   bool windowPlot = true;   ///< windows_ball_angle.png and .csv, when windows are on
   bool testTraceImages = false;  ///< one image per test environment and a contact sheet of them all
+  bool fitnessTop3 = false;      ///< fitness.png: the three fittest (Figs. 5.12, 5.13) instead of best, mean, worst (Fig. 3.20)
 };
 
 /// How pictures are drawn.
