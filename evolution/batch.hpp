@@ -6,9 +6,11 @@
 /// afterwards, prefixed with what `describe(i)` says about the job.
 #include <omp.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gnplab::evolution {
@@ -17,21 +19,23 @@ namespace gnplab::evolution {
 inline int resolveThreads(int requested) { return requested > 0 ? requested : omp_get_max_threads(); }
 
 /// job(i, thread) for i in [0, n), thread in [0, threads).
+/// Allocates nothing unless a job fails (hill climbing runs a batch per connection).
 template <class Job, class Describe>
 void parallelBatch(std::size_t n, int threads, Job&& job, Describe&& describe) {
-  std::vector<std::string> errors(n);
+  std::vector<std::pair<std::size_t, std::string>> errors;  // (job, message), only when one fails
   const long count = static_cast<long>(n);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (long i = 0; i < count; ++i) {
     try {
       job(static_cast<std::size_t>(i), omp_get_thread_num());
     } catch (const std::exception& e) {
-      errors[static_cast<std::size_t>(i)] = e.what();
+#pragma omp critical(gnplab_batch_errors)
+      errors.emplace_back(static_cast<std::size_t>(i), e.what());
     }
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!errors[i].empty()) throw std::runtime_error(describe(i) + ": " + errors[i]);
-  }
+  if (errors.empty()) return;
+  const auto first = std::min_element(errors.begin(), errors.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  throw std::runtime_error(describe(first->first) + ": " + first->second);
 }
 
 }  // namespace gnplab::evolution

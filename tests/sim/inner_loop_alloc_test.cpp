@@ -99,4 +99,24 @@ TEST(InnerLoop, AWholeEvaluationOfAnIndividualAllocatesNothing) {
   EXPECT_GT(fitness, 0.0);
 }
 
+TEST(InnerLoop, ChapterFiveEvaluationsAndHillClimbingCandidatesAllocateNothing) {
+  // Trained Fuzzy-RL nodes, wall judgments and avoidance nodes; hill climbing's candidates
+  // reuse their buffers from the first connection on.
+  const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl.yaml");
+  evolution::GnpEvaluator evaluator({s.world, s.task, s.evolution->fitness}, *s.controller.gnp, 1);
+  Rng rng(5);
+  gnp::Individual a = gnp::randomIndividual(*s.controller.gnp->library, rng);
+  std::vector<gnp::Individual> candidates(3, gnp::randomIndividual(*s.controller.gnp->library, rng));
+  std::vector<double> fitness;
+  std::vector<std::vector<std::uint8_t>> used;
+  (void)evaluator.evaluateOne(a, 1, 1, 0);
+  evaluator.evaluateAlike(candidates, fitness, used, 1, 1, 0);  // warm-up: sizes the outputs
+  g_allocations = 0;
+  g_counting = true;
+  (void)evaluator.evaluateOne(a, 1, 2, 0);
+  evaluator.evaluateAlike(candidates, fitness, used, 1, 2, 0);
+  g_counting = false;
+  EXPECT_EQ(g_allocations, 0);
+}
+
 }  // namespace gnplab
