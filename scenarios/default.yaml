@@ -1,8 +1,10 @@
 # The main job: the thesis's own contribution, chapter 5 (SPEC §6) — GNP with trained Fuzzy-RL
 # nodes and hill climbing, evolved for ball pursuit, speed control and avoiding all four walls.
-# This file is scenarios/ch5_gnp_fuzzy_rl.yaml under the name "default" (a test keeps the two
-# the same): see that file for what each part is. 200 generations of 200 individuals, hill
-# climbing every 5, on the kinematic backend: about 10 s on 2 cores.
+# This file is scenarios/ch5_gnp_fuzzy_rl_eight_environments.yaml under the name "default" (a
+# test keeps the two the same): the thesis's experiment (ch5_gnp_fuzzy_rl.yaml, see there for
+# each part) trained on eight environments instead of four, which generalises far better to
+# the held-out tests. 200 generations of 200 individuals, hill climbing every 5, on the
+# kinematic backend: about 15 s on 2 cores.
 version: 2
 name: default
 world:
@@ -51,6 +53,11 @@ task:
     - {name: wall2, robot: {x: 170, y: 90, speed: 1.5, heading_deg: 270}, ball: {x: 215, y: 90}, steps: 200}
     - {name: wall3, robot: {x: 110, y: 50, speed: 1.5, heading_deg: 180}, ball: {x: 110, y: 5}, steps: 200}
     - {name: wall4, robot: {x: 50, y: 90, speed: 1.5, heading_deg: 90}, ball: {x: 5, y: 90}, steps: 200}
+    # Ours: four more, the ball near each wall at another place, the robot heading along it.
+    - {name: wall1b, robot: {x: 160, y: 120, speed: 1.5, heading_deg: 0}, ball: {x: 60, y: 175}, steps: 200}
+    - {name: wall2b, robot: {x: 150, y: 150, speed: 1.5, heading_deg: 180}, ball: {x: 215, y: 40}, steps: 200}
+    - {name: wall3b, robot: {x: 60, y: 60, speed: 1.5, heading_deg: 90}, ball: {x: 170, y: 5}, steps: 200}
+    - {name: wall4b, robot: {x: 70, y: 40, speed: 1.5, heading_deg: 270}, ball: {x: 5, y: 150}, steps: 200}
   # Held out: the ball near each wall at other places, the robot heading elsewhere, and random starts.
   test_environments:
     - {name: near_wall1, robot: {x: 60, y: 120, speed: 1.5, heading_deg: 45}, ball: {x: 160, y: 172}, steps: 300}

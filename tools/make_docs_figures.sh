@@ -49,6 +49,9 @@ cp "$W/ch4_pursuit/test_traces_sheet.png" docs/ch4_pursuit_only_tests.png
 cp "$W/ch4_band/q_table_visits.png" docs/ch4_band_q_table_visits.png
 $G run scenarios/default.yaml --out "$W/main" --quiet
 cp "$W/main/fitness.png" docs/main_fitness.png
+cp "$W/main/test_traces_sheet.png" docs/main_tests_sheet.png
+$G run scenarios/ch5_gnp_fuzzy_rl.yaml --out "$W/ch5" --quiet
+cp "$W/ch5/fitness.png" docs/ch5_fitness.png
 cp "$W/main/individual.png" docs/main_individual.png
 for k in 1 2 3 4; do cp "$W/main/test_trace_near_wall$k.png" "docs/main_near_wall$k.png"; done
 $G run scenarios/ch5_gnp_fuzzy_rl_no_hill_climbing.yaml --out "$W/ch5_nohc" --quiet

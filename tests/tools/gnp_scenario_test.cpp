@@ -135,14 +135,16 @@ TEST_F(GnpCli, AnEvolutionRunWritesItsNumbersPicturesAndIndividual) {
       << "the same individual, the same seed: the same trace";
 }
 
-TEST(ChapterFiveScenarios, TheMainJobAndTheNoHillClimbingRunAreTheChapterFiveScenario) {
-  // default.yaml is ch5_gnp_fuzzy_rl.yaml under another name; the comparison run differs only
-  // in hill climbing. Compare the files' settings (comments and the differing lines aside).
+TEST(ChapterFiveScenarios, TheMainJobAndTheVariantsAreTheChapterFiveScenario) {
+  // default.yaml is the eight-environment variant under another name; the variants differ from
+  // ch5_gnp_fuzzy_rl.yaml only in hill climbing or in the extra training environments. Compare
+  // the files' settings (comments and the differing lines aside).
   const auto settings = [](const std::string& file, std::vector<std::string> skip) {
     std::string out;
     std::istringstream in(test::readFile(std::string(GNPLAB_SOURCE_DIR "/scenarios/") + file));
     for (std::string line; std::getline(in, line);) {
-      if (line.empty() || line[0] == '#') continue;
+      const std::size_t first = line.find_first_not_of(' ');
+      if (first == std::string::npos || line[first] == '#') continue;
       bool skipped = false;
       for (const std::string& s : skip) skipped = skipped || line.rfind(s, 0) == 0;
       if (!skipped) out += line + "\n";
@@ -150,9 +152,12 @@ TEST(ChapterFiveScenarios, TheMainJobAndTheNoHillClimbingRunAreTheChapterFiveSce
     return out;
   };
   const std::string ch5 = settings("ch5_gnp_fuzzy_rl.yaml", {"name:"});
-  EXPECT_EQ(settings("default.yaml", {"name:"}), ch5);
+  EXPECT_EQ(settings("default.yaml", {"name:"}), settings("ch5_gnp_fuzzy_rl_eight_environments.yaml", {"name:"}));
   EXPECT_EQ(settings("ch5_gnp_fuzzy_rl_no_hill_climbing.yaml", {"name:", "  hill_climbing:"}),
             settings("ch5_gnp_fuzzy_rl.yaml", {"name:", "  hill_climbing:"}));
+  EXPECT_EQ(settings("ch5_gnp_fuzzy_rl_eight_environments.yaml", {"name:", "    - {name: wall1b", "    - {name: wall2b", "    - {name: wall3b",
+                                                                  "    - {name: wall4b"}),
+            ch5);
   const Scenario none = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl_no_hill_climbing.yaml");
   EXPECT_EQ(none.evolution->generation.hillClimbEvery, 0);
   const Scenario with = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl.yaml");
