@@ -167,7 +167,10 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
     std::size_t most = 0;
     long steps = 0;
     for (std::size_t p = 0; p < byWall.size(); ++p) {
-      if (byWall[p][static_cast<std::size_t>(w)] > steps) steps = byWall[p][static_cast<std::size_t>(w)], most = p;
+      if (byWall[p][static_cast<std::size_t>(w)] > steps) {
+        steps = byWall[p][static_cast<std::size_t>(w)];
+        most = p;
+      }
     }
     nearWalls["wall" + std::to_string(w)] = steps > 0 ? Json{{"node", library.nodeLabel(static_cast<int>(most))}, {"steps", steps}} : Json(nullptr);
   }
