@@ -69,7 +69,7 @@ std::string toDot(const Individual& ind, const NodeLibrary& library, const std::
       for (int b = 0; b < library.branches(n, s); ++b) {
         std::string label;
         if (gene.kind == NodeKind::Judgment) {
-          label = library.judgments()[static_cast<std::size_t>(gene.functions[static_cast<std::size_t>(s)])].branchNames[static_cast<std::size_t>(b)];
+          label = library.judgments()[library.function(n, s)].branchNames[static_cast<std::size_t>(b)];
         }
         if (subs > 1 && n != 0) {
           std::string sub = "s";

@@ -92,8 +92,7 @@ int GnpController::visit(int node) {
 }
 
 int GnpController::judge(int node, int sub, const Observation& o) {
-  const auto f = static_cast<std::size_t>(m_library->nodes()[static_cast<std::size_t>(node)].functions[static_cast<std::size_t>(sub)]);
-  const JudgmentFunction& j = m_library->judgments()[f];
+  const JudgmentFunction& j = m_library->judgments()[m_library->function(node, sub)];
   if (j.nearWallCm) return o.wallDistanceCm < *j.nearWallCm ? wallNumber(o.nearestWall) : 0;
   const double x = observationValue(o, j.input);
   if (!j.fuzzy) {
@@ -118,7 +117,7 @@ int GnpController::judge(int node, int sub, const Observation& o) {
 }
 
 void GnpController::process(int node, int sub, const Observation& o) {
-  const auto f = static_cast<std::size_t>(m_library->nodes()[static_cast<std::size_t>(node)].functions[static_cast<std::size_t>(sub)]);
+  const std::size_t f = m_library->function(node, sub);
   const ProcessingFunction& p = m_library->processing()[f];
   switch (p.kind) {
     case ActionKind::Turn: m_drive.turnDeg += p.turnDeg; break;
@@ -147,8 +146,10 @@ int GnpController::step(const Observation& o) {
   if (m_library->nodes()[static_cast<std::size_t>(node)].kind == NodeKind::Judgment) {
     m_current = connection(node, sub, judge(node, sub, o));
   } else {
-    const ProcessingFunction& p = m_library->processing()[static_cast<std::size_t>(
-        m_library->nodes()[static_cast<std::size_t>(node)].functions[static_cast<std::size_t>(sub)])];
+    // The node takes charge: for its execution steps (ExecutionTime), and an avoidance node
+    // with the heading it turns to from now on.
+    const ProcessingFunction& p = m_library->processing()[m_library->function(node, sub)];
+    m_remaining = p.executionSteps - 1;
     if (p.kind == ActionKind::AvoidWall) m_targetHeadingDeg = avoidanceHeadingDeg(p.wall, o.wallAngle(p.wall));
     process(node, sub, o);
     m_chargeSub = sub;
@@ -184,9 +185,7 @@ WheelCommand GnpController::act(const Observation& o) {
     for (int judgments = 0;;) {
       const int node = m_current;
       if (nodes[static_cast<std::size_t>(node)].kind == NodeKind::Processing) {
-        const int sub = step(o);
-        const auto f = static_cast<std::size_t>(nodes[static_cast<std::size_t>(node)].functions[static_cast<std::size_t>(sub)]);
-        m_remaining = m_library->processing()[f].executionSteps - 1;
+        step(o);
         break;
       }
       if (judgments == time.maxJudgments) {  // the step passes with the previous command

@@ -47,13 +47,13 @@ NodeLibrary::NodeLibrary(std::vector<JudgmentFunction> judgments, std::vector<in
 int NodeLibrary::branches(int node, int sub) const {
   const NodeGene& g = m_nodes[static_cast<std::size_t>(node)];
   if (g.kind != NodeKind::Judgment) return 1;
-  return m_judgments[static_cast<std::size_t>(g.functions[static_cast<std::size_t>(sub)])].branches();
+  return m_judgments[function(node, sub)].branches();
 }
 
 const std::string& NodeLibrary::functionName(int node, int sub) const {
   static const std::string kStart = "start";
   const NodeGene& g = m_nodes[static_cast<std::size_t>(node)];
-  const auto f = static_cast<std::size_t>(g.functions[static_cast<std::size_t>(sub)]);
+  const std::size_t f = function(node, sub);
   switch (g.kind) {
     case NodeKind::Start: return kStart;
     case NodeKind::Judgment: return m_judgments[f].name;

@@ -120,6 +120,10 @@ class NodeLibrary {
   const std::vector<JudgmentFunction>& judgments() const { return m_judgments; }
   const std::vector<ProcessingFunction>& processing() const { return m_processing; }
 
+  /// The function of sub-node s of node n: an index into judgments() or processing().
+  std::size_t function(int node, int sub) const {
+    return static_cast<std::size_t>(m_nodes[static_cast<std::size_t>(node)].functions[static_cast<std::size_t>(sub)]);
+  }
   /// Branches of sub-node s of node n (a processing node and the start node have one).
   int branches(int node, int sub) const;
   /// Where the connections of (node, sub) begin in an individual's connection list.
