@@ -6,6 +6,7 @@ add_library(gnplab_sim
   metrics.cpp
   sensors.cpp
   trace.cpp
+  trace_deviation.cpp
   world.cpp
   world_factory.cpp
 )

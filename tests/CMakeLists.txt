@@ -7,6 +7,7 @@ add_executable(gnplab_tests
   sim/reward_test.cpp
   sim/sensors_test.cpp
   sim/trace_test.cpp
+  sim/trace_deviation_test.cpp
   sim/wheel_command_test.cpp
   sim/world_conformance_test.cpp
   controllers/chase_controller_test.cpp
@@ -24,6 +25,7 @@ add_executable(gnplab_tests
   render/png_test.cpp
   render/trace_image_test.cpp
   tools/cli_test.cpp
+  tools/compare_test.cpp
   tools/fuzzy_config_test.cpp
   tools/gnp_scenario_test.cpp
   tools/hardening_test.cpp

@@ -18,6 +18,7 @@ target_compile_definitions(gnplab_scenario PUBLIC GNPLAB_VERSION="${PROJECT_VERS
 
 # tools/gnplab: the gnplab command (CLI11), one file per command, and what the commands share.
 add_library(gnplab_cli
+  gnplab/compare.cpp
   gnplab/evolution_run.cpp
   gnplab/pictures.cpp
   gnplab/run_scenario.cpp
@@ -27,6 +28,7 @@ target_link_libraries(gnplab_cli PUBLIC gnplab_scenario nlohmann_json::nlohmann_
 
 add_executable(gnplab
   gnplab/main.cpp
+  gnplab/cmd_compare.cpp
   gnplab/cmd_export_fll.cpp
   gnplab/cmd_render.cpp
   gnplab/cmd_run.cpp

@@ -281,3 +281,19 @@ TEST_F(Cli, TheResolvedScenarioRepeatsTheRunExactly) {
     fs::remove_all(again);
   }
 }
+
+TEST_F(Cli, CompareWritesTheReportAndPicturesAndRejectsABadTrace) {
+  const fs::path out = dir / "compare";
+  const Result r = runGnplab("compare " + kScenarios + "fig3_6_fuzzy_pursuit.yaml --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* file : {"compare.md", "compare.json", "compare.csv", "deviation.csv", "overlay_start.png", "deviation.png",
+                           "deviation_ball.png"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  EXPECT_NE(readFile(out / "compare.md").find("| start | box2d |"), std::string::npos);
+  const Result replay = runGnplab("compare " + kScenarios + "fig3_6_fuzzy_pursuit.yaml --replay " + (dir / "none.csv").string() +
+                                  " --out " + (dir / "replay").string());
+  EXPECT_EQ(replay.status, 2);
+  EXPECT_NE(replay.output.find("none.csv"), std::string::npos) << replay.output;
+  EXPECT_FALSE(fs::exists(dir / "replay"));
+}

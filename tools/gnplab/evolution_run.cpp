@@ -15,15 +15,11 @@
 
 namespace gnplab {
 
-namespace {
-
 gnp::GnpController controllerFor(const Scenario& scenario, const gnp::Individual& individual) {
   gnp::GnpConfig config = *scenario.controller.gnp;
   config.individual = individual;
   return gnp::GnpController(std::move(config));
 }
-
-}  // namespace
 
 double choiceScore(ChoiceMeasure measure, const MetricValues& test) {
   const double angle = test[kBallAngleMetric], speed = test[kDesiredSpeedMetric];

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/gnp/gnp_controller.hpp"
 #include "controllers/gnp/individual.hpp"
 #include "evolution/gnp_evolution.hpp"
 #include "tools/gnplab/run_scenario.hpp"
@@ -39,6 +40,8 @@ using GenerationCallback = std::function<void(const evolution::GenerationStats&)
 /// node logs stream into recording.traceFolder).
 EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recording, const GenerationCallback& onGeneration);
 
+/// The scenario's GNP controller running `individual`.
+gnp::GnpController controllerFor(const Scenario& scenario, const gnp::Individual& individual);
 /// The choice measure of test metrics (larger is better).
 double choiceScore(ChoiceMeasure measure, const MetricValues& test);
 

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   addValidateCommand(app, status);
   addRenderCommand(app, status);
   addSweepCommand(app, status);
+  addCompareCommand(app, status);
   addExportFllCommand(app, status);
   try {
     app.parse(argc, argv);

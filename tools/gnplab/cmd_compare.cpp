@@ -1,0 +1,116 @@
+/// gnplab compare SCENARIO.yaml --out DIR [--replay TRACE.csv]
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <optional>
+
+#include "tools/gnplab/commands.hpp"
+#include "tools/gnplab/compare.hpp"
+#include "tools/scenario/input_file.hpp"
+#include "tools/scenario/output_folder.hpp"
+
+namespace gnplab::cli {
+
+namespace {
+
+struct CompareOptions {
+  std::string scenario;
+  std::filesystem::path out;
+  std::optional<std::string> replay;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::string> backend;
+  std::optional<long> steps;
+  std::optional<int> threads;
+  CompareConfig config;
+  bool quiet = false;
+};
+
+Trace loadTrace(const std::string& path) {
+  try {
+    checkInputFile(path, std::numeric_limits<std::uintmax_t>::max());
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": error: cannot open file");
+    return parseTraceCsv(in, path);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());  // already located: path:line: error: ...
+  }
+}
+
+int compare(const CompareOptions& o) {
+  ScenarioOverrides overrides;
+  overrides.seed = o.seed;
+  overrides.steps = o.steps;
+  overrides.threads = o.threads;
+  if (o.backend) overrides.backend = parseBackend(*o.backend);
+  const Scenario scenario = loadScenario(o.scenario, overrides);  // nothing is written before the inputs are read
+  std::optional<Trace> recording;
+  if (o.replay) recording = loadTrace(*o.replay);
+  if (!o.quiet) {
+    for (const std::string& w : scenario.warnings) std::cerr << w << '\n';
+  }
+  OutputFolder folder(o.out);
+  CompareResult result;
+  if (recording) {
+    const std::string name = std::filesystem::path(*o.replay).stem().string();
+    try {
+      result = compareReplay(scenario, *recording, name, o.config);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(*o.replay + ": " + e.what());
+    }
+  } else {
+    const bool terminal = !o.quiet && ::isatty(2);
+    const int generations = scenario.evolution ? scenario.evolution->generation.generations : 0;
+    result = compareController(scenario, o.config, [&](const evolution::GenerationStats& g) {
+      if (terminal) std::fprintf(stderr, "\rgnplab compare: evolving on %s, generation %d/%d", std::string(backendName(scenario.world.backend)).c_str(),
+                                 g.generation, generations);
+    });
+    if (terminal && generations > 0) std::fprintf(stderr, "\n");
+  }
+  auto written = writeCompareOutputs(scenario, result, o.config, folder.staging());
+  const int status = drawPicturesAfterNumbers([&] { return writeComparePictures(scenario, result, folder.staging()); }, o.out, written);
+  written = folder.commit(written);
+  if (!o.quiet) {
+    std::cerr << "gnplab: " << result.basis << ":\n";
+    for (std::size_t i = 0; i < result.summaries.size(); ++i) {
+      const DeviationSummary& d = result.summaries[i];
+      std::fprintf(stderr, "  %-24s robot RMS %7.2f cm, max %7.2f cm; ball RMS %7.2f cm; apart from step %s\n",
+                   result.runs[0].episodes[i].environment.c_str(), d.robotRmsCm, d.robotMaxCm, d.ballRmsCm,
+                   d.firstStepRobotApart < 0 ? "never" : std::to_string(d.firstStepRobotApart).c_str());
+    }
+    for (const auto& path : written) std::cout << path.string() << '\n';
+  }
+  return status;
+}
+
+}  // namespace
+
+void addCompareCommand(CLI::App& app, int& status) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand("compare", "the same episodes on the kinematic model and on Box2D: how far apart they run");
+  cmd->add_option("scenario", o->scenario, "the scenario file (its world: pitch and both backends' parameters)")->required();
+  cmd->add_option("--out", o->out, "output folder (created if needed)")->required();
+  cmd->add_option("--replay", o->replay, "replay this trace.csv's wheel commands open loop instead of running the controller");
+  cmd->add_option("--seed", o->seed, "override run.seed");
+  cmd->add_option("--backend", o->backend, "where the controller learns or evolves (default: the scenario's)")
+      ->check(CLI::IsMember({"kinematic", "box2d"}));
+  cmd->add_option("--steps", o->steps, "override run.steps and every environment's steps")->check(CLI::Range(1L, kMaxSteps));
+  cmd->add_option("--threads", o->threads, "override evolution.threads (results do not depend on it)")->check(CLI::Range(1, 256));
+  cmd->add_option("--apart-cm", o->config.apartCm, "robots further apart than this have diverged (default 5)")->check(CLI::Range(0.0, 1000.0));
+  cmd->add_flag("--quiet", o->quiet, "print nothing but errors");
+  cmd->footer(R"(Closed loop (default): a scenario with held-out tests learns or evolves on its backend, then
+runs the tests, unchanged, on both backends; a scenario without tests runs its environments on
+both from the same fresh controller. Open loop (--replay): the trace's wheel commands from its
+first state, on both backends. Writes into DIR:
+  compare.md              the report: deviation per episode and the metrics side by side
+  compare.json            the same, with the mean metrics per backend
+  compare.csv             one row per episode and backend: every metric and the deviation
+  deviation.csv           per episode and step: robot and ball position deviation (cm), heading (deg)
+  overlay_ENV.png         both runs (and the recording) on one pitch; overlay_sheet.png of all
+  deviation.png, deviation_ball.png   the deviation over the steps)");
+  cmd->callback([o, &status] { status = compare(*o); });
+}
+
+}  // namespace gnplab::cli

@@ -1,0 +1,285 @@
+#include "tools/gnplab/compare.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "controllers/replay_controller.hpp"
+#include "render/contact_sheet.hpp"
+#include "render/offscreen_context.hpp"
+#include "render/trace_image.hpp"
+#include "sim/csv.hpp"
+#include "sim/number_text.hpp"
+#include "tools/gnplab/pictures.hpp"
+#include "tools/scenario/atomic_file.hpp"
+
+namespace gnplab {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Scenario onBackend(const Scenario& scenario, Backend backend) {
+  Scenario s = scenario;
+  s.world.backend = backend;
+  return s;
+}
+
+Backend otherBackend(Backend b) { return b == Backend::Kinematic ? Backend::Box2D : Backend::Kinematic; }
+
+std::size_t slot(Backend b) { return b == Backend::Kinematic ? 0 : 1; }
+
+/// Pictures only: the compared runs keep their (bounded) traces, nothing streams to disk.
+const RunRecording kKeepTraces{.keepTraces = true, .traceFolder = {}};
+
+/// Keep the test episodes of a run that trained first: the compared ones.
+void keepTests(RunResult& run) { std::erase_if(run.episodes, [](const EpisodeResult& e) { return !e.test; }); }
+
+void measureDeviations(CompareResult& result, const CompareConfig& config) {
+  const auto& a = result.runs[0].episodes;
+  const auto& b = result.runs[1].episodes;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    result.deviations.push_back(traceDeviation(a[i].trace, b[i].trace));
+    result.summaries.push_back(summarizeDeviation(result.deviations.back(), config.apartCm));
+  }
+}
+
+std::string name(Backend b) { return std::string(backendName(b)); }
+
+/// The mean of every metric over a run's compared episodes.
+MetricValues meanOfEpisodes(const RunResult& run) {
+  std::vector<MetricValues> all;
+  for (const EpisodeResult& e : run.episodes) all.push_back(metricValues(e.total));
+  return meanMetrics(all);
+}
+
+Json deviationJson(const DeviationSummary& d) {
+  return {{"steps", d.steps},
+          {"robot_rms_cm", d.robotRmsCm},
+          {"robot_max_cm", d.robotMaxCm},
+          {"heading_rms_deg", d.headingRmsDeg},
+          {"heading_max_deg", d.headingMaxDeg},
+          {"ball_rms_cm", d.ballRmsCm},
+          {"ball_max_cm", d.ballMaxCm},
+          {"first_step_robots_apart", d.firstStepRobotApart < 0 ? Json(nullptr) : Json(d.firstStepRobotApart)}};
+}
+
+/// A number for the Markdown report: 3 significant digits, "–" for none.
+std::string cell(double v) {
+  if (std::isnan(v)) return "–";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+std::string compareMarkdown(const Scenario& scenario, const CompareResult& result, const CompareConfig& config) {
+  std::string md = "# " + scenario.name + ": kinematic model against Box2D\n\n";
+  md += result.basis + ". Seed " + std::to_string(scenario.seed) + "; robots more than " + cell(config.apartCm) +
+        " cm apart have diverged.\n\n";
+  md += "## Deviation, kinematic against Box2D\n\n";
+  md += "| episode | steps | robot RMS (cm) | robot max (cm) | heading RMS (deg) | ball RMS (cm) | ball max (cm) | apart from step |\n";
+  md += "|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < result.summaries.size(); ++i) {
+    const DeviationSummary& d = result.summaries[i];
+    md += "| " + result.runs[0].episodes[i].environment + " | " + std::to_string(d.steps) + " | " + cell(d.robotRmsCm) + " | " +
+          cell(d.robotMaxCm) + " | " + cell(d.headingRmsDeg) + " | " + cell(d.ballRmsCm) + " | " + cell(d.ballMaxCm) + " | " +
+          (d.firstStepRobotApart < 0 ? std::string("never") : std::to_string(d.firstStepRobotApart)) + " |\n";
+  }
+  if (result.recording) {
+    md += "\nEach replay against the recording: ";
+    for (std::size_t k = 0; k < 2; ++k) {
+      const DeviationSummary& d = result.fromRecording[k];
+      md += std::string(k ? "; " : "") + name(kComparedBackends[k]) + " robot RMS " + cell(d.robotRmsCm) + " cm, max " + cell(d.robotMaxCm) +
+            " cm";
+    }
+    md += ".\n";
+  }
+  md += "\n## Behaviour, side by side\n\n| episode | backend |";
+  for (const SpanMetricInfo& m : kSpanMetrics) md += " " + std::string(m.name) + " |";
+  md += "\n|---|---|";
+  for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) md += "---|";
+  md += "\n";
+  const auto row = [&](const std::string& episode, std::size_t k, const MetricValues& v) {
+    md += "| " + episode + " | " + name(kComparedBackends[k]) + " |";
+    for (double x : v) md += " " + cell(x) + " |";
+    md += "\n";
+  };
+  for (std::size_t i = 0; i < result.runs[0].episodes.size(); ++i) {
+    for (std::size_t k = 0; k < 2; ++k) row(result.runs[k].episodes[i].environment, k, metricValues(result.runs[k].episodes[i].total));
+  }
+  for (std::size_t k = 0; k < 2; ++k) row("**mean**", k, meanOfEpisodes(result.runs[k]));
+  return md;
+}
+
+}  // namespace
+
+CompareResult compareController(const Scenario& scenario, const CompareConfig& config, const GenerationCallback& onGeneration) {
+  CompareResult result;
+  result.source = scenario.world.backend;
+  const Backend other = otherBackend(result.source);
+  const bool tests = !scenario.task.testEnvironments.empty();
+  std::unique_ptr<Controller> controller;
+  if (scenario.evolution) {
+    const EvolutionResult evolved = runEvolution(scenario, RunRecording{.keepTraces = false, .traceFolder = {}}, onGeneration);
+    controller = std::make_unique<gnp::GnpController>(controllerFor(scenario, evolved.tested.front().individual));
+    result.basis = "The individual evolved on " + name(result.source) + " and chosen as `gnplab run` chooses, ";
+    result.basis += tests ? "on the held-out tests" : "on the environments";
+    result.runs[slot(result.source)] = runController(scenario, *controller, kKeepTraces, !tests);
+    result.runs[slot(other)] = runController(onBackend(scenario, other), *controller, kKeepTraces, !tests);
+  } else if (tests) {
+    controller = scenario.controller.make();
+    result.basis = "The " + scenario.controller.type + " controller after the scenario's environments on " + name(result.source) +
+                   ", unchanged, on the held-out tests";
+    result.runs[slot(result.source)] = runController(scenario, *controller, kKeepTraces, true);  // learns, then tests
+    keepTests(result.runs[slot(result.source)]);
+    result.runs[slot(other)] = runController(onBackend(scenario, other), *controller, kKeepTraces, false);
+  } else {
+    result.basis = "The scenario's environments from the same fresh " + scenario.controller.type + " controller on each backend";
+    for (Backend b : kComparedBackends) {
+      controller = scenario.controller.make();
+      result.runs[slot(b)] = runController(onBackend(scenario, b), *controller, kKeepTraces, true);
+    }
+  }
+  measureDeviations(result, config);
+  return result;
+}
+
+CompareResult compareReplay(const Scenario& scenario, const Trace& recording, const std::string& name, const CompareConfig& config) {
+  if (recording.rows.size() < 2) throw std::invalid_argument("the trace has no steps to replay");
+  ReplayController replay(recordedCommands(recording));
+  const TraceRow& first = recording.rows.front();
+  Scenario s = scenario;
+  Environment env;
+  env.name = name;
+  env.start.robotPosition = {first.robotX, first.robotY};
+  env.start.robotHeadingDeg = first.headingDeg;
+  env.start.robotSpeed = first.speed;
+  env.start.ballPosition = {first.ballX, first.ballY};
+  env.steps = recording.rows.back().step - first.step;
+  // A trace holds no ball velocity: the scenario's environment that starts where the trace
+  // does gives it (a rolling ball's start); any other trace starts with the ball at rest.
+  const Environment* match = nullptr;
+  for (const auto* list : {&scenario.task.environments, &scenario.task.testEnvironments}) {
+    for (const Environment& e : *list) {
+      const StartState& a = e.start;
+      if (first.step == 0 && a.robotPosition == env.start.robotPosition && a.robotHeadingDeg == first.headingDeg &&
+          a.ballPosition == env.start.ballPosition && !match) {
+        match = &e;
+      }
+    }
+  }
+  if (match) env.start = match->start;
+  s.task = TaskConfig{};
+  s.task.environments = {env};
+  CompareResult result;
+  result.replay = true;
+  result.source = scenario.world.backend;
+  result.basis = "The " + std::to_string(env.steps) + " recorded wheel commands of " + name + ", replayed open loop from its first state";
+  result.basis += match ? " (environment " + match->name + " of the scenario)" : " (the ball at rest: the trace matches no environment of the scenario)";
+  for (Backend b : kComparedBackends) result.runs[slot(b)] = runController(onBackend(s, b), replay, kKeepTraces, true);
+  measureDeviations(result, config);
+  Trace rebased = recording;  // step numbers from 0, as the replays count them
+  for (TraceRow& r : rebased.rows) r.step -= first.step;
+  for (std::size_t k = 0; k < 2; ++k) {
+    result.fromRecording[k] = summarizeDeviation(traceDeviation(result.runs[k].episodes.front().trace, rebased), config.apartCm);
+  }
+  result.recording = std::move(rebased);
+  return result;
+}
+
+std::vector<std::filesystem::path> writeCompareOutputs(const Scenario& scenario, const CompareResult& result,
+                                                       const CompareConfig& config, const std::filesystem::path& outDir) {
+  std::vector<std::filesystem::path> written;
+  const auto write = [&](const std::string& file, const std::string& content) {
+    writeFileAtomically(outDir / file, content);
+    written.push_back(outDir / file);
+  };
+  Json j = summaryJsonHead(scenario);
+  j["seed"] = scenario.seed;
+  j["mode"] = result.replay ? "replay" : "controller";
+  j["source_backend"] = name(result.source);
+  j["basis"] = result.basis;
+  j["apart_cm"] = config.apartCm;
+  Json episodes = Json::array();
+  std::string csv = "environment,backend";
+  for (const SpanMetricInfo& m : kSpanMetrics) csv += "," + std::string(m.name);
+  csv += ",robot_rms_cm,robot_max_cm,heading_rms_deg,heading_max_deg,ball_rms_cm,ball_max_cm,first_step_robots_apart\n";
+  for (std::size_t i = 0; i < result.summaries.size(); ++i) {
+    const DeviationSummary& d = result.summaries[i];
+    Json e = {{"environment", result.runs[0].episodes[i].environment}, {"deviation", deviationJson(d)}};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const EpisodeResult& ep = result.runs[k].episodes[i];
+      const MetricValues v = metricValues(ep.total);
+      e["metrics"][name(kComparedBackends[k])] = metricsJson(v);
+      csv += csvField(ep.environment) + "," + name(kComparedBackends[k]);
+      for (double x : v) appendCsvNumber(csv, x);
+      for (double x : {d.robotRmsCm, d.robotMaxCm, d.headingRmsDeg, d.headingMaxDeg, d.ballRmsCm, d.ballMaxCm}) appendCsvNumber(csv, x);
+      csv += ',' + (d.firstStepRobotApart < 0 ? std::string() : std::to_string(d.firstStepRobotApart)) + '\n';
+    }
+    episodes.push_back(std::move(e));
+  }
+  j["episodes"] = std::move(episodes);
+  for (std::size_t k = 0; k < 2; ++k) j["mean_metrics"][name(kComparedBackends[k])] = metricsJson(meanOfEpisodes(result.runs[k]));
+  if (result.recording) {
+    for (std::size_t k = 0; k < 2; ++k) j["from_recording"][name(kComparedBackends[k])] = deviationJson(result.fromRecording[k]);
+  }
+  std::string steps = "environment,step,robot_cm,heading_deg,ball_cm\n";
+  for (std::size_t i = 0; i < result.deviations.size(); ++i) {
+    const std::string env = csvField(result.runs[0].episodes[i].environment);
+    for (const StepDeviation& d : result.deviations[i]) {
+      steps += env + ',' + std::to_string(d.step);
+      for (double x : {d.robotCm, d.headingDeg, d.ballCm}) appendCsvNumber(steps, x);
+      steps += '\n';
+    }
+  }
+  write("compare.json", j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+  write("compare.csv", csv);
+  write("deviation.csv", steps);
+  write("compare.md", compareMarkdown(scenario, result, config));
+  write("scenario.resolved.yaml", scenario.resolvedYaml);
+  return written;
+}
+
+std::vector<std::filesystem::path> writeComparePictures(const Scenario& scenario, const CompareResult& result,
+                                                        const std::filesystem::path& outDir) {
+  std::vector<std::filesystem::path> written;
+  OffscreenContext context;
+  std::vector<Image> overlays;
+  for (std::size_t i = 0; i < result.summaries.size(); ++i) {
+    const std::string& env = result.runs[0].episodes[i].environment;
+    std::vector<TraceLayer> layers;
+    if (result.recording) layers.push_back({&*result.recording, "recording"});  // beneath: a faithful replay covers it
+    for (std::size_t k = 0; k < 2; ++k) layers.push_back({&result.runs[k].episodes[i].trace, name(kComparedBackends[k])});
+    TraceImageConfig options = scenario.render.trace;
+    options.caption = scenario.name + " | " + env + " | kinematic against box2d | robot RMS " + cell(result.summaries[i].robotRmsCm) + " cm";
+    overlays.push_back(renderTraceImage(context, scenario.world.field, layers, options));
+    const std::filesystem::path path = outDir / ("overlay_" + env + ".png");
+    writePng(path, overlays.back());
+    written.push_back(path);
+  }
+  if (overlays.size() > 1) {
+    writePng(outDir / "overlay_sheet.png", contactSheet(overlays, 4));
+    written.push_back(outDir / "overlay_sheet.png");
+  }
+  const auto deviationPlot = [&](const std::string& file, const std::string& what, double StepDeviation::*field) {
+    LinePlot plot;
+    plot.title = what + ", kinematic against box2d";
+    plot.xLabel = "step";
+    plot.yLabel = what + " (cm)";
+    plot.yMin = 0.0;
+    for (std::size_t i : shownLayers(result.deviations.size())) {
+      PlotSeries s;
+      s.name = result.runs[0].episodes[i].environment;
+      for (const StepDeviation& d : result.deviations[i]) {
+        s.x.push_back(static_cast<double>(d.step));
+        s.y.push_back(d.*field);
+      }
+      plot.series.push_back(std::move(s));
+    }
+    writePng(outDir / file, renderPlot(context, plot, scenario.render.plot));
+    written.push_back(outDir / file);
+  };
+  deviationPlot("deviation.png", "robot position deviation", &StepDeviation::robotCm);
+  deviationPlot("deviation_ball.png", "ball position deviation", &StepDeviation::ballCm);
+  return written;
+}
+
+}  // namespace gnplab
