@@ -1,6 +1,7 @@
 # sim: the world and nothing above it (DESIGN.md). The only layer that includes Box2D.
 add_library(gnplab_sim
   box2d_world.cpp
+  calibration.cpp
   environment.cpp
   kinematic_world.cpp
   metrics.cpp

@@ -2,6 +2,7 @@ include(GoogleTest)
 add_executable(gnplab_tests
   sim/angles_test.cpp
   sim/ball_placement_test.cpp
+  sim/calibration_test.cpp
   sim/contact_invariants_test.cpp
   sim/metrics_test.cpp
   sim/reward_test.cpp

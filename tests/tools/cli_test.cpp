@@ -297,3 +297,15 @@ TEST_F(Cli, CompareWritesTheReportAndPicturesAndRejectsABadTrace) {
   EXPECT_NE(replay.output.find("none.csv"), std::string::npos) << replay.output;
   EXPECT_FALSE(fs::exists(dir / "replay"));
 }
+
+TEST_F(Cli, CalibrateReportsEveryCaseWithinToleranceAndDrawsThem) {
+  const fs::path out = dir / "calibration";
+  const Result r = runGnplab("calibrate --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string md = readFile(out / "calibration.md");
+  for (const char* word : {"| straight |", "| accelerate |", "| turn_at_wall |", "| bounce |", "wheel_max_force_n x 2"}) {
+    EXPECT_NE(md.find(word), std::string::npos) << word;
+  }
+  EXPECT_EQ(md.find("**no**"), std::string::npos);
+  EXPECT_GT(readPng(out / "calibration_sheet.png").width, 1000);
+}

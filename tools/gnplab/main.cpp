@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   addRenderCommand(app, status);
   addSweepCommand(app, status);
   addCompareCommand(app, status);
+  addCalibrateCommand(app, status);
   addExportFllCommand(app, status);
   try {
     app.parse(argc, argv);
