@@ -76,8 +76,12 @@ void KinematicWorld::placeBall(const Eigen::Vector2d& positionCm, const Eigen::V
 }
 
 void KinematicWorld::step(const WheelCommand& command) {
-  const WheelCommand wheels = saturateWheels(command, m_field.maxWheelSpeed);
   RobotState& r = m_state.robot;
+  WheelCommand wheels = saturateWheels(command, m_field.maxWheelSpeed);
+  if (const double a = m_params.wheelAccelerationLimit; a > 0.0) {
+    wheels.left = r.leftWheel + std::clamp(wheels.left - r.leftWheel, -a, a);
+    wheels.right = r.rightWheel + std::clamp(wheels.right - r.rightWheel, -a, a);
+  }
   const Pose from{r.position, m_cos, m_sin};
   moveRobot(wheels);  // the new heading's cosine and sine are m_cos, m_sin
   const Pose to{r.position, m_cos, m_sin};

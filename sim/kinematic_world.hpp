@@ -35,6 +35,9 @@ struct KinematicConfig {
   double kickFactor = 1.5;        ///< ball normal speed after a push / robot normal speed at the contact
   double ballRestitution = 0.7;   ///< fraction of normal speed kept when the ball bounces off a wall or the robot
   double ballStopSpeed = 1e-3;    ///< cm/step below which a rolling ball stops (no denormal drift)
+  /// Each wheel's speed changes by at most this per step (cm/step per step); 0: at once, the
+  /// thesis's model. Box2D's default drive (1.5 N a wheel, 0.5 kg) corresponds to 1/6.
+  double wheelAccelerationLimit = 0.0;
 };
 
 class KinematicWorld final : public World {

@@ -44,5 +44,19 @@ TEST(Calibration, TheDriveForceLimitSetsBox2DsAccelerationAndTheBallsRestitution
   EXPECT_EQ(runCalibrationCase(find("accelerate"), world).kinematicValue, 1.0);  // the kinematic model does not read them
 }
 
+TEST(Calibration, AKinematicAccelerationLimitClosesTheGapToBox2DsDrive) {
+  WorldConfig world;
+  world.kinematic.wheelAccelerationLimit = 1.0 / 6.0;  // Box2D's default: 1.5 N a wheel on 0.5 kg
+  for (const CalibrationCase& c : calibrationCases(world.field)) {
+    const CalibrationOutcome o = runCalibrationCase(c, world);
+    if (c.name == "accelerate") {
+      EXPECT_NEAR(o.kinematicValue, o.box2dValue, 1.0);
+    } else if (c.name == "straight" || c.name == "spin") {
+      EXPECT_LT(o.relativeGap(), 0.005) << c.name;
+      EXPECT_LT(o.deviation.robotMaxCm, 0.5) << c.name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gnplab

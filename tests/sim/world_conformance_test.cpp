@@ -137,6 +137,21 @@ TEST(KinematicWorld, EulerMotionIsTheThesisPolygon) {
   EXPECT_LT(fit.maxResidual, 1e-9);
 }
 
+TEST(KinematicWorld, AWheelAccelerationLimitRampsEachWheelToItsCommand) {
+  KinematicConfig params;
+  params.wheelAccelerationLimit = 0.25;
+  KinematicWorld world(Field{}, params);
+  world.reset(start(110, 90, 0, 0.0));
+  for (int k = 1; k <= 6; ++k) {
+    world.step({1.0, -0.5});
+    EXPECT_NEAR(world.state().robot.leftWheel, std::min(1.0, 0.25 * k), 1e-12) << k;
+    EXPECT_NEAR(world.state().robot.rightWheel, std::max(-0.5, -0.25 * k), 1e-12) << k;
+  }
+  world.step({0.0, 0.0});  // braking is limited too
+  EXPECT_NEAR(world.state().robot.leftWheel, 0.75, 1e-12);
+  EXPECT_NEAR(world.state().robot.rightWheel, -0.25, 1e-12);
+}
+
 TEST_P(WorldConformance, RobotAndBallNeverLeaveThePitchUnderExtremeCommands) {
   auto world = make();
   const Field& f = world->field();
