@@ -25,12 +25,17 @@ void addSweepCommand(CLI::App& app, int& status) {
   cmd->add_option("--steps", o->config.steps, "override run.steps and every environment's steps")->check(CLI::Range(1L, kMaxSteps));
   cmd->add_option("--threads", o->config.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", o->config.quiet, "print nothing but errors");
+  cmd->add_flag("--transfer", o->config.transfer,
+                "also run each run's held-out tests, with the controller as it ended the run, on the other backend");
   cmd->footer(R"(Runs every scenario for several seeds (and backends) in parallel and writes into DIR:
   sweep.csv      one row per run: scenario, backend, seed and every metric (also late_ and,
                  with held-out tests, test_)
   sweep.json     per scenario and backend: mean, sample standard deviation and count of each metric
   windows_ball_angle.png/.csv, windows_wall_close.png/.csv   the per-window mean |angle from
                  ball| and steps close to a wall, averaged over seeds
+  transfer.md, transfer.csv   with --transfer: per scenario and backend trained on, the held-out
+                 tests on both backends (mean and sd over seeds)
+A scenario that evolves is evolved, and its chosen individual run, as gnplab run does.
 Results are the same whatever the thread count: every run is a pure function of its
 scenario, backend and seed.)");
   cmd->callback([o, &status] {

@@ -115,28 +115,21 @@ CompareResult compareController(const Scenario& scenario, const CompareConfig& c
   CompareResult result;
   result.source = scenario.world.backend;
   const Backend other = otherBackend(result.source);
-  const bool tests = !scenario.task.testEnvironments.empty();
-  std::unique_ptr<Controller> controller;
-  if (scenario.evolution) {
-    const EvolutionResult evolved = runEvolution(scenario, RunRecording{.keepTraces = false, .traceFolder = {}}, onGeneration);
-    controller = std::make_unique<gnp::GnpController>(controllerFor(scenario, evolved.tested.front().individual));
-    result.basis = "The individual evolved on " + name(result.source) + " and chosen as `gnplab run` chooses, ";
-    result.basis += tests ? "on the held-out tests" : "on the environments";
-    result.runs[slot(result.source)] = runController(scenario, *controller, kKeepTraces, !tests);
-    result.runs[slot(other)] = runController(onBackend(scenario, other), *controller, kKeepTraces, !tests);
-  } else if (tests) {
-    controller = scenario.controller.make();
-    result.basis = "The " + scenario.controller.type + " controller after the scenario's environments on " + name(result.source) +
-                   ", unchanged, on the held-out tests";
-    result.runs[slot(result.source)] = runController(scenario, *controller, kKeepTraces, true);  // learns, then tests
-    keepTests(result.runs[slot(result.source)]);
-    result.runs[slot(other)] = runController(onBackend(scenario, other), *controller, kKeepTraces, false);
+  const std::string what = scenario.evolution ? "individual evolved on " + name(result.source) + " and chosen as `gnplab run` chooses"
+                                              : scenario.controller.type + " controller";
+  if (!scenario.task.testEnvironments.empty()) {
+    TransferredRun run = runAndTransfer(scenario, other, kKeepTraces, onGeneration);
+    keepTests(run.source);
+    result.runs[slot(result.source)] = std::move(run.source);
+    result.runs[slot(other)] = std::move(run.transferred);
+    result.basis = "The " + what + ", after the scenario's environments on " + name(result.source) + ", unchanged, on the held-out tests";
   } else {
-    result.basis = "The scenario's environments from the same fresh " + scenario.controller.type + " controller on each backend";
+    const std::unique_ptr<Controller> initial = scenarioController(scenario, onGeneration);
     for (Backend b : kComparedBackends) {
-      controller = scenario.controller.make();
+      const std::unique_ptr<Controller> controller = initial->clone();
       result.runs[slot(b)] = runController(onBackend(scenario, b), *controller, kKeepTraces, true);
     }
+    result.basis = "The scenario's environments from the same " + what + " on each backend (a learner learns on each)";
   }
   measureDeviations(result, config);
   return result;

@@ -71,6 +71,24 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
   return result;
 }
 
+std::unique_ptr<Controller> scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration) {
+  if (!scenario.evolution) return scenario.controller.make();
+  const EvolutionResult evolved = runEvolution(scenario, RunRecording{.keepTraces = false, .traceFolder = {}}, onGeneration);
+  return std::make_unique<gnp::GnpController>(controllerFor(scenario, evolved.tested.front().individual));
+}
+
+TransferredRun runAndTransfer(const Scenario& scenario, std::optional<Backend> other, const RunRecording& recording,
+                              const GenerationCallback& onGeneration) {
+  const std::unique_ptr<Controller> controller = scenarioController(scenario, onGeneration);
+  TransferredRun out;
+  out.source = runController(scenario, *controller, recording, true);
+  if (!other) return out;
+  Scenario elsewhere = scenario;
+  elsewhere.world.backend = *other;
+  out.transferred = runController(elsewhere, *controller, recording, false);
+  return out;
+}
+
 std::string generationCsvLine(const evolution::GenerationStats& s) {
   std::string line = std::to_string(s.generation);
   for (double v : {s.best, s.mean, s.worst, s.top[1], s.top[2], s.bestBeforeHillClimbing}) appendCsvNumber(line, v);

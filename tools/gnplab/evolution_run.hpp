@@ -4,6 +4,7 @@
 /// measurement (never by fitness alone: SPEC §4.1, Table 3.5), and run the chosen one.
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,19 @@ using GenerationCallback = std::function<void(const evolution::GenerationStats&)
 /// Evolve, re-test, choose, and run the chosen individual with `recording` (its traces and
 /// node logs stream into recording.traceFolder).
 EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recording, const GenerationCallback& onGeneration);
+
+/// The controller `gnplab run` runs the scenario's environments with: a fresh one of the
+/// scenario's type or, for a scenario that evolves, the individual evolved and chosen as
+/// runEvolution chooses (`onGeneration` reports the evolution's progress).
+std::unique_ptr<Controller> scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration = {});
+
+/// A scenario's run and the same controller's held-out tests on another backend.
+struct TransferredRun {
+  RunResult source;       ///< the environments, then the tests, on the scenario's backend (as `gnplab run`)
+  RunResult transferred;  ///< the tests only, on `other`, with the controller as it ended `source` (none without `other`)
+};
+TransferredRun runAndTransfer(const Scenario& scenario, std::optional<Backend> other, const RunRecording& recording,
+                              const GenerationCallback& onGeneration = {});
 
 /// The scenario's GNP controller running `individual`.
 gnp::GnpController controllerFor(const Scenario& scenario, const gnp::Individual& individual);

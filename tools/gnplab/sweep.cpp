@@ -16,6 +16,7 @@
 #include "sim/csv.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/version.hpp"
+#include "tools/gnplab/evolution_run.hpp"
 #include "tools/gnplab/pictures.hpp"
 
 namespace gnplab {
@@ -89,8 +90,13 @@ SweepResult runSweep(const SweepConfig& options) {
         Scenario s = scenarios[job.scenario];
         s.world.backend = job.backend;
         s.seed = job.seed;
-        const RunResult r = runScenario(s, RunRecording{.keepTraces = false, .traceFolder = {}});
+        const bool transfer = options.transfer && !s.task.testEnvironments.empty();
+        const std::optional<Backend> other =
+            transfer ? std::optional(job.backend == Backend::Kinematic ? Backend::Box2D : Backend::Kinematic) : std::nullopt;
+        const TransferredRun run = runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}});
+        const RunResult& r = run.source;
         SweepRun& out = result.runs[i];
+        if (transfer) out.transferTest = run.transferred.meanTotal(true);
         out.scenarioIndex = job.scenario;
         out.scenario = s.name;
         out.backend = job.backend;
@@ -124,6 +130,7 @@ SweepResult runSweep(const SweepConfig& options) {
       g.backend = run.backend;
       g.windowSteps = scenarios[run.scenarioIndex].metrics.windowSteps;
       g.hasTest = run.test.has_value();
+      g.hasTransfer = run.transferTest.has_value();
       result.groups.push_back(std::move(g));
     }
     result.groups.back().runs.push_back(&run);
@@ -132,6 +139,7 @@ SweepResult runSweep(const SweepConfig& options) {
     g.total = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return &r.total; });
     g.late = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return &r.late; });
     g.test = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return r.test ? &*r.test : nullptr; });
+    g.transferTest = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return r.transferTest ? &*r.transferTest : nullptr; });
   }
   return result;
 }
@@ -139,6 +147,58 @@ SweepResult runSweep(const SweepConfig& options) {
 namespace {
 
 using Json = nlohmann::ordered_json;
+
+Backend otherBackend(Backend b) { return b == Backend::Kinematic ? Backend::Box2D : Backend::Kinematic; }
+
+/// transfer.md and transfer.csv: per scenario and backend trained on, the held-out tests on
+/// that backend and on the other, every metric as mean ± sd over the seeds.
+std::pair<std::string, std::string> transferTables(const SweepResult& result) {
+  std::string md = "| scenario | trained on | tested on | seeds | training wall time (s) |";
+  std::string csv = "scenario,trained_on,tested_on,seeds,training_wall_time_s";
+  for (const SpanMetricInfo& m : kSpanMetrics) {
+    md += ' ';
+    for (const char c : m.label) {
+      if (c == '|') md += '\\';  // a | in a Markdown table cell
+      md += c;
+    }
+    md += " |";
+    csv.append(",").append(m.name).append("_mean,").append(m.name).append("_sd");
+  }
+  md += "\n|---|---|---|---|---|";
+  for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) md += "---|";
+  md += "\n";
+  csv += "\n";
+  char text[64];
+  for (const SweepGroup& g : result.groups) {
+    if (!g.hasTest) continue;
+    double wall = 0.0;
+    for (const SweepRun* r : g.runs) wall += r->wallTimeS;
+    wall /= static_cast<double>(g.runs.size());
+    const auto row = [&](Backend testedOn, const std::array<MeanSd, kSpanMetrics.size()>& stats) {
+      const std::string trained(backendName(g.backend)), tested(backendName(testedOn));
+      std::snprintf(text, sizeof text, "%.2f", wall);
+      md += "| " + g.scenario + " | " + trained + " | " + (testedOn == g.backend ? tested : "**" + tested + "**") + " | " +
+            std::to_string(g.runs.size()) + " | " + text + " |";
+      csv += csvField(g.scenario) + "," + trained + "," + tested + "," + std::to_string(g.runs.size());
+      appendCsvNumber(csv, wall);
+      for (const MeanSd& m : stats) {
+        if (m.n == 0) {
+          md += " – |";
+        } else {
+          std::snprintf(text, sizeof text, " %.3g ± %.2g |", m.mean, m.sd);
+          md += text;
+        }
+        appendCsvNumber(csv, m.n > 0 ? m.mean : std::numeric_limits<double>::quiet_NaN());
+        appendCsvNumber(csv, m.n > 1 ? m.sd : std::numeric_limits<double>::quiet_NaN());
+      }
+      md += "\n";
+      csv += "\n";
+    };
+    row(g.backend, g.test);
+    if (g.hasTransfer) row(otherBackend(g.backend), g.transferTest);
+  }
+  return {md, csv};
+}
 
 Json statsJson(const std::array<MeanSd, kSpanMetrics.size()>& stats) {
   Json j = Json::object();
@@ -158,11 +218,15 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);
   if (ec) throw std::runtime_error(outDir.string() + ": cannot create the output folder: " + ec.message());
-  bool anyTest = false;
-  for (const SweepRun& r : result.runs) anyTest = anyTest || r.test.has_value();
+  bool anyTest = false, anyTransfer = false;
+  for (const SweepRun& r : result.runs) {
+    anyTest = anyTest || r.test.has_value();
+    anyTransfer = anyTransfer || r.transferTest.has_value();
+  }
   std::string csv = "scenario,backend,seed";
-  for (const char* prefix : {"", "late_", "test_"}) {
+  for (const char* prefix : {"", "late_", "test_", "transfer_test_"}) {
     if (std::string_view(prefix) == "test_" && !anyTest) continue;
+    if (std::string_view(prefix) == "transfer_test_" && !anyTransfer) continue;
     for (const SpanMetricInfo& m : kSpanMetrics) csv.append(",").append(prefix).append(m.name);
   }
   csv += ",wall_time_s\n";
@@ -170,9 +234,10 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
     csv += csvField(r.scenario) + "," + std::string(backendName(r.backend)) + "," + std::to_string(r.seed);
     for (double v : r.total) appendCsvNumber(csv, v);
     for (double v : r.late) appendCsvNumber(csv, v);
-    if (anyTest) {
+    for (const auto& [any, values] : {std::pair{anyTest, &r.test}, std::pair{anyTransfer, &r.transferTest}}) {
+      if (!any) continue;
       for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
-        appendCsvNumber(csv, r.test ? (*r.test)[i] : std::numeric_limits<double>::quiet_NaN());
+        appendCsvNumber(csv, *values ? (**values)[i] : std::numeric_limits<double>::quiet_NaN());
       }
     }
     appendCsvNumber(csv, r.wallTimeS);
@@ -191,12 +256,24 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
     gj["metrics"] = statsJson(g.total);
     gj["late_metrics"] = statsJson(g.late);
     if (g.hasTest) gj["test_metrics"] = statsJson(g.test);
+    if (g.hasTransfer) {
+      gj["transfer_tested_on"] = backendName(otherBackend(g.backend));
+      gj["transfer_test_metrics"] = statsJson(g.transferTest);
+    }
     groups.push_back(std::move(gj));
   }
   json["groups"] = std::move(groups);
   writeFileAtomically(outDir / "sweep.csv", csv);
   writeFileAtomically(outDir / "sweep.json", json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
-  return {outDir / "sweep.csv", outDir / "sweep.json"};
+  std::vector<std::filesystem::path> written{outDir / "sweep.csv", outDir / "sweep.json"};
+  if (anyTransfer) {
+    const auto [md, table] = transferTables(result);
+    writeFileAtomically(outDir / "transfer.md", md);
+    writeFileAtomically(outDir / "transfer.csv", table);
+    written.push_back(outDir / "transfer.md");
+    written.push_back(outDir / "transfer.csv");
+  }
+  return written;
 }
 
 std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result, const std::filesystem::path& outDir) {

@@ -20,6 +20,9 @@ struct SweepConfig {
   std::optional<long> steps;       ///< override run.steps
   int threads = 0;                 ///< 0: OpenMP's default
   bool quiet = false;
+  /// Also run each run's held-out tests, with the controller as it ended the run, on the other
+  /// backend: trained on one, tested on both (the transfer table).
+  bool transfer = false;
 };
 
 /// One run of the sweep.
@@ -31,6 +34,7 @@ struct SweepRun {
   MetricValues total{};              ///< mean over the training episodes
   MetricValues late{};               ///< the same from metrics.late_from_step on
   std::optional<MetricValues> test;  ///< mean over the held-out test episodes, when there are any
+  std::optional<MetricValues> transferTest;  ///< the same tests on the other backend (SweepConfig::transfer)
   long lateFromStep = 0;             ///< first step of the late span (of the first episode)
   std::vector<SpanMetrics> windows;  ///< of the first episode
   double wallTimeS = 0.0;
@@ -49,8 +53,9 @@ struct SweepGroup {
   std::string scenario;
   Backend backend = Backend::Kinematic;
   std::vector<const SweepRun*> runs;
-  std::array<MeanSd, kSpanMetrics.size()> total{}, late{}, test{};
+  std::array<MeanSd, kSpanMetrics.size()> total{}, late{}, test{}, transferTest{};
   bool hasTest = false;
+  bool hasTransfer = false;
   long windowSteps = 0;
 };
 
@@ -61,14 +66,16 @@ struct SweepResult {
   int threads = 1;
 };
 
-/// Load every scenario (all are validated before any run), run everything, summarise.
+/// Load every scenario (all are validated before any run), run everything, summarise. A
+/// scenario that evolves is evolved, and its chosen individual run, as `gnplab run` does.
 /// Throws ConfigError for an invalid scenario; an error in a run is rethrown after the
 /// parallel loop, naming the run (scenario, backend, seed).
 SweepResult runSweep(const SweepConfig& options);
 
 MeanSd meanSd(const std::vector<double>& values);
 
-/// Writes sweep.csv and sweep.json into outDir. Returns the files written.
+/// Writes sweep.csv and sweep.json into outDir, and with transfer runs transfer.md and
+/// transfer.csv (per scenario, trained on, tested on: the test metrics). Returns the files written.
 std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, const std::filesystem::path& outDir);
 /// windows_ball_angle.png/.csv; a RenderError is left to the caller.
 std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result, const std::filesystem::path& outDir);

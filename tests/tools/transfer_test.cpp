@@ -1,0 +1,93 @@
+// gnplab sweep --transfer: trained on one backend, tested on both; scenarios that evolve.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "tools/gnplab/evolution_run.hpp"
+#include "tools/gnplab/sweep.hpp"
+#include "tests/support/cli_support.hpp"
+
+namespace gnplab {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScenarios = GNPLAB_SOURCE_DIR "/scenarios/";
+
+bool sameMetrics(const MetricValues& a, const MetricValues& b) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+  }
+  return true;
+}
+
+class Transfer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("gnplab_transfer_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  }
+  fs::path dir;
+};
+
+TEST_F(Transfer, AControllerThatDoesNotLearnTestsOnTheOtherBackendAsItsOwnRunThere) {
+  const std::string path = write("chase.yaml", R"(version: 2
+name: chase_tests
+controller: {type: chase, gain: 0.5, max_turn_deg: 25, speed: 1.0}
+task:
+  random_environments: {count: 2, seed: 3, steps: 150}
+  test_environments:
+    - {name: a, robot: {x: 60, y: 90, heading_deg: 0}, ball: {x: 160, y: 130}, steps: 200}
+    - {name: b, robot: {x: 170, y: 40, heading_deg: 180}, ball: {x: 30, y: 20}, steps: 200}
+)");
+  SweepConfig options;
+  options.scenarioPaths = {path};
+  options.backends = {Backend::Kinematic, Backend::Box2D};
+  options.seeds = 2;
+  options.quiet = true;
+  options.transfer = true;
+  const SweepResult r = runSweep(options);
+  ASSERT_EQ(r.runs.size(), 4u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const SweepRun& kinematic = r.runs[k];
+    const SweepRun& box2d = r.runs[2 + k];
+    ASSERT_TRUE(kinematic.transferTest && box2d.test && box2d.transferTest && kinematic.test);
+    EXPECT_TRUE(sameMetrics(*kinematic.transferTest, *box2d.test));
+    EXPECT_TRUE(sameMetrics(*box2d.transferTest, *kinematic.test));
+    EXPECT_FALSE(sameMetrics(*kinematic.test, *box2d.test)) << "the backends differ";
+  }
+  const auto written = writeSweepOutputs(r, dir / "out");
+  std::ifstream md(dir / "out" / "transfer.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| chase_tests | kinematic | **box2d** | 2 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("\\|angle\\|"), std::string::npos) << "a | in a label would break the table";
+}
+
+TEST_F(Transfer, ASweepEvolvesAScenarioThatEvolvesAsGnplabRunDoes) {
+  std::string text = test::readFile(kScenarios + "sec3_4_gnp.yaml");
+  const std::string key = "  generations: ";
+  const std::size_t at = text.find(key);
+  text.replace(at, text.find('\n', at) - at, key + "3");
+  const std::string path = write("gnp.yaml", text);
+  SweepConfig options;
+  options.scenarioPaths = {path};
+  options.seeds = 1;
+  options.steps = 150;
+  options.quiet = true;
+  const SweepResult r = runSweep(options);
+  ScenarioOverrides shorter;
+  shorter.steps = 150;
+  const EvolutionResult evolved = runEvolution(loadScenario(path, shorter), RunRecording{.keepTraces = false, .traceFolder = {}}, {});
+  ASSERT_TRUE(r.runs.front().test.has_value());
+  EXPECT_TRUE(sameMetrics(*r.runs.front().test, evolved.chosenRun.meanTotal(true)));
+  EXPECT_FALSE(r.runs.front().transferTest.has_value());  // not asked for
+}
+
+}  // namespace
+}  // namespace gnplab
