@@ -15,6 +15,8 @@ inline constexpr std::array<EnumName<Backend>, 2> kBackendNames{{{Backend::Kinem
 
 /// "kinematic" or "box2d".
 constexpr std::string_view backendName(Backend backend) { return enumName(kBackendNames, backend); }
+/// The one that is not `backend`.
+constexpr Backend otherBackend(Backend backend) { return backend == Backend::Kinematic ? Backend::Box2D : Backend::Kinematic; }
 /// The backend with that name, or nothing.
 constexpr std::optional<Backend> parseBackend(std::string_view name) { return parseEnum(kBackendNames, name); }
 

@@ -25,6 +25,8 @@ void addSweepCommand(CLI::App& app, int& status) {
   cmd->add_option("--steps", o->config.steps, "override run.steps and every environment's steps")->check(CLI::Range(1L, kMaxSteps));
   cmd->add_option("--threads", o->config.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", o->config.quiet, "print nothing but errors");
+  cmd->add_option("--tests-from", o->config.testsFrom,
+                  "measure every scenario on this scenario file's held-out test environments (one suite for all)");
   cmd->add_flag("--transfer", o->config.transfer,
                 "also run each run's held-out tests, with the controller as it ended the run, on the other backend");
   cmd->footer(R"(Runs every scenario for several seeds (and backends) in parallel and writes into DIR:

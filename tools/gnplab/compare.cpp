@@ -23,8 +23,6 @@ Scenario onBackend(const Scenario& scenario, Backend backend) {
   return s;
 }
 
-Backend otherBackend(Backend b) { return b == Backend::Kinematic ? Backend::Box2D : Backend::Kinematic; }
-
 std::size_t slot(Backend b) { return b == Backend::Kinematic ? 0 : 1; }
 
 /// Pictures only: the compared runs keep their (bounded) traces, nothing streams to disk.

@@ -78,12 +78,14 @@ std::unique_ptr<Controller> scenarioController(const Scenario& scenario, const G
 }
 
 TransferredRun runAndTransfer(const Scenario& scenario, std::optional<Backend> other, const RunRecording& recording,
-                              const GenerationCallback& onGeneration) {
+                              const GenerationCallback& onGeneration, const std::vector<Environment>* measuredOn) {
   const std::unique_ptr<Controller> controller = scenarioController(scenario, onGeneration);
+  Scenario measured = scenario;
+  if (measuredOn) measured.task.testEnvironments = *measuredOn;
   TransferredRun out;
-  out.source = runController(scenario, *controller, recording, true);
+  out.source = runController(measured, *controller, recording, true);
   if (!other) return out;
-  Scenario elsewhere = scenario;
+  Scenario elsewhere = measured;
   elsewhere.world.backend = *other;
   out.transferred = runController(elsewhere, *controller, recording, false);
   return out;

@@ -51,8 +51,10 @@ struct TransferredRun {
   RunResult source;       ///< the environments, then the tests, on the scenario's backend (as `gnplab run`)
   RunResult transferred;  ///< the tests only, on `other`, with the controller as it ended `source` (none without `other`)
 };
+/// `measuredOn` replaces the scenario's test environments in both runs (an evolution still
+/// chooses its individual on the scenario's own: the measurement stays held out).
 TransferredRun runAndTransfer(const Scenario& scenario, std::optional<Backend> other, const RunRecording& recording,
-                              const GenerationCallback& onGeneration = {});
+                              const GenerationCallback& onGeneration = {}, const std::vector<Environment>* measuredOn = nullptr);
 
 /// The scenario's GNP controller running `individual`.
 gnp::GnpController controllerFor(const Scenario& scenario, const gnp::Individual& individual);

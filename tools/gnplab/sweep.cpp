@@ -67,6 +67,17 @@ SweepResult runSweep(const SweepConfig& options) {
   overrides.steps = options.steps;
   std::vector<Scenario> scenarios;
   for (const std::string& path : options.scenarioPaths) scenarios.push_back(loadScenario(path, overrides));
+  std::optional<std::vector<Environment>> suite;
+  if (options.testsFrom) {
+    const Scenario from = loadScenario(*options.testsFrom, overrides);
+    if (from.task.testEnvironments.empty()) throw ConfigError(*options.testsFrom + ": error: it has no test environments to measure on");
+    for (const Scenario& s : scenarios) {
+      if (s.world.field.widthCm != from.world.field.widthCm || s.world.field.heightCm != from.world.field.heightCm) {
+        throw ConfigError(*options.testsFrom + ": error: its pitch is not the pitch of " + s.sourcePath);
+      }
+    }
+    suite = from.task.testEnvironments;
+  }
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& s = scenarios[i];
@@ -90,10 +101,10 @@ SweepResult runSweep(const SweepConfig& options) {
         Scenario s = scenarios[job.scenario];
         s.world.backend = job.backend;
         s.seed = job.seed;
-        const bool transfer = options.transfer && !s.task.testEnvironments.empty();
-        const std::optional<Backend> other =
-            transfer ? std::optional(job.backend == Backend::Kinematic ? Backend::Box2D : Backend::Kinematic) : std::nullopt;
-        const TransferredRun run = runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}});
+        const bool tested = suite || !s.task.testEnvironments.empty();
+        const bool transfer = options.transfer && tested;
+        const std::optional<Backend> other = transfer ? std::optional(otherBackend(job.backend)) : std::nullopt;
+        const TransferredRun run = runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}}, {}, suite ? &*suite : nullptr);
         const RunResult& r = run.source;
         SweepRun& out = result.runs[i];
         if (transfer) out.transferTest = run.transferred.meanTotal(true);
@@ -103,7 +114,7 @@ SweepResult runSweep(const SweepConfig& options) {
         out.seed = job.seed;
         out.total = r.meanTotal(false);
         out.late = r.meanLate();
-        if (!s.task.testEnvironments.empty()) out.test = r.meanTotal(true);
+        if (tested) out.test = r.meanTotal(true);
         out.lateFromStep = r.episodes.front().late.startStep;
         out.windows = r.trainingWindows();
         out.wallTimeS = r.wallTimeS;
@@ -147,8 +158,6 @@ SweepResult runSweep(const SweepConfig& options) {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-Backend otherBackend(Backend b) { return b == Backend::Kinematic ? Backend::Box2D : Backend::Kinematic; }
 
 /// transfer.md and transfer.csv: per scenario and backend trained on, the held-out tests on
 /// that backend and on the other, every metric as mean ± sd over the seeds.

@@ -23,6 +23,9 @@ struct SweepConfig {
   /// Also run each run's held-out tests, with the controller as it ended the run, on the other
   /// backend: trained on one, tested on both (the transfer table).
   bool transfer = false;
+  /// Measure every scenario on this scenario file's held-out test environments instead of its
+  /// own (one suite for every method); evolutions still choose on their own.
+  std::optional<std::string> testsFrom;
 };
 
 /// One run of the sweep.
