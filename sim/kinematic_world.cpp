@@ -78,9 +78,14 @@ void KinematicWorld::placeBall(const Eigen::Vector2d& positionCm, const Eigen::V
 void KinematicWorld::step(const WheelCommand& command) {
   RobotState& r = m_state.robot;
   WheelCommand wheels = saturateWheels(command, m_field.maxWheelSpeed);
-  if (const double a = m_params.wheelAccelerationLimit; a > 0.0) {
-    wheels.left = r.leftWheel + std::clamp(wheels.left - r.leftWheel, -a, a);
-    wheels.right = r.rightWheel + std::clamp(wheels.right - r.rightWheel, -a, a);
+  if (m_params.speedAccelerationLimit > 0.0 || m_params.turnAccelerationLimitDeg > 0.0) {
+    const double L = m_field.wheelSeparationCm;
+    const Drive now = toDrive({r.leftWheel, r.rightWheel}, L);
+    Drive next = toDrive(wheels, L);
+    const auto limit = [](double from, double to, double most) { return most > 0.0 ? from + std::clamp(to - from, -most, most) : to; };
+    next.speed = limit(now.speed, next.speed, m_params.speedAccelerationLimit);
+    next.turnDeg = limit(now.turnDeg, next.turnDeg, m_params.turnAccelerationLimitDeg);
+    wheels = toWheels(next, L);
   }
   const Pose from{r.position, m_cos, m_sin};
   moveRobot(wheels);  // the new heading's cosine and sine are m_cos, m_sin

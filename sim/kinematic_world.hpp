@@ -35,9 +35,12 @@ struct KinematicConfig {
   double kickFactor = 1.5;        ///< ball normal speed after a push / robot normal speed at the contact
   double ballRestitution = 0.7;   ///< fraction of normal speed kept when the ball bounces off a wall or the robot
   double ballStopSpeed = 1e-3;    ///< cm/step below which a rolling ball stops (no denormal drift)
-  /// Each wheel's speed changes by at most this per step (cm/step per step); 0: at once, the
-  /// thesis's model. Box2D's default drive (1.5 N a wheel, 0.5 kg) corresponds to 1/6.
-  double wheelAccelerationLimit = 0.0;
+  /// The forward speed changes by at most this per step (cm/step per step), and the turn (the
+  /// heading change per step) by at most turnAccelerationLimitDeg (degrees/step per step);
+  /// 0: at once, the thesis's model. Box2D's default drive (1.5 N a wheel, a 0.5 kg square of
+  /// 7.5 cm) gives 1/6 and 3.46 with the other at rest (it shares one force budget between them).
+  double speedAccelerationLimit = 0.0;
+  double turnAccelerationLimitDeg = 0.0;
 };
 
 class KinematicWorld final : public World {

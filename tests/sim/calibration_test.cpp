@@ -46,13 +46,14 @@ TEST(Calibration, TheDriveForceLimitSetsBox2DsAccelerationAndTheBallsRestitution
 
 TEST(Calibration, AKinematicAccelerationLimitClosesTheGapToBox2DsDrive) {
   WorldConfig world;
-  world.kinematic.wheelAccelerationLimit = 1.0 / 6.0;  // Box2D's default: 1.5 N a wheel on 0.5 kg
+  world.kinematic.speedAccelerationLimit = 1.0 / 6.0;  // Box2D's default: 1.5 N a wheel on 0.5 kg
+  world.kinematic.turnAccelerationLimitDeg = 3.46;     // and on a 7.5 cm square's inertia
   for (const CalibrationCase& c : calibrationCases(world.field)) {
     const CalibrationOutcome o = runCalibrationCase(c, world);
     if (c.name == "accelerate") {
       EXPECT_NEAR(o.kinematicValue, o.box2dValue, 1.0);
     } else if (c.name == "straight" || c.name == "spin") {
-      EXPECT_LT(o.relativeGap(), 0.005) << c.name;
+      EXPECT_LT(o.relativeGap(), 0.01) << c.name;  // from 2.4 % (straight) and 1.8 % (spin) without the limits
       EXPECT_LT(o.deviation.robotMaxCm, 0.5) << c.name;
     }
   }

@@ -137,19 +137,23 @@ TEST(KinematicWorld, EulerMotionIsTheThesisPolygon) {
   EXPECT_LT(fit.maxResidual, 1e-9);
 }
 
-TEST(KinematicWorld, AWheelAccelerationLimitRampsEachWheelToItsCommand) {
+TEST(KinematicWorld, AccelerationLimitsRampTheSpeedAndTheTurnToTheCommand) {
   KinematicConfig params;
-  params.wheelAccelerationLimit = 0.25;
+  params.speedAccelerationLimit = 0.25;
+  params.turnAccelerationLimitDeg = 2.0;
   KinematicWorld world(Field{}, params);
+  const double L = Field{}.wheelSeparationCm;
   world.reset(start(110, 90, 0, 0.0));
   for (int k = 1; k <= 6; ++k) {
-    world.step({1.0, -0.5});
-    EXPECT_NEAR(world.state().robot.leftWheel, std::min(1.0, 0.25 * k), 1e-12) << k;
-    EXPECT_NEAR(world.state().robot.rightWheel, std::max(-0.5, -0.25 * k), 1e-12) << k;
+    world.step(toWheels({5.0, 1.0}, L));
+    const Drive d = toDrive({world.state().robot.leftWheel, world.state().robot.rightWheel}, L);
+    EXPECT_NEAR(d.speed, std::min(1.0, 0.25 * k), 1e-12) << k;
+    EXPECT_NEAR(d.turnDeg, std::min(5.0, 2.0 * k), 1e-12) << k;
   }
   world.step({0.0, 0.0});  // braking is limited too
-  EXPECT_NEAR(world.state().robot.leftWheel, 0.75, 1e-12);
-  EXPECT_NEAR(world.state().robot.rightWheel, -0.25, 1e-12);
+  const Drive d = toDrive({world.state().robot.leftWheel, world.state().robot.rightWheel}, L);
+  EXPECT_NEAR(d.speed, 0.75, 1e-12);
+  EXPECT_NEAR(d.turnDeg, 3.0, 1e-12);
 }
 
 TEST_P(WorldConformance, RobotAndBallNeverLeaveThePitchUnderExtremeCommands) {

@@ -122,9 +122,9 @@ CompareResult compareController(const Scenario& scenario, const CompareConfig& c
     result.runs[slot(other)] = std::move(run.transferred);
     result.basis = "The " + what + ", after the scenario's environments on " + name(result.source) + ", unchanged, on the held-out tests";
   } else {
-    const std::unique_ptr<Controller> initial = scenarioController(scenario, onGeneration);
+    const ScenarioController initial = scenarioController(scenario, onGeneration);
     for (Backend b : kComparedBackends) {
-      const std::unique_ptr<Controller> controller = initial->clone();
+      const std::unique_ptr<Controller> controller = initial.controller->clone();
       result.runs[slot(b)] = runController(onBackend(scenario, b), *controller, kKeepTraces, true);
     }
     result.basis = "The scenario's environments from the same " + what + " on each backend (a learner learns on each)";

@@ -71,23 +71,27 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
   return result;
 }
 
-std::unique_ptr<Controller> scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration) {
-  if (!scenario.evolution) return scenario.controller.make();
+ScenarioController scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration) {
+  if (!scenario.evolution) return {scenario.controller.make()};
   const EvolutionResult evolved = runEvolution(scenario, RunRecording{.keepTraces = false, .traceFolder = {}}, onGeneration);
-  return std::make_unique<gnp::GnpController>(controllerFor(scenario, evolved.tested.front().individual));
+  return {std::make_unique<gnp::GnpController>(controllerFor(scenario, evolved.tested.front().individual)), evolved.evolutionWallTimeS,
+          evolved.worldSteps};
 }
 
 TransferredRun runAndTransfer(const Scenario& scenario, std::optional<Backend> other, const RunRecording& recording,
                               const GenerationCallback& onGeneration, const std::vector<Environment>* measuredOn) {
-  const std::unique_ptr<Controller> controller = scenarioController(scenario, onGeneration);
+  const ScenarioController made = scenarioController(scenario, onGeneration);
+  Controller& controller = *made.controller;
   Scenario measured = scenario;
   if (measuredOn) measured.task.testEnvironments = *measuredOn;
   TransferredRun out;
-  out.source = runController(measured, *controller, recording, true);
+  out.source = runController(measured, controller, recording, true);
+  out.trainingWallTimeS = made.evolutionWallTimeS + out.source.trainingWallTimeS;
+  out.trainingSteps = made.evolutionSteps + out.source.trainingSteps();
   if (!other) return out;
   Scenario elsewhere = measured;
   elsewhere.world.backend = *other;
-  out.transferred = runController(elsewhere, *controller, recording, false);
+  out.transferred = runController(elsewhere, controller, recording, false);
   return out;
 }
 

@@ -44,12 +44,19 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
 /// The controller `gnplab run` runs the scenario's environments with: a fresh one of the
 /// scenario's type or, for a scenario that evolves, the individual evolved and chosen as
 /// runEvolution chooses (`onGeneration` reports the evolution's progress).
-std::unique_ptr<Controller> scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration = {});
+struct ScenarioController {
+  std::unique_ptr<Controller> controller;
+  double evolutionWallTimeS = 0.0;  ///< what the evolution cost (0: none)
+  long evolutionSteps = 0;
+};
+ScenarioController scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration = {});
 
 /// A scenario's run and the same controller's held-out tests on another backend.
 struct TransferredRun {
   RunResult source;       ///< the environments, then the tests, on the scenario's backend (as `gnplab run`)
   RunResult transferred;  ///< the tests only, on `other`, with the controller as it ended `source` (none without `other`)
+  double trainingWallTimeS = 0.0;  ///< evolving and the training episodes: what the method cost to train
+  long trainingSteps = 0;          ///< world steps of the same
 };
 /// `measuredOn` replaces the scenario's test environments in both runs (an evolution still
 /// chooses its individual on the scenario's own: the measurement stays held out).

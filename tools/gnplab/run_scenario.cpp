@@ -185,6 +185,7 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
     }
   };
   if (training) runAll(scenario.task.environments, false);
+  result.trainingWallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   runAll(scenario.task.testEnvironments, true);
   result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.artefacts = controller.artefacts();
@@ -220,6 +221,12 @@ std::vector<SpanMetrics> RunResult::trainingWindows() const {
 long RunResult::steps() const {
   long n = 0;
   for (const EpisodeResult& e : episodes) n += e.end.steps;
+  return n;
+}
+
+long RunResult::trainingSteps() const {
+  long n = 0;
+  for (const EpisodeResult& e : episodes) n += e.test ? 0 : e.end.steps;
   return n;
 }
 

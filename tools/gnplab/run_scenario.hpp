@@ -33,9 +33,11 @@ struct RunResult {
   std::vector<Artefact> artefacts;      ///< what the controller learned (after every episode)
   std::vector<std::filesystem::path> traceFiles;  ///< the trace CSV files streamed during the run
   double wallTimeS = 0.0;               ///< time of the episodes themselves, s
+  double trainingWallTimeS = 0.0;       ///< the part of it spent on the training (non-test) episodes
 
-  /// World steps simulated.
+  /// World steps simulated (in the training episodes only: `training`).
   long steps() const;
+  long trainingSteps() const;
   /// The mean of each metric over the training (test = false) or test episodes.
   MetricValues meanTotal(bool test) const { return mean(test, &EpisodeResult::total); }
   MetricValues meanLate() const { return mean(false, &EpisodeResult::late); }  ///< over the training episodes

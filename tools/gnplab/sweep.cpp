@@ -118,6 +118,8 @@ SweepResult runSweep(const SweepConfig& options) {
         out.lateFromStep = r.episodes.front().late.startStep;
         out.windows = r.trainingWindows();
         out.wallTimeS = r.wallTimeS;
+        out.trainingWallTimeS = run.trainingWallTimeS;
+        out.trainingSteps = run.trainingSteps;
         const long finished = ++done;
         if (progress) {
 #pragma omp critical(gnplab_progress)
@@ -162,8 +164,8 @@ using Json = nlohmann::ordered_json;
 /// transfer.md and transfer.csv: per scenario and backend trained on, the held-out tests on
 /// that backend and on the other, every metric as mean ± sd over the seeds.
 std::pair<std::string, std::string> transferTables(const SweepResult& result) {
-  std::string md = "| scenario | trained on | tested on | seeds | training wall time (s) |";
-  std::string csv = "scenario,trained_on,tested_on,seeds,training_wall_time_s";
+  std::string md = "| scenario | trained on | tested on | seeds | training (s) | training steps |";
+  std::string csv = "scenario,trained_on,tested_on,seeds,training_wall_time_s,training_steps";
   for (const SpanMetricInfo& m : kSpanMetrics) {
     md += ' ';
     for (const char c : m.label) {
@@ -180,16 +182,21 @@ std::pair<std::string, std::string> transferTables(const SweepResult& result) {
   char text[64];
   for (const SweepGroup& g : result.groups) {
     if (!g.hasTest) continue;
-    double wall = 0.0;
-    for (const SweepRun* r : g.runs) wall += r->wallTimeS;
+    double wall = 0.0, steps = 0.0;
+    for (const SweepRun* r : g.runs) {
+      wall += r->trainingWallTimeS;
+      steps += static_cast<double>(r->trainingSteps);
+    }
     wall /= static_cast<double>(g.runs.size());
+    steps /= static_cast<double>(g.runs.size());
     const auto row = [&](Backend testedOn, const std::array<MeanSd, kSpanMetrics.size()>& stats) {
       const std::string trained(backendName(g.backend)), tested(backendName(testedOn));
-      std::snprintf(text, sizeof text, "%.2f", wall);
+      std::snprintf(text, sizeof text, "%.2f | %.3g", wall, steps);
       md += "| " + g.scenario + " | " + trained + " | " + (testedOn == g.backend ? tested : "**" + tested + "**") + " | " +
             std::to_string(g.runs.size()) + " | " + text + " |";
       csv += csvField(g.scenario) + "," + trained + "," + tested + "," + std::to_string(g.runs.size());
       appendCsvNumber(csv, wall);
+      appendCsvNumber(csv, steps);
       for (const MeanSd& m : stats) {
         if (m.n == 0) {
           md += " – |";
@@ -238,7 +245,7 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
     if (std::string_view(prefix) == "transfer_test_" && !anyTransfer) continue;
     for (const SpanMetricInfo& m : kSpanMetrics) csv.append(",").append(prefix).append(m.name);
   }
-  csv += ",wall_time_s\n";
+  csv += ",wall_time_s,training_wall_time_s,training_steps\n";
   for (const SweepRun& r : result.runs) {
     csv += csvField(r.scenario) + "," + std::string(backendName(r.backend)) + "," + std::to_string(r.seed);
     for (double v : r.total) appendCsvNumber(csv, v);
@@ -250,7 +257,8 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
       }
     }
     appendCsvNumber(csv, r.wallTimeS);
-    csv += '\n';
+    appendCsvNumber(csv, r.trainingWallTimeS);
+    csv += ',' + std::to_string(r.trainingSteps) + '\n';
   }
   Json json;
   json["format_version"] = 2;

@@ -41,6 +41,8 @@ struct SweepRun {
   long lateFromStep = 0;             ///< first step of the late span (of the first episode)
   std::vector<SpanMetrics> windows;  ///< of the first episode
   double wallTimeS = 0.0;
+  double trainingWallTimeS = 0.0;  ///< evolving (if the scenario evolves) and the training episodes
+  long trainingSteps = 0;          ///< world steps of the same
 };
 
 /// Mean and sample standard deviation over the values that exist (NaN skipped).

@@ -36,7 +36,8 @@ KinematicConfig readKinematic(const ConfigNode& n) {
   k.kickFactor = n.number("kick_factor", k.kickFactor, 0.0, 10.0);
   k.ballRestitution = n.number("ball_restitution", k.ballRestitution, 0.0, 1.0);
   k.ballStopSpeed = n.number("ball_stop_speed", k.ballStopSpeed, 0.0, 10.0);
-  k.wheelAccelerationLimit = n.number("wheel_acceleration_limit", k.wheelAccelerationLimit, 0.0, 10.0);
+  k.speedAccelerationLimit = n.number("speed_acceleration_limit", k.speedAccelerationLimit, 0.0, 10.0);
+  k.turnAccelerationLimitDeg = n.number("turn_acceleration_limit_deg", k.turnAccelerationLimitDeg, 0.0, 360.0);
   n.finish();
   return k;
 }
