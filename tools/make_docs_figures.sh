@@ -56,4 +56,11 @@ cp "$W/main/individual.png" docs/main_individual.png
 for k in 1 2 3 4; do cp "$W/main/test_trace_near_wall$k.png" "docs/main_near_wall$k.png"; done
 $G run scenarios/ch5_gnp_fuzzy_rl_no_hill_climbing.yaml --out "$W/ch5_nohc" --quiet
 cp "$W/ch5_nohc/fitness.png" docs/ch5_no_hill_climbing_fitness.png
+$G calibrate --out "$W/calibration" --quiet
+cp "$W/calibration/calibration_sheet.png" docs/fidelity_calibration_sheet.png
+$G compare scenarios/default.yaml --out "$W/compare_main" --quiet
+cp "$W/compare_main/overlay_sheet.png" docs/fidelity_main_overlay_sheet.png
+cp "$W/compare_main/deviation.png" docs/fidelity_main_deviation.png
+$G compare scenarios/fig3_6_fuzzy_pursuit.yaml --replay "$W/fig3_6/trace.csv" --out "$W/replay_fig3_6" --quiet
+cp "$W/replay_fig3_6/overlay_trace.png" docs/fidelity_fig3_6_replay.png
 echo "docs/ figures regenerated" >&2
