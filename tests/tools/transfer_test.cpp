@@ -89,5 +89,31 @@ TEST_F(Transfer, ASweepEvolvesAScenarioThatEvolvesAsGnplabRunDoes) {
   EXPECT_FALSE(r.runs.front().transferTest.has_value());  // not asked for
 }
 
+TEST_F(Transfer, ASuiteMustHaveTestsAndThePitchOfEveryScenario) {
+  SweepConfig options;
+  options.scenarioPaths = {kScenarios + "chase_baseline.yaml"};
+  options.quiet = true;
+  options.testsFrom = kScenarios + "fig3_6_fuzzy_pursuit.yaml";
+  try {
+    (void)runSweep(options);
+    ADD_FAILURE() << "a suite without tests was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("fig3_6_fuzzy_pursuit.yaml: error: it has no test environments"), std::string::npos) << e.what();
+  }
+  options.testsFrom = write("small.yaml", "version: 2\nfield: {width_cm: 120, height_cm: 100}\nstart: {robot: {x: 60, y: 50}, ball: {x: 20, y: 50}}\n"
+                                          "task:\n  random_test_environments: {count: 2}\n");
+  try {
+    (void)runSweep(options);
+    ADD_FAILURE() << "a suite on another pitch was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("small.yaml: error: its pitch is not the pitch of"), std::string::npos) << e.what();
+  }
+  options.testsFrom = kScenarios + "suites/held_out.yaml";
+  options.seeds = 1;
+  options.steps = 50;
+  const SweepResult r = runSweep(options);
+  ASSERT_TRUE(r.runs.front().test.has_value());  // chase_baseline has no tests of its own
+}
+
 }  // namespace
 }  // namespace gnplab
