@@ -2,9 +2,7 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <limits>
 #include <optional>
 
 #include "tools/gnplab/commands.hpp"
@@ -28,17 +26,6 @@ struct CompareOptions {
   bool quiet = false;
 };
 
-Trace loadTrace(const std::string& path) {
-  try {
-    checkInputFile(path, std::numeric_limits<std::uintmax_t>::max());
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": error: cannot open file");
-    return parseTraceCsv(in, path);
-  } catch (const std::runtime_error& e) {
-    throw ConfigError(e.what());  // already located: path:line: error: ...
-  }
-}
-
 int compare(const CompareOptions& o) {
   ScenarioOverrides overrides;
   overrides.seed = o.seed;
@@ -47,7 +34,7 @@ int compare(const CompareOptions& o) {
   if (o.backend) overrides.backend = parseBackend(*o.backend);
   const Scenario scenario = loadScenario(o.scenario, overrides);  // nothing is written before the inputs are read
   std::optional<Trace> recording;
-  if (o.replay) recording = loadTrace(*o.replay);
+  if (o.replay) recording = readTraceFile(*o.replay);
   if (!o.quiet) {
     for (const std::string& w : scenario.warnings) std::cerr << w << '\n';
   }

@@ -44,14 +44,7 @@ int render(const RenderOptions& o) {
   std::vector<Trace> loaded;
   loaded.reserve(o.traces.size());
   for (const std::string& path : o.traces) {
-    try {
-      checkInputFile(path, std::numeric_limits<std::uintmax_t>::max());
-      std::ifstream in(path);
-      if (!in) throw std::runtime_error(path + ": error: cannot open file");
-      loaded.push_back(parseTraceCsv(in, path));
-    } catch (const std::runtime_error& e) {
-      throw ConfigError(e.what());  // already located: path:line: error: ...
-    }
+    loaded.push_back(readTraceFile(path));
     std::erase_if(loaded.back().rows, [&](const TraceRow& r) { return r.step < o.from || r.step > o.to; });
     if (loaded.back().rows.empty()) throw UsageError(path + ": no steps between --from and --to");
   }

@@ -1,4 +1,8 @@
 #include "tools/scenario/input_file.hpp"
+#include "tools/scenario/config_node.hpp"
+
+#include <fstream>
+#include <limits>
 
 #include <sys/stat.h>
 
@@ -54,6 +58,17 @@ std::string readInputFile(const std::string& path, std::uintmax_t maxBytes) {
   }
   if (std::ferror(f.get())) fail(path, std::string("cannot read file: ") + std::strerror(errno));
   return text;
+}
+
+Trace readTraceFile(const std::string& path) {
+  try {
+    checkInputFile(path, std::numeric_limits<std::uintmax_t>::max());
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": error: cannot open file");
+    return parseTraceCsv(in, path);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());  // already located: path:line: error: ...
+  }
 }
 
 }  // namespace gnplab

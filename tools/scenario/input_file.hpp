@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "sim/trace.hpp"
+
 namespace gnplab {
 
 /// The largest scenario, Q-table or individual file gnplab reads (64 MiB).
@@ -15,5 +17,8 @@ void checkInputFile(const std::string& path, std::uintmax_t maxBytes);
 
 /// The whole content of a regular file of at most `maxBytes`; throws as checkInputFile does.
 std::string readInputFile(const std::string& path, std::uintmax_t maxBytes = kMaxTextInputBytes);
+/// A trace CSV file (any size: a trace grows with its episode); throws ConfigError located at
+/// the file, line and column (or the file, when it cannot be read).
+Trace readTraceFile(const std::string& path);
 
 }  // namespace gnplab
