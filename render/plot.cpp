@@ -71,10 +71,15 @@ PlotLayout::PlotLayout(const LinePlot& plot, const PlotConfig& options) {
   Range xs, ys;
   for (const PlotSeries& s : plot.series) {
     for (double v : s.x) xs.add(v);
-    for (double v : s.y) ys.add(v);
+    for (std::size_t k = 0; k < s.y.size(); ++k) {
+      const double e = k < s.yError.size() && std::isfinite(s.yError[k]) ? s.yError[k] : 0.0;
+      ys.add(s.y[k] - e);
+      ys.add(s.y[k] + e);
+    }
   }
   for (const PlotMarker& m : plot.markers) xs.add(m.x);
-  m_x = niceAxis(plot.xMin.value_or(xs.lo), plot.xMax.value_or(xs.hi));
+  m_x = plot.xCategories.empty() ? niceAxis(plot.xMin.value_or(xs.lo), plot.xMax.value_or(xs.hi))
+                                 : PlotAxis{-0.5, static_cast<double>(plot.xCategories.size()) - 0.5, 1.0};
   m_y = niceAxis(plot.yMin.value_or(ys.lo), plot.yMax.value_or(ys.hi));
   if (plot.xMin) m_x.lo = *plot.xMin;
   if (plot.xMax) m_x.hi = *plot.xMax;
@@ -88,7 +93,8 @@ PlotLayout::PlotLayout(const LinePlot& plot, const PlotConfig& options) {
   const double textH = Canvas::textHeight(kText);
   m_left = std::ceil(kGap + (plot.yLabel.empty() ? 0.0 : textH + kGap) + tickWidth + kGap);
   // Room for half the last x tick label, which is centred on the right edge.
-  m_right = options.widthPx - std::max(2.0 * kGap + 8.0, 0.5 * Canvas::textWidth(tickLabel(m_x.hi, m_x.step), kText) + 2.0 * kGap);
+  const std::string lastTick = plot.xCategories.empty() ? tickLabel(m_x.hi, m_x.step) : std::string();
+  m_right = options.widthPx - std::max(2.0 * kGap + 8.0, 0.5 * Canvas::textWidth(lastTick, kText) + 2.0 * kGap);
   m_top = std::ceil(kGap + (plot.title.empty() ? 0.0 : textH + 2 * kGap) + (plot.markers.empty() ? 0.0 : textH + kGap));
   m_bottom = std::floor(options.heightPx - (kGap + textH + kGap + (plot.xLabel.empty() ? 0.0 : textH + kGap)));
 }
@@ -111,12 +117,17 @@ Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotConf
   const PlotAxis& ay = L.yAxis();
   canvas.fillRect(L.left(), L.top(), L.right(), L.bottom(), colors::kWhite);
 
-  // Grid and numbered ticks.
-  for (double v = ax.lo; v <= ax.hi + 0.5 * ax.step; v += ax.step) {
+  // Grid and numbered (or named) ticks.
+  const auto xTick = [&](double v, const std::string& label) {
     const double px = std::floor(L.toPixel(v, ay.lo).x());
     canvas.fillRect(px, L.top(), px + 1, L.bottom(), colors::kPlotGrid);
     canvas.fillRect(px, L.bottom(), px + 1, L.bottom() + 5, colors::kInk);
-    canvas.text(px, L.bottom() + kGap, tickLabel(v, ax.step), kText, colors::kInk, TextAlign::Centre);
+    canvas.text(px, L.bottom() + kGap, label, kText, colors::kInk, TextAlign::Centre);
+  };
+  if (plot.xCategories.empty()) {
+    for (double v = ax.lo; v <= ax.hi + 0.5 * ax.step; v += ax.step) xTick(v, tickLabel(v, ax.step));
+  } else {
+    for (std::size_t k = 0; k < plot.xCategories.size(); ++k) xTick(static_cast<double>(k), plot.xCategories[k]);
   }
   for (double v = ay.lo; v <= ay.hi + 0.5 * ay.step; v += ay.step) {
     const double py = std::floor(L.toPixel(ax.lo, v).y());
@@ -145,8 +156,16 @@ Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotConf
       points.push_back(std::isfinite(s.x[k]) && std::isfinite(s.y[k]) ? L.toPixel(s.x[k], s.y[k])
                                                                       : Eigen::Vector2d(NAN, NAN));
     }
-    canvas.polyline(points, 2.0, seriesColor(plot, i));
-    if (s.points || count == 1) {
+    if (s.lines) canvas.polyline(points, 2.0, seriesColor(plot, i));
+    for (std::size_t k = 0; k < std::min(count, s.yError.size()); ++k) {
+      if (!points[k].allFinite() || !std::isfinite(s.yError[k])) continue;
+      const double top = L.toPixel(s.x[k], s.y[k] + s.yError[k]).y(), bottom = L.toPixel(s.x[k], s.y[k] - s.yError[k]).y();
+      const double px = points[k].x();
+      canvas.line({px, top}, {px, bottom}, 1.5, seriesColor(plot, i));
+      canvas.line({px - 4, top}, {px + 4, top}, 1.5, seriesColor(plot, i));
+      canvas.line({px - 4, bottom}, {px + 4, bottom}, 1.5, seriesColor(plot, i));
+    }
+    if (s.points || !s.lines || count == 1) {
       for (const auto& p : points) {
         if (p.allFinite()) canvas.disc(p, 3.5, seriesColor(plot, i));
       }

@@ -13,11 +13,13 @@
 namespace gnplab {
 
 struct PlotSeries {
-  std::string name;
-  std::vector<double> x;
-  std::vector<double> y;
+  std::string name{};
+  std::vector<double> x{};
+  std::vector<double> y{};
   bool points = false;         ///< draw a dot at every point as well as the line
-  std::optional<Rgba> color;   ///< default: the series palette in order
+  std::optional<Rgba> color{};  ///< default: the series palette in order
+  bool lines = true;           ///< join the points (false: a dot plot)
+  std::vector<double> yError{};  ///< if given, a bar of ± yError[k] at each point (e.g. one standard deviation)
 };
 
 /// A vertical line at an x value, labelled at the top.
@@ -33,6 +35,9 @@ struct LinePlot {
   std::vector<PlotSeries> series;
   std::vector<PlotMarker> markers;
   std::optional<double> xMin, xMax, yMin, yMax;  ///< fixed axis ends; default: from the data
+  /// A categorical x axis: category k at x = k, labelled with its name (series then give x = k,
+  /// or k plus a small offset to set several series side by side).
+  std::vector<std::string> xCategories;
 };
 
 struct PlotConfig {

@@ -32,8 +32,8 @@ TEST(Plot, SeriesPassThroughTheirPointsWithMarkersAndLegend) {
   plot.title = "fitness";
   plot.xLabel = "generation";
   plot.yLabel = "fitness";
-  plot.series.push_back({"best", {0, 10, 20, 30}, {100, 250, 260, 300}, true, std::nullopt});
-  plot.series.push_back({"mean", {0, 10, 20, 30}, {50, 80, 120, 130}, false, std::nullopt});
+  plot.series.push_back({.name = "best", .x = {0, 10, 20, 30}, .y = {100, 250, 260, 300}, .points = true});
+  plot.series.push_back({.name = "mean", .x = {0, 10, 20, 30}, .y = {50, 80, 120, 130}});
   plot.markers.push_back({10.0, "HC"});
   OffscreenContext context;
   const PlotConfig options;
@@ -58,9 +58,32 @@ TEST(Plot, SeriesPassThroughTheirPointsWithMarkersAndLegend) {
   EXPECT_GE(layout.yAxis().hi, 300.0);
 }
 
+TEST(Plot, ADotPlotOfCategoriesDrawsErrorBarsAndNoLines) {
+  LinePlot plot;
+  plot.xCategories = {"2a", "2b", "GNP"};
+  PlotSeries s{.name = "kinematic", .x = {0, 1, 2}, .y = {10, 30, 20}};
+  s.lines = false;
+  s.yError = {2, 5, 1};
+  plot.series.push_back(s);
+  OffscreenContext context;
+  const PlotConfig options;
+  const Image image = renderPlot(context, plot, options);
+  const PlotLayout layout(plot, options);
+  const auto at = [&](double x, double y) {
+    const Eigen::Vector2d p = layout.toPixel(x, y);
+    return image.at(static_cast<int>(p.x()), static_cast<int>(p.y()));
+  };
+  EXPECT_EQ(layout.xAxis().lo, -0.5);
+  EXPECT_EQ(layout.xAxis().hi, 2.5);
+  EXPECT_GE(layout.yAxis().hi, 35.0);  // the error bar is inside the axis
+  EXPECT_EQ(at(1.0, 30.0), seriesColor(plot, 0));   // the dot
+  EXPECT_EQ(at(1.0, 34.0), seriesColor(plot, 0));   // its error bar
+  EXPECT_NE(at(0.5, 20.0), seriesColor(plot, 0));   // no line between the dots
+}
+
 TEST(Plot, CsvHoldsTheDataBehindThePlot) {
   LinePlot plot;
-  plot.series.push_back({"a,b", {1, 2}, {0.5, 0.25}, false, std::nullopt});
+  plot.series.push_back({.name = "a,b", .x = {1, 2}, .y = {0.5, 0.25}});
   plot.markers.push_back({1.5, "hill climbing"});
   EXPECT_EQ(plotCsv(plot), "series,x,y\n\"a,b\",1,0.5\n\"a,b\",2,0.25\nmarker:hill climbing,1.5,\n");
 }

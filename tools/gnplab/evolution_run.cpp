@@ -214,7 +214,8 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
   if (scenario.output.fitnessTop3) {
     // Figures 5.12, 5.13: the three fittest, the hill-climbing generations marked. The
     // population's worst would squash them: it is in fitness.csv's twin, generations.csv.
-    PlotSeries top[3] = {{"1st", {}, {}, false, std::nullopt}, {"2nd", {}, {}, false, std::nullopt}, {"3rd", {}, {}, false, std::nullopt}};
+    PlotSeries top[3];
+    for (std::size_t k = 0; k < 3; ++k) top[k].name = std::array{"1st", "2nd", "3rd"}[k];
     for (const evolution::GenerationStats& g : result.generations) {
       for (std::size_t k = 0; k < 3; ++k) {
         top[k].x.push_back(g.generation);
@@ -226,7 +227,7 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
     plot.title = "top 3 fitness per generation" + std::string(scenario.evolution->generation.hillClimbEvery > 0 ? ", hill climbing marked" : "") +
                  " (" + std::string(backendName(scenario.world.backend)) + ")";
   } else {
-    PlotSeries best{"best", {}, {}, false, std::nullopt}, mean{"mean", {}, {}, false, std::nullopt}, worst{"worst", {}, {}, false, std::nullopt};
+    PlotSeries best{.name = "best"}, mean{.name = "mean"}, worst{.name = "worst"};
     for (const evolution::GenerationStats& g : result.generations) {
       for (PlotSeries* s : {&best, &mean, &worst}) s->x.push_back(g.generation);
       best.y.push_back(g.best);
