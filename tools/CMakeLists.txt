@@ -8,6 +8,7 @@ add_library(gnplab_scenario
   scenario/gnp_config.cpp
   scenario/gnp_individual_file.cpp
   scenario/input_file.cpp
+  scenario/methods_file.cpp
   scenario/output_folder.cpp
   scenario/q_table_file.cpp
   scenario/scenario.cpp
@@ -19,6 +20,7 @@ target_compile_definitions(gnplab_scenario PUBLIC GNPLAB_VERSION="${PROJECT_VERS
 # tools/gnplab: the gnplab command (CLI11), one file per command, and what the commands share.
 add_library(gnplab_cli
   gnplab/compare.cpp
+  gnplab/methods.cpp
   gnplab/evolution_run.cpp
   gnplab/pictures.cpp
   gnplab/run_scenario.cpp
@@ -30,6 +32,7 @@ add_executable(gnplab
   gnplab/main.cpp
   gnplab/cmd_calibrate.cpp
   gnplab/cmd_compare.cpp
+  gnplab/cmd_compare_methods.cpp
   gnplab/cmd_export_fll.cpp
   gnplab/cmd_render.cpp
   gnplab/cmd_run.cpp

@@ -6,7 +6,9 @@
 #include <fstream>
 
 #include "tools/gnplab/evolution_run.hpp"
+#include "tools/gnplab/methods.hpp"
 #include "tools/gnplab/sweep.hpp"
+#include "tools/scenario/config_node.hpp"
 #include "tests/support/cli_support.hpp"
 
 namespace gnplab {
@@ -113,6 +115,38 @@ TEST_F(Transfer, ASuiteMustHaveTestsAndThePitchOfEveryScenario) {
   options.steps = 50;
   const SweepResult r = runSweep(options);
   ASSERT_TRUE(r.runs.front().test.has_value());  // chase_baseline has no tests of its own
+}
+
+TEST_F(Transfer, TheThesisMethodsFileNamesEveryMethodAndItsSuite) {
+  const MethodsFile m = readMethodsFile(kScenarios + "suites/thesis_methods.yaml");
+  ASSERT_EQ(m.methods.size(), 9u);
+  for (const MethodEntry& e : m.methods) EXPECT_NO_THROW((void)loadScenario(e.scenario)) << e.scenario;
+  ASSERT_TRUE(m.testsFrom.has_value());
+  EXPECT_FALSE(loadScenario(*m.testsFrom).task.testEnvironments.empty());
+  const std::string dup = write("dup.yaml", "format: gnplab-methods\nversion: 1\nmethods:\n  - {key: a, scenario: x.yaml}\n  - {key: a, scenario: y.yaml}\n");
+  try {
+    (void)readMethodsFile(dup);
+    ADD_FAILURE() << "two methods with one key";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("dup.yaml:5:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("two methods have the key 'a'"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(Transfer, CompareMethodsTablesAndChartsEachMethodOnEachBackend) {
+  const std::string methods = write("m.yaml", "format: gnplab-methods\nversion: 1\ntests_from: " + kScenarios +
+                                                  "suites/held_out.yaml\nmethods:\n  - {key: Alg1, label: fuzzy, scenario: " + kScenarios +
+                                                  "fig3_6_fuzzy_pursuit.yaml}\n  - {key: chase, scenario: " + kScenarios + "chase_baseline.yaml}\n");
+  const test::Result r = test::runGnplab("compare-methods " + methods + " --seeds 2 --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string md = test::readFile(dir / "out" / "methods.md");
+  for (const char* row : {"| fuzzy | kinematic | 2 |", "| fuzzy | box2d | 2 |", "| chase | kinematic | 2 |", "| chase | box2d | 2 |"}) {
+    EXPECT_NE(md.find(row), std::string::npos) << row << " in " << md;
+  }
+  EXPECT_GT(test::readPng(dir / "out" / "methods.png").height, 2000);  // five charts
+  EXPECT_EQ(test::runGnplab("compare-methods " + write("bad.yaml", "format: gnplab-methods\nversion: 1\n") + " --out " +
+                            (dir / "bad").string()).status,
+            2);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ void addRenderCommand(CLI::App& app, int& status);
 void addSweepCommand(CLI::App& app, int& status);
 void addCompareCommand(CLI::App& app, int& status);
 void addCalibrateCommand(CLI::App& app, int& status);
+void addCompareMethodsCommand(CLI::App& app, int& status);
 void addExportFllCommand(CLI::App& app, int& status);
 
 /// Draw pictures after the numbers are written: a drawing failure is reported, keeps the

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   addSweepCommand(app, status);
   addCompareCommand(app, status);
   addCalibrateCommand(app, status);
+  addCompareMethodsCommand(app, status);
   addExportFllCommand(app, status);
   try {
     app.parse(argc, argv);

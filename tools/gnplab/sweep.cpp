@@ -167,12 +167,7 @@ std::pair<std::string, std::string> transferTables(const SweepResult& result) {
   std::string md = "| scenario | trained on | tested on | seeds | training (s) | training steps |";
   std::string csv = "scenario,trained_on,tested_on,seeds,training_wall_time_s,training_steps";
   for (const SpanMetricInfo& m : kSpanMetrics) {
-    md += ' ';
-    for (const char c : m.label) {
-      if (c == '|') md += '\\';  // a | in a Markdown table cell
-      md += c;
-    }
-    md += " |";
+    md.append(" ").append(markdownCell(m.label)).append(" |");
     csv.append(",").append(m.name).append("_mean,").append(m.name).append("_sd");
   }
   md += "\n|---|---|---|---|---|";
@@ -327,6 +322,15 @@ std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result,
     written.push_back(outDir / (stem + ".csv"));
   }
   return written;
+}
+
+std::string markdownCell(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
 }
 
 std::string sweepTable(const SweepResult& result) {

@@ -85,6 +85,9 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
 /// windows_ball_angle.png/.csv; a RenderError is left to the caller.
 std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result, const std::filesystem::path& outDir);
 
+/// Text for a Markdown table cell: a | would end the cell.
+std::string markdownCell(std::string_view text);
+
 /// A text table of the groups for the terminal.
 std::string sweepTable(const SweepResult& result);
 
