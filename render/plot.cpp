@@ -78,6 +78,8 @@ PlotLayout::PlotLayout(const LinePlot& plot, const PlotConfig& options) {
     }
   }
   for (const PlotMarker& m : plot.markers) xs.add(m.x);
+  // A categorical plot's legend sits above the data (the top-right category has no room beside it).
+  if (!plot.xCategories.empty() && plot.series.size() > 1 && ys.hi > ys.lo) ys.add(ys.hi + 0.3 * (ys.hi - std::min(ys.lo, plot.yMin.value_or(ys.lo))));
   m_x = plot.xCategories.empty() ? niceAxis(plot.xMin.value_or(xs.lo), plot.xMax.value_or(xs.hi))
                                  : PlotAxis{-0.5, static_cast<double>(plot.xCategories.size()) - 0.5, 1.0};
   m_y = niceAxis(plot.yMin.value_or(ys.lo), plot.yMax.value_or(ys.hi));

@@ -30,6 +30,7 @@ target_link_libraries(gnplab_cli PUBLIC gnplab_scenario nlohmann_json::nlohmann_
 
 add_executable(gnplab
   gnplab/main.cpp
+  gnplab/cmd_bench.cpp
   gnplab/cmd_calibrate.cpp
   gnplab/cmd_compare.cpp
   gnplab/cmd_compare_methods.cpp

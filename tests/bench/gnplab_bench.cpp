@@ -9,6 +9,7 @@
 
 #include "controllers/fuzzy/fll_export.hpp"
 #include "sim/episode.hpp"
+#include "evolution/gnp_evaluator.hpp"
 #include "sim/random.hpp"
 #include "tools/scenario/scenario.hpp"
 
@@ -105,6 +106,62 @@ void BM_KinematicWorldStep(benchmark::State& state) {
   state.SetLabel("world steps/s = items_per_second");
 }
 BENCHMARK(BM_KinematicWorldStep);
+
+/// Fuzzy-RL (2b, the 105-state chapter 4 table): one step of acting and learning (Sarsa(λ)
+/// with sparse traces), in the episode loop on the kinematic backend.
+void BM_FuzzyRlLearningSteps(benchmark::State& state) {
+  const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch4_fuzzy_rl_walls.yaml");
+  const auto world = makeWorld(s.world);
+  const std::unique_ptr<Controller> learner = s.controller.make();
+  constexpr long kSteps = 1000;
+  for (auto _ : state) {
+    world->reset(s.task.environments.front().start);
+    runEpisode(*world, *learner, kSteps, s.task.reward, [](const StepView&) {});
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kSteps);
+  state.SetLabel("RL updates/s = items_per_second (sense, fuzzify, act, learn, step)");
+}
+BENCHMARK(BM_FuzzyRlLearningSteps);
+
+/// The chapter 5 GNP: node transitions per second, and whole evaluations (its four training
+/// environments of 200 steps, fitness summed) per second, of a random individual.
+const Scenario& ch5() {
+  static const Scenario s = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl.yaml");
+  return s;
+}
+
+void BM_GnpTransitions(benchmark::State& state) {
+  const Scenario& s = ch5();
+  gnp::GnpConfig config = *s.controller.gnp;
+  Rng rng(3);
+  config.individual = gnp::randomIndividual(*config.library, rng);
+  gnp::GnpController controller(config);
+  const auto world = makeWorld(s.world);
+  constexpr long kSteps = 200;
+  long transitions = 0;
+  for (auto _ : state) {
+    world->reset(s.task.environments.front().start);
+    controller.reset(1);
+    runEpisode(*world, controller, kSteps, [](const StepView&) {});
+    transitions += controller.transitions();
+  }
+  state.SetItemsProcessed(transitions);
+  state.SetLabel("node transitions/s = items_per_second");
+}
+BENCHMARK(BM_GnpTransitions);
+
+void BM_GnpEvaluations(benchmark::State& state) {
+  const Scenario& s = ch5();
+  evolution::Problem problem{s.world, s.task, s.evolution->fitness};
+  evolution::GnpEvaluator evaluator(problem, *s.controller.gnp, 1);
+  Rng rng(3);
+  gnp::Individual individual = gnp::randomIndividual(*s.controller.gnp->library, rng);
+  std::uint64_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(evaluator.evaluateOne(individual, 1, 1, k++));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.SetLabel("evaluations/s = items_per_second (4 environments x 200 steps)");
+}
+BENCHMARK(BM_GnpEvaluations);
 
 }  // namespace
 

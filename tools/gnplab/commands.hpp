@@ -25,6 +25,7 @@ void addSweepCommand(CLI::App& app, int& status);
 void addCompareCommand(CLI::App& app, int& status);
 void addCalibrateCommand(CLI::App& app, int& status);
 void addCompareMethodsCommand(CLI::App& app, int& status);
+void addBenchCommand(CLI::App& app, int& status);
 void addExportFllCommand(CLI::App& app, int& status);
 
 /// Draw pictures after the numbers are written: a drawing failure is reported, keeps the

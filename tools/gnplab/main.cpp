@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   addCompareCommand(app, status);
   addCalibrateCommand(app, status);
   addCompareMethodsCommand(app, status);
+  addBenchCommand(app, status);
   addExportFllCommand(app, status);
   try {
     app.parse(argc, argv);
