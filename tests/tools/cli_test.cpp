@@ -309,3 +309,18 @@ TEST_F(Cli, CalibrateReportsEveryCaseWithinToleranceAndDrawsThem) {
   EXPECT_EQ(md.find("**no**"), std::string::npos);
   EXPECT_GT(readPng(out / "calibration_sheet.png").width, 1000);
 }
+
+TEST_F(Cli, BenchPrintsEveryFigureAndWritesThemAsJson) {
+  const fs::path json = dir / "bench.json";
+  const Result r = runGnplab("bench --backend kinematic --generations 1 --scenario " + kScenarios + "ch5_gnp_fuzzy_rl.yaml --out " +
+                             json.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* line : {"reference: hand-written kinematic step", "gnplab episode loop, chase controller, kinematic", "speed-up",
+                           "the thesis workload: 1 generations"}) {
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << " in " << r.output;
+  }
+  const std::string text = readFile(json);
+  for (const char* key : {"\"inner_loop\"", "\"evaluation\"", "\"workload\"", "\"world_steps\"", "\"speed_up\""}) {
+    EXPECT_NE(text.find(key), std::string::npos) << key;
+  }
+}

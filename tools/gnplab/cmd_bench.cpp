@@ -130,10 +130,14 @@ int bench(const std::optional<std::filesystem::path>& out, const std::string& sc
       worldSteps = evaluator.worldSteps() / 3;
     }
     const double perStepNs = 1e9 * times[0] / static_cast<double>(worldSteps);
-    std::printf("  %-10s 1 thread %.3f s, 2 threads %.3f s: speed-up %.2fx; %ld world steps, %.1f ns per step (%.1fx the reference)\n",
-                std::string(backendName(b)).c_str(), times[0], times[1], times[0] / times[1], worldSteps, perStepNs, perStepNs / reference);
+    const double parallelRate = static_cast<double>(worldSteps) / times[1];
+    std::printf("  %-10s 1 thread %.3f s, 2 threads %.3f s: speed-up %.2fx; %ld world steps, %.1f ns per step (%.1fx the reference), "
+                "%.2f M world steps/s on 2 threads\n",
+                std::string(backendName(b)).c_str(), times[0], times[1], times[0] / times[1], worldSteps, perStepNs, perStepNs / reference,
+                1e-6 * parallelRate);
     evaluation.push_back({{"backend", backendName(b)}, {"one_thread_s", times[0]}, {"two_threads_s", times[1]}, {"speed_up", times[0] / times[1]},
-                          {"world_steps", worldSteps}, {"ns_per_step", perStepNs}, {"times_reference", perStepNs / reference}});
+                          {"world_steps", worldSteps}, {"ns_per_step", perStepNs}, {"times_reference", perStepNs / reference},
+                          {"world_steps_per_second_two_threads", parallelRate}});
   }
 
   // 3. The thesis workload: generations of the chapter 5 experiment, as `gnplab run` evolves.
