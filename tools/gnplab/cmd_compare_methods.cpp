@@ -41,14 +41,15 @@ measures each on the held-out suite, and writes into DIR:
     OutputFolder folder(o->out);
     const SweepResult result = runSweep(config);
     auto written = writeSweepOutputs(result, folder.staging());
-    writeFileAtomically(folder.staging() / "methods.md", methodsMarkdown(methods, result));
-    writeFileAtomically(folder.staging() / "methods.csv", methodsCsv(methods, result));
+    const GroupTable table = methodsTable(methods, result);
+    writeFileAtomically(folder.staging() / "methods.md", table.markdown());
+    writeFileAtomically(folder.staging() / "methods.csv", table.csv());
     written.push_back(folder.staging() / "methods.md");
     written.push_back(folder.staging() / "methods.csv");
     status = drawPicturesAfterNumbers([&] { return writeMethodsPictures(methods, result, folder.staging()); }, o->out, written);
     written = folder.commit(written);
     if (!o->config.quiet) {
-      std::cout << methodsMarkdown(methods, result);
+      std::cout << table.markdown();
       for (const auto& path : written) std::cout << path.string() << '\n';
     }
   });

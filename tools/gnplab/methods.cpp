@@ -1,7 +1,6 @@
 #include "tools/gnplab/methods.hpp"
 
-#include <cstdio>
-#include <limits>
+#include <algorithm>
 
 #include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"
@@ -10,21 +9,6 @@
 
 namespace gnplab {
 
-namespace {
-
-/// A group's mean training cost over its seeds.
-std::pair<double, double> trainingCost(const SweepGroup& g) {
-  double wall = 0.0, steps = 0.0;
-  for (const SweepRun* r : g.runs) {
-    wall += r->trainingWallTimeS;
-    steps += static_cast<double>(r->trainingSteps);
-  }
-  const double n = static_cast<double>(std::max<std::size_t>(1, g.runs.size()));
-  return {wall / n, steps / n};
-}
-
-}  // namespace
-
 SweepConfig methodsSweep(const MethodsFile& methods, SweepConfig base) {
   base.scenarioPaths.clear();
   for (const MethodEntry& m : methods.methods) base.scenarioPaths.push_back(m.scenario);
@@ -32,48 +16,14 @@ SweepConfig methodsSweep(const MethodsFile& methods, SweepConfig base) {
   return base;
 }
 
-std::string methodsMarkdown(const MethodsFile& methods, const SweepResult& result) {
-  std::string md = "| method | backend | seeds | training (s) | training steps |";
-  for (const SpanMetricInfo& m : kSpanMetrics) md.append(" ").append(markdownCell(m.label)).append(" |");
-  md += "\n|---|---|---|---|---|";
-  for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) md += "---|";
-  md += "\n";
-  char text[96];
+GroupTable methodsTable(const MethodsFile& methods, const SweepResult& result) {
+  GroupTable table({"method", "backend"}, {"key", "method", "scenario", "backend"});
   for (const SweepGroup& g : result.groups) {
-    const auto [wall, steps] = trainingCost(g);
-    std::snprintf(text, sizeof text, " | %zu | %.3g | %.3g |", g.runs.size(), wall, steps);
-    md += "| " + methods.methods[g.scenarioIndex].label + " | " + std::string(backendName(g.backend)) + text;
-    for (const MeanSd& m : g.test) {
-      if (m.n == 0) {
-        md += " – |";
-      } else {
-        std::snprintf(text, sizeof text, " %.3g ± %.2g |", m.mean, m.sd);
-        md += text;
-      }
-    }
-    md += "\n";
+    const MethodEntry& m = methods.methods[g.scenarioIndex];
+    const std::string backend(backendName(g.backend));
+    table.add({markdownCell(m.label), backend}, {csvField(m.key), csvField(m.label), csvField(g.scenario), backend}, g, g.test);
   }
-  return md;
-}
-
-std::string methodsCsv(const MethodsFile& methods, const SweepResult& result) {
-  std::string csv = "key,method,scenario,backend,seeds,training_wall_time_s,training_steps";
-  for (const SpanMetricInfo& m : kSpanMetrics) csv.append(",").append(m.name).append("_mean,").append(m.name).append("_sd");
-  csv += "\n";
-  for (const SweepGroup& g : result.groups) {
-    const MethodEntry& method = methods.methods[g.scenarioIndex];
-    const auto [wall, steps] = trainingCost(g);
-    csv += csvField(method.key) + "," + csvField(method.label) + "," + csvField(g.scenario) + "," + std::string(backendName(g.backend)) + "," +
-           std::to_string(g.runs.size());
-    appendCsvNumber(csv, wall);
-    appendCsvNumber(csv, steps);
-    for (const MeanSd& m : g.test) {
-      appendCsvNumber(csv, m.n > 0 ? m.mean : std::numeric_limits<double>::quiet_NaN());
-      appendCsvNumber(csv, m.n > 1 ? m.sd : std::numeric_limits<double>::quiet_NaN());
-    }
-    csv += "\n";
-  }
-  return csv;
+  return table;
 }
 
 std::vector<std::filesystem::path> writeMethodsPictures(const MethodsFile& methods, const SweepResult& result,

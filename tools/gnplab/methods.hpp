@@ -15,8 +15,7 @@ SweepConfig methodsSweep(const MethodsFile& methods, SweepConfig base);
 
 /// methods.md and methods.csv: per method and backend the training cost (wall time on one
 /// thread, world steps) and every test metric's mean and sample sd over the seeds.
-std::string methodsMarkdown(const MethodsFile& methods, const SweepResult& result);
-std::string methodsCsv(const MethodsFile& methods, const SweepResult& result);
+GroupTable methodsTable(const MethodsFile& methods, const SweepResult& result);
 
 /// The metrics the charts show.
 inline constexpr std::array<std::string_view, 5> kMethodChartMetrics{

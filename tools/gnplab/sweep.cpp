@@ -163,52 +163,18 @@ using Json = nlohmann::ordered_json;
 
 /// transfer.md and transfer.csv: per scenario and backend trained on, the held-out tests on
 /// that backend and on the other, every metric as mean ± sd over the seeds.
-std::pair<std::string, std::string> transferTables(const SweepResult& result) {
-  std::string md = "| scenario | trained on | tested on | seeds | training (s) | training steps |";
-  std::string csv = "scenario,trained_on,tested_on,seeds,training_wall_time_s,training_steps";
-  for (const SpanMetricInfo& m : kSpanMetrics) {
-    md.append(" ").append(markdownCell(m.label)).append(" |");
-    csv.append(",").append(m.name).append("_mean,").append(m.name).append("_sd");
-  }
-  md += "\n|---|---|---|---|---|";
-  for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) md += "---|";
-  md += "\n";
-  csv += "\n";
-  char text[64];
+GroupTable transferTable(const SweepResult& result) {
+  GroupTable table({"scenario", "trained on", "tested on"}, {"scenario", "trained_on", "tested_on"});
   for (const SweepGroup& g : result.groups) {
     if (!g.hasTest) continue;
-    double wall = 0.0, steps = 0.0;
-    for (const SweepRun* r : g.runs) {
-      wall += r->trainingWallTimeS;
-      steps += static_cast<double>(r->trainingSteps);
-    }
-    wall /= static_cast<double>(g.runs.size());
-    steps /= static_cast<double>(g.runs.size());
     const auto row = [&](Backend testedOn, const std::array<MeanSd, kSpanMetrics.size()>& stats) {
       const std::string trained(backendName(g.backend)), tested(backendName(testedOn));
-      std::snprintf(text, sizeof text, "%.2f | %.3g", wall, steps);
-      md += "| " + g.scenario + " | " + trained + " | " + (testedOn == g.backend ? tested : "**" + tested + "**") + " | " +
-            std::to_string(g.runs.size()) + " | " + text + " |";
-      csv += csvField(g.scenario) + "," + trained + "," + tested + "," + std::to_string(g.runs.size());
-      appendCsvNumber(csv, wall);
-      appendCsvNumber(csv, steps);
-      for (const MeanSd& m : stats) {
-        if (m.n == 0) {
-          md += " – |";
-        } else {
-          std::snprintf(text, sizeof text, " %.3g ± %.2g |", m.mean, m.sd);
-          md += text;
-        }
-        appendCsvNumber(csv, m.n > 0 ? m.mean : std::numeric_limits<double>::quiet_NaN());
-        appendCsvNumber(csv, m.n > 1 ? m.sd : std::numeric_limits<double>::quiet_NaN());
-      }
-      md += "\n";
-      csv += "\n";
+      table.add({g.scenario, trained, testedOn == g.backend ? tested : "**" + tested + "**"}, {csvField(g.scenario), trained, tested}, g, stats);
     };
     row(g.backend, g.test);
     if (g.hasTransfer) row(otherBackend(g.backend), g.transferTest);
   }
-  return {md, csv};
+  return table;
 }
 
 Json statsJson(const std::array<MeanSd, kSpanMetrics.size()>& stats) {
@@ -279,9 +245,9 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
   writeFileAtomically(outDir / "sweep.json", json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
   std::vector<std::filesystem::path> written{outDir / "sweep.csv", outDir / "sweep.json"};
   if (anyTransfer) {
-    const auto [md, table] = transferTables(result);
-    writeFileAtomically(outDir / "transfer.md", md);
-    writeFileAtomically(outDir / "transfer.csv", table);
+    const GroupTable table = transferTable(result);
+    writeFileAtomically(outDir / "transfer.md", table.markdown());
+    writeFileAtomically(outDir / "transfer.csv", table.csv());
     written.push_back(outDir / "transfer.md");
     written.push_back(outDir / "transfer.csv");
   }
@@ -331,6 +297,53 @@ std::string markdownCell(std::string_view text) {
     out += c;
   }
   return out;
+}
+
+GroupTable::GroupTable(const std::vector<std::string>& markdownColumns, const std::vector<std::string>& csvColumns) {
+  for (const std::string& c : markdownColumns) m_markdown += "| " + c + " ";
+  m_markdown += "| seeds | training (s) | training steps |";
+  for (const std::string& c : csvColumns) m_csv += c + ",";
+  m_csv += "seeds,training_wall_time_s,training_steps";
+  for (const SpanMetricInfo& m : kSpanMetrics) {
+    m_markdown.append(" ").append(markdownCell(m.label)).append(" |");
+    m_csv.append(",").append(m.name).append("_mean,").append(m.name).append("_sd");
+  }
+  m_markdown += "\n|";
+  for (std::size_t i = 0; i < markdownColumns.size() + 3 + kSpanMetrics.size(); ++i) m_markdown += "---|";
+  m_markdown += "\n";
+  m_csv += "\n";
+}
+
+void GroupTable::add(const std::vector<std::string>& markdownCells, const std::vector<std::string>& csvCells, const SweepGroup& group,
+                     const std::array<MeanSd, kSpanMetrics.size()>& stats) {
+  double wall = 0.0, steps = 0.0;
+  for (const SweepRun* r : group.runs) {
+    wall += r->trainingWallTimeS;
+    steps += static_cast<double>(r->trainingSteps);
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, group.runs.size()));
+  wall /= n;
+  steps /= n;
+  char text[96];
+  for (const std::string& c : markdownCells) m_markdown += "| " + c + " ";
+  std::snprintf(text, sizeof text, "| %zu | %.3g | %.3g |", group.runs.size(), wall, steps);
+  m_markdown += text;
+  for (const std::string& c : csvCells) m_csv += c + ",";
+  m_csv += std::to_string(group.runs.size());
+  appendCsvNumber(m_csv, wall);
+  appendCsvNumber(m_csv, steps);
+  for (const MeanSd& m : stats) {
+    if (m.n == 0) {
+      m_markdown += " – |";
+    } else {
+      std::snprintf(text, sizeof text, " %.3g ± %.2g |", m.mean, m.sd);
+      m_markdown += text;
+    }
+    appendCsvNumber(m_csv, m.n > 0 ? m.mean : std::numeric_limits<double>::quiet_NaN());
+    appendCsvNumber(m_csv, m.n > 1 ? m.sd : std::numeric_limits<double>::quiet_NaN());
+  }
+  m_markdown += "\n";
+  m_csv += "\n";
 }
 
 std::string sweepTable(const SweepResult& result) {
