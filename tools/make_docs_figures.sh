@@ -63,4 +63,6 @@ cp "$W/compare_main/overlay_sheet.png" docs/fidelity_main_overlay_sheet.png
 cp "$W/compare_main/deviation.png" docs/fidelity_main_deviation.png
 $G compare scenarios/fig3_6_fuzzy_pursuit.yaml --replay "$W/fig3_6/trace.csv" --out "$W/replay_fig3_6" --quiet
 cp "$W/replay_fig3_6/overlay_trace.png" docs/fidelity_fig3_6_replay.png
+$G compare-methods scenarios/suites/thesis_methods.yaml --seeds 3 --out "$W/methods" --quiet   # 13 min
+cp "$W/methods/methods.png" docs/methods.png
 echo "docs/ figures regenerated" >&2
