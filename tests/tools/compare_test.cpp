@@ -46,6 +46,15 @@ TEST(Compare, AKinematicReplayReproducesItsRecordingExactlyAndBox2DStartsTheSame
   EXPECT_LT(d[1].robotCm, 1.5);     // one step: Box2D's acceleration limit, no more
   EXPECT_GT(c.summaries.front().robotMaxCm, 1.0);  // but the backends do differ
   EXPECT_EQ(c.runs[1].episodes.front().end.steps, 600);
+  EXPECT_NE(c.basis.find("(environment start of the scenario)"), std::string::npos) << c.basis;
+
+  // A Box2D recording (its start in single precision) is matched to its environment too, and
+  // the Box2D replay of it is the recording again.
+  Scenario onBox2D = s;
+  onBox2D.world.backend = Backend::Box2D;
+  const CompareResult b = compareReplay(s, runScenario(onBox2D).episodes.front().trace, "trace", CompareConfig{});
+  EXPECT_NE(b.basis.find("(environment start of the scenario)"), std::string::npos) << b.basis;
+  EXPECT_LT(b.fromRecording[1].robotMaxCm, 1e-3);
 }
 
 TEST(Compare, ATrainedControllerRunsTheSameTestsUnchangedOnBothBackends) {

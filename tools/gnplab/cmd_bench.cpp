@@ -53,7 +53,8 @@ double referenceLoopNs(long steps) {
       sink += x;
     }
   });
-  if (sink == 42.0) std::fputs("", stderr);  // keep the loop
+  volatile double keep = sink;  // the loop's result is used: the compiler keeps the loop
+  (void)keep;
   return 1e9 * seconds / static_cast<double>(steps);
 }
 

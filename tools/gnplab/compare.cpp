@@ -6,6 +6,7 @@
 #include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/trace_image.hpp"
+#include "sim/angles.hpp"
 #include "sim/csv.hpp"
 #include "sim/number_text.hpp"
 #include "tools/gnplab/pictures.hpp"
@@ -147,14 +148,17 @@ CompareResult compareReplay(const Scenario& scenario, const Trace& recording, co
   env.steps = recording.rows.back().step - first.step;
   // A trace holds no ball velocity: the scenario's environment that starts where the trace
   // does gives it (a rolling ball's start); any other trace starts with the ball at rest.
+  // Within 0.001 cm and degrees: a Box2D trace records its start in single precision.
+  const auto startsThere = [&](const Environment& e) {
+    constexpr double kClose = 1e-3;
+    return first.step == 0 && (e.start.robotPosition - env.start.robotPosition).norm() < kClose &&
+           std::abs(normalizeDeg180(e.start.robotHeadingDeg - first.headingDeg)) < kClose &&
+           (e.start.ballPosition - env.start.ballPosition).norm() < kClose;
+  };
   const Environment* match = nullptr;
   for (const auto* list : {&scenario.task.environments, &scenario.task.testEnvironments}) {
     for (const Environment& e : *list) {
-      const StartState& a = e.start;
-      if (first.step == 0 && a.robotPosition == env.start.robotPosition && a.robotHeadingDeg == first.headingDeg &&
-          a.ballPosition == env.start.ballPosition && !match) {
-        match = &e;
-      }
+      if (!match && startsThere(e)) match = &e;
     }
   }
   if (match) env.start = match->start;
