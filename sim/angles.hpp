@@ -14,6 +14,7 @@ constexpr double radToDeg(double rad) { return rad * (180.0 / kPi); }
 
 /// An angle in degrees normalised to (-180, 180].
 inline double normalizeDeg180(double deg) {
+  if (deg > -180.0 && deg <= 180.0) return deg;  // the usual case: fmod would return it unchanged
   double a = std::fmod(deg, 360.0);
   if (a <= -180.0) a += 360.0;
   else if (a > 180.0) a -= 360.0;
@@ -22,6 +23,7 @@ inline double normalizeDeg180(double deg) {
 
 /// A heading in degrees wrapped to [0, 360).
 inline double wrapDeg360(double deg) {
+  if (deg >= 0.0 && deg < 360.0) return deg;  // the usual case: fmod would return it unchanged
   double a = std::fmod(deg, 360.0);
   if (a < 0.0) a += 360.0;
   if (a >= 360.0) a -= 360.0;  // fmod(-1e-20) + 360 rounds to 360
