@@ -23,6 +23,9 @@ target_compile_options(gnplab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 if(GNPLAB_WERROR)
   target_compile_options(gnplab_warnings INTERFACE -Werror)
 endif()
+# Results must not depend on whether the compiler fuses a*b + c into one rounding (an FMA
+# target, another compiler version): tests/tools/golden_test.cpp pins them.
+add_compile_options(-ffp-contract=off)
 if(GNPLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
