@@ -2,10 +2,12 @@
 /// Test helpers: a scenario's controller, typed, and its first environment.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "sim/metrics.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace gnplab::test {
@@ -23,5 +25,13 @@ std::unique_ptr<C> makeControllerAs(const Scenario& s) {
 /// The start state of the scenario's first environment.
 inline const StartState& firstStart(const Scenario& s) { return s.task.environments.front().start; }
 inline long firstSteps(const Scenario& s) { return s.task.environments.front().steps; }
+
+/// Equal metric by metric, a metric without a value (NaN) equal to itself.
+inline bool sameMetrics(const MetricValues& a, const MetricValues& b) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+  }
+  return true;
+}
 
 }  // namespace gnplab::test

@@ -3,20 +3,12 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include "tests/support/scenario_support.hpp"
 
 namespace gnplab {
 namespace {
 
 const std::string kScenarios = GNPLAB_SOURCE_DIR "/scenarios/";
-
-/// Equal metric by metric, a metric without a value (NaN) equal to itself.
-bool sameMetrics(const MetricValues& a, const MetricValues& b) {
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
-  }
-  return true;
-}
 
 /// Two held-out tests for a scenario that has none.
 void addTests(Scenario& s) {
@@ -71,7 +63,7 @@ TEST(Compare, ATrainedControllerRunsTheSameTestsUnchangedOnBothBackends) {
   }
   // The source side is exactly `gnplab run`'s tests: learned on kinematic first.
   const RunResult plain = runScenario(s);
-  EXPECT_TRUE(sameMetrics(metricValues(c.runs[0].episodes[1].total), metricValues(plain.episodes.back().total)));
+  EXPECT_TRUE(test::sameMetrics(metricValues(c.runs[0].episodes[1].total), metricValues(plain.episodes.back().total)));
   EXPECT_EQ(c.summaries.size(), 2u);
   EXPECT_EQ(c.deviations[0].front().robotCm, 0.0);  // the same start
   EXPECT_NE(c.basis.find("unchanged"), std::string::npos);
@@ -82,8 +74,8 @@ TEST(Compare, WithoutTestsBothBackendsRunTheEnvironmentsFromAFreshController) {
   const CompareResult c = compareController(s, CompareConfig{});
   Scenario onBox2D = s;
   onBox2D.world.backend = Backend::Box2D;
-  EXPECT_TRUE(sameMetrics(metricValues(c.runs[0].episodes[0].total), metricValues(runScenario(s).episodes[0].total)));
-  EXPECT_TRUE(sameMetrics(metricValues(c.runs[1].episodes[0].total), metricValues(runScenario(onBox2D).episodes[0].total)));
+  EXPECT_TRUE(test::sameMetrics(metricValues(c.runs[0].episodes[0].total), metricValues(runScenario(s).episodes[0].total)));
+  EXPECT_TRUE(test::sameMetrics(metricValues(c.runs[1].episodes[0].total), metricValues(runScenario(onBox2D).episodes[0].total)));
 }
 
 }  // namespace

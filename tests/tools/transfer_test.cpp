@@ -1,15 +1,14 @@
 // gnplab sweep --transfer: trained on one backend, tested on both; scenarios that evolve.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "tools/gnplab/evolution_run.hpp"
 #include "tools/gnplab/methods.hpp"
 #include "tools/gnplab/sweep.hpp"
 #include "tools/scenario/config_node.hpp"
 #include "tests/support/cli_support.hpp"
+#include "tests/support/scenario_support.hpp"
 
 namespace gnplab {
 namespace {
@@ -17,25 +16,10 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kScenarios = GNPLAB_SOURCE_DIR "/scenarios/";
 
-bool sameMetrics(const MetricValues& a, const MetricValues& b) {
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
-  }
-  return true;
-}
-
-class Transfer : public ::testing::Test {
+/// A fresh temporary folder per test, `write` files into it (the CLI tests' fixture).
+class Transfer : public test::Cli {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("gnplab_transfer_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir / name) << text;
-    return (dir / name).string();
-  }
-  fs::path dir;
+  std::string write(const std::string& name, const std::string& text) { return test::Cli::write(name, text).string(); }
 };
 
 TEST_F(Transfer, AControllerThatDoesNotLearnTestsOnTheOtherBackendAsItsOwnRunThere) {
@@ -60,9 +44,9 @@ task:
     const SweepRun& kinematic = r.runs[k];
     const SweepRun& box2d = r.runs[2 + k];
     ASSERT_TRUE(kinematic.transferTest && box2d.test && box2d.transferTest && kinematic.test);
-    EXPECT_TRUE(sameMetrics(*kinematic.transferTest, *box2d.test));
-    EXPECT_TRUE(sameMetrics(*box2d.transferTest, *kinematic.test));
-    EXPECT_FALSE(sameMetrics(*kinematic.test, *box2d.test)) << "the backends differ";
+    EXPECT_TRUE(test::sameMetrics(*kinematic.transferTest, *box2d.test));
+    EXPECT_TRUE(test::sameMetrics(*box2d.transferTest, *kinematic.test));
+    EXPECT_FALSE(test::sameMetrics(*kinematic.test, *box2d.test)) << "the backends differ";
   }
   const auto written = writeSweepOutputs(r, dir / "out");
   std::ifstream md(dir / "out" / "transfer.md");
@@ -87,7 +71,7 @@ TEST_F(Transfer, ASweepEvolvesAScenarioThatEvolvesAsGnplabRunDoes) {
   shorter.steps = 150;
   const EvolutionResult evolved = runEvolution(loadScenario(path, shorter), RunRecording{.keepTraces = false, .traceFolder = {}}, {});
   ASSERT_TRUE(r.runs.front().test.has_value());
-  EXPECT_TRUE(sameMetrics(*r.runs.front().test, evolved.chosenRun.meanTotal(true)));
+  EXPECT_TRUE(test::sameMetrics(*r.runs.front().test, evolved.chosenRun.meanTotal(true)));
   EXPECT_FALSE(r.runs.front().transferTest.has_value());  // not asked for
 }
 
