@@ -6,11 +6,12 @@
 
 namespace gnplab::evolution {
 
-GnpEvaluator::GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int threads) : m_problem(std::move(problem)) {
+GnpEvaluator::GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int threads, const WorldMaker& worldMaker)
+    : m_problem(std::move(problem)) {
   Rng rng(0);
   gnp::GnpConfig config = prototype;
   config.individual = gnp::randomIndividual(*prototype.library, rng);
-  for (int t = 0; t < resolveThreads(threads); ++t) m_workspaces.push_back({makeWorld(m_problem.world), gnp::GnpController(config), 0});
+  for (int t = 0; t < resolveThreads(threads); ++t) m_workspaces.push_back({worldMaker(m_problem.world), gnp::GnpController(config), 0});
   for (Workspace& w : m_workspaces) w.controller.recordConnectionUse(true);  // a flag per transition: free
 }
 
@@ -26,9 +27,15 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
     w.controller.reset(seed);
     Rng placement = ballPlacementRng(seed);
     fitness.begin(observe(w.world->state(), w.world->field()), env.steps);
-    const EpisodeEnd end = runEpisode(*w.world, w.controller, env.steps, m_problem.task.reward, m_problem.task.termination,
-                                      m_problem.task.ballPlacement.forEpisode(false), placement,
-                                      [&](const StepView& v) { fitness.add(v.after, w.controller.processingActed()); });
+    EpisodeEnd end;
+    try {
+      end = runEpisode(*w.world, w.controller, env.steps, m_problem.task.reward, m_problem.task.termination,
+                       m_problem.task.ballPlacement.forEpisode(false), placement,
+                       [&](const StepView& v) { fitness.add(v.after, w.controller.processingActed()); });
+    } catch (const PhysicsFault& fault) {
+      w.steps += fault.step();
+      throw PhysicsFault(fault.step(), "environment '" + env.name + "': " + fault.what());
+    }
     w.steps += end.steps;
     total += fitness.fitness();
   }
@@ -37,16 +44,36 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
   return total;
 }
 
+double GnpEvaluator::guardedRun(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation,
+                                std::uint64_t index, std::size_t job) {
+  try {
+    return run(w, individual, runSeed, generation, index);
+  } catch (const PhysicsFault& fault) {
+    m_jobFaults[job] = fault.what();  // each job its own slot: no lock
+    return kSkippedFitness;
+  }
+}
+
+void GnpEvaluator::collectFaults(std::uint64_t generation, bool hillClimbing) {
+  for (std::size_t i = 0; i < m_jobFaults.size(); ++i) {
+    if (m_jobFaults[i].empty()) continue;
+    m_faults.push_back({generation, i, hillClimbing, std::move(m_jobFaults[i])});
+    m_jobFaults[i].clear();
+  }
+}
+
 void GnpEvaluator::evaluate(std::vector<gnp::Individual>& population, std::vector<double>& fitness, std::uint64_t runSeed,
                             std::uint64_t generation, const std::vector<bool>* known) {
   fitness.resize(population.size());
+  m_jobFaults.resize(population.size());
   parallelBatch(
       population.size(), threads(),
       [&](std::size_t i, int thread) {
         if (known != nullptr && (*known)[i]) return;
-        fitness[i] = run(m_workspaces[static_cast<std::size_t>(thread)], population[i], runSeed, generation, i);
+        fitness[i] = guardedRun(m_workspaces[static_cast<std::size_t>(thread)], population[i], runSeed, generation, i, i);
       },
       [&](std::size_t i) { return "generation " + std::to_string(generation) + ", individual " + std::to_string(i); });
+  collectFaults(generation, false);
 }
 
 void GnpEvaluator::evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
@@ -54,14 +81,16 @@ void GnpEvaluator::evaluateAlike(std::vector<gnp::Individual>& candidates, std::
                                  std::uint64_t index) {
   fitness.resize(candidates.size());
   used.resize(candidates.size());
+  m_jobFaults.resize(candidates.size());
   parallelBatch(
       candidates.size(), threads(),
       [&](std::size_t i, int thread) {
         Workspace& w = m_workspaces[static_cast<std::size_t>(thread)];
-        fitness[i] = run(w, candidates[i], runSeed, generation, index);
+        fitness[i] = guardedRun(w, candidates[i], runSeed, generation, index, i);
         used[i].assign(w.controller.connectionsUsed().begin(), w.controller.connectionsUsed().end());
       },
       [&](std::size_t i) { return "generation " + std::to_string(generation) + ", hill-climbing candidate " + std::to_string(i); });
+  collectFaults(generation, true);
 }
 
 double GnpEvaluator::evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index) {
@@ -69,7 +98,7 @@ double GnpEvaluator::evaluateOne(gnp::Individual& individual, std::uint64_t runS
 }
 
 long GnpEvaluator::worldSteps() const {
-  long n = 0;
+  long n = m_restoredSteps;
   for (const Workspace& w : m_workspaces) n += w.steps;
   return n;
 }

@@ -3,13 +3,18 @@
 /// population in parallel. Each thread owns a workspace (a world and a GNP controller) made
 /// once; an evaluation resets them and runs its episodes without allocating. Every random draw
 /// of an evaluation derives from (run seed, generation, individual, environment), so 1 and N
-/// threads give identical results.
+/// threads give identical results. An individual whose episode breaks the physics guard
+/// (sim/physics_guard.hpp) is skipped with the worst fitness and reported in faults().
+#include <functional>
+#include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "controllers/gnp/gnp_controller.hpp"
 #include "evolution/fitness.hpp"
 #include "sim/task.hpp"
+#include "sim/world_factory.hpp"
 #include "sim/world_factory.hpp"
 
 namespace gnplab::evolution {
@@ -21,10 +26,24 @@ struct Problem {
   FitnessConfig fitness;
 };
 
+/// The fitness of a skipped individual: below every real one.
+inline constexpr double kSkippedFitness = -std::numeric_limits<double>::infinity();
+
+/// An evaluation the physics guard stopped.
+struct EvaluationFault {
+  std::uint64_t generation = 0;
+  std::size_t index = 0;  ///< the individual (or hill-climbing candidate) in its batch
+  bool hillClimbing = false;
+  std::string message;    ///< "environment 'wall2': physics fault at step 113: ...; state: ..."
+};
+
+/// Makes each workspace's world (tests give a faulty one).
+using WorldMaker = std::function<std::unique_ptr<World>(const WorldConfig&)>;
+
 class GnpEvaluator {
  public:
   /// `prototype` gives the node list and the learning settings (its individual is replaced).
-  GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int threads);
+  GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int threads, const WorldMaker& worldMaker = makeWorld);
 
   int threads() const { return static_cast<int>(m_workspaces.size()); }
   const Problem& problem() const { return m_problem; }
@@ -41,8 +60,12 @@ class GnpEvaluator {
                      std::uint64_t index);
   /// One individual on workspace 0 (the caller's thread).
   double evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index);
-  /// World steps simulated so far.
+  /// World steps simulated so far (with those restored from a checkpoint).
   long worldSteps() const;
+  /// Count `steps` simulated before (a run resumed from a checkpoint).
+  void restoreWorldSteps(long steps) { m_restoredSteps = steps; }
+  /// Every evaluation skipped so far, batch by batch in index order (the same for any thread count).
+  const std::vector<EvaluationFault>& faults() const { return m_faults; }
 
  private:
   struct Workspace {
@@ -51,9 +74,17 @@ class GnpEvaluator {
     long steps = 0;
   };
   double run(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index);
+  /// run() with the guard: a PhysicsFault skips the job (kSkippedFitness) and is noted in its slot.
+  double guardedRun(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation,
+                    std::uint64_t index, std::size_t job);
+  /// Move the batch's noted faults into m_faults, in job order.
+  void collectFaults(std::uint64_t generation, bool hillClimbing);
 
   Problem m_problem;
   std::vector<Workspace> m_workspaces;
+  long m_restoredSteps = 0;
+  std::vector<std::string> m_jobFaults;  ///< per job of the current batch: its fault, or empty
+  std::vector<EvaluationFault> m_faults;
 };
 
 }  // namespace gnplab::evolution

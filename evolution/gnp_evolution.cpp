@@ -40,6 +40,7 @@ std::vector<std::size_t> GnpEvolution::ranking() const {
 GenerationStats GnpEvolution::runGeneration() {
   const auto t0 = std::chrono::steady_clock::now();
   ++m_generation;
+  const std::size_t faultsBefore = m_evaluator.faults().size();
   m_known.resize(m_population.size(), false);
   m_next.resize(m_population.size(), 0.0);
   m_evaluator.evaluate(m_population, m_next, m_seed, static_cast<std::uint64_t>(m_generation), &m_known);
@@ -65,12 +66,54 @@ GenerationStats GnpEvolution::runGeneration() {
   for (std::size_t k = 0; k < stats.top.size(); ++k) {
     stats.top[k] = k < order.size() ? m_fitness[order[k]] : std::numeric_limits<double>::quiet_NaN();
   }
-  stats.best = *std::max_element(m_fitness.begin(), m_fitness.end());
-  stats.worst = *std::min_element(m_fitness.begin(), m_fitness.end());
-  stats.mean = std::accumulate(m_fitness.begin(), m_fitness.end(), 0.0) / static_cast<double>(m_fitness.size());
+  // best, mean, worst over those the guard did not skip.
+  double sum = 0.0;
+  long counted = 0;
+  stats.best = -std::numeric_limits<double>::infinity();
+  stats.worst = std::numeric_limits<double>::infinity();
+  for (double f : m_fitness) {
+    if (f == kSkippedFitness) continue;
+    stats.best = std::max(stats.best, f);
+    stats.worst = std::min(stats.worst, f);
+    sum += f;
+    ++counted;
+  }
+  if (counted == 0) stats.best = stats.worst = kSkippedFitness;
+  stats.mean = counted > 0 ? sum / static_cast<double>(counted) : kSkippedFitness;
+  stats.skipped = static_cast<long>(m_evaluator.faults().size() - faultsBefore);
   if (!done()) breed();
   stats.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return stats;
+}
+
+EvolutionState GnpEvolution::state() const {
+  if (m_generation < 1 || done()) throw std::logic_error("an evolution has a state to resume from only between generations");
+  return {m_generation, m_population, m_known, m_next};
+}
+
+void GnpEvolution::restore(EvolutionState state) {
+  const auto n = static_cast<std::size_t>(m_config.populationSize());
+  if (state.generation < 1 || state.generation >= m_config.generations) {
+    throw std::invalid_argument("the checkpoint is after generation " + std::to_string(state.generation) + " of a run of " +
+                                std::to_string(m_config.generations));
+  }
+  if (state.population.size() != n || state.known.size() != n || state.knownFitness.size() != n) {
+    throw std::invalid_argument("the checkpoint holds " + std::to_string(state.population.size()) + " individuals; the population has " +
+                                std::to_string(n));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      gnp::checkIndividual(state.population[i], *m_library);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("individual " + std::to_string(i) + " of the checkpoint: " + e.what());
+    }
+  }
+  m_generation = state.generation;
+  m_population = std::move(state.population);
+  m_known = std::move(state.known);
+  m_next = std::move(state.knownFitness);
+  m_evaluated.clear();
+  m_fitness.clear();
 }
 
 void GnpEvolution::breed() {

@@ -45,7 +45,20 @@ struct GenerationStats {
   double bestBeforeHillClimbing = 0.0;  ///< the best as evaluated, before this generation's hill climbing
   long hillClimbEvaluations = 0;  ///< candidates simulated
   long hillClimbSkipped = 0;      ///< candidates not simulated (their connection was never read)
+  /// Evaluations the physics guard stopped this generation (individuals and hill-climbing
+  /// candidates; GnpEvaluator::faults() says which and why). best, mean and worst are over
+  /// the others: a skipped individual has kSkippedFitness and never wins a tournament.
+  long skipped = 0;
   double wallTimeS = 0.0;  ///< of this generation
+};
+
+/// Everything a run needs to go on after generation `generation` as if it had never stopped:
+/// breeding and evaluation draw from (seed, generation) only, so this and the scenario are all.
+struct EvolutionState {
+  int generation = 0;                       ///< generations done
+  std::vector<gnp::Individual> population;  ///< bred from it, to be evaluated next
+  std::vector<bool> known;                  ///< per individual: a kept elite whose fitness is known
+  std::vector<double> knownFitness;         ///< those fitness values (others 0)
 };
 
 class GnpEvolution {
@@ -64,6 +77,14 @@ class GnpEvolution {
   const std::vector<double>& fitness() const { return m_fitness; }
   /// Indices of the evaluated population from the fittest down (ties: lower index first).
   std::vector<std::size_t> ranking() const;
+
+  /// The state to resume from; only between generations of an unfinished run (!done(), at
+  /// least one generation run).
+  EvolutionState state() const;
+  /// Continue from `state` (of a run with the same configuration, library and seed); throws
+  /// std::invalid_argument when it does not fit them. The evaluated population and fitness
+  /// stay empty until the next generation runs.
+  void restore(EvolutionState state);
 
  private:
   void breed();

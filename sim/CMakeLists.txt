@@ -5,6 +5,7 @@ add_library(gnplab_sim
   environment.cpp
   kinematic_world.cpp
   metrics.cpp
+  physics_guard.cpp
   sensors.cpp
   trace.cpp
   trace_deviation.cpp

@@ -1,11 +1,12 @@
 #pragma once
-/// The episode loop: sense → act → step → reward → terminate? → record. A template over the
+/// The episode loop: sense → act → step → guard → reward → terminate? → record. A template over the
 /// agent and the sink, so a concrete controller is called without a virtual dispatch and
 /// nothing here allocates.
 #include <utility>
 
 #include "sim/ball_placement.hpp"
 #include "sim/observation.hpp"
+#include "sim/physics_guard.hpp"
 #include "sim/reward.hpp"
 #include "sim/sensors.hpp"
 #include "sim/termination.hpp"
@@ -36,7 +37,7 @@ struct EpisodeEnd {
 /// Transition&)` after every step: the step where the rule fires is `terminated`, the last
 /// step of the limit `truncated`. Sink: callable with a StepView. After the sink, the ball
 /// placement rule may put the ball somewhere new (drawing from `rng`); the agent then acts on
-/// what it observes there.
+/// what it observes there. Throws PhysicsFault at the step the world's state goes wrong.
 template <class Agent, class Sink>
 EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFunction& reward, const TerminationRule& termination,
                       const BallPlacementRule& placement, Rng& rng, Sink&& sink) {
@@ -44,6 +45,7 @@ EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFuncti
   for (long t = 0; t < steps; ++t) {
     const WheelCommand command = agent.act(before);
     world.step(command);
+    checkPhysics(world.state(), world.field());  // a NaN or a body off the pitch stops here, at its step
     const Observation after = observe(world.state(), world.field());
     const double r = reward(before, after);
     const bool terminated = termination(after);

@@ -5,6 +5,7 @@ add_executable(gnplab_tests
   sim/calibration_test.cpp
   sim/contact_invariants_test.cpp
   sim/metrics_test.cpp
+  sim/physics_guard_test.cpp
   sim/reward_test.cpp
   sim/sensors_test.cpp
   sim/trace_test.cpp
@@ -25,6 +26,7 @@ add_executable(gnplab_tests
   render/plot_test.cpp
   render/png_test.cpp
   render/trace_image_test.cpp
+  tools/checkpoint_test.cpp
   tools/cli_test.cpp
   tools/compare_test.cpp
   tools/fuzzy_config_test.cpp

@@ -2,6 +2,7 @@
 # registry and the artefact files. The CLI, the tests and later bindings load scenarios here.
 add_library(gnplab_scenario
   scenario/atomic_file.cpp
+  scenario/checkpoint_file.cpp
   scenario/config_node.cpp
   scenario/controller_registry.cpp
   scenario/fuzzy_config.cpp
@@ -39,5 +40,6 @@ add_executable(gnplab
   gnplab/cmd_run.cpp
   gnplab/cmd_sweep.cpp
   gnplab/cmd_validate.cpp
+  gnplab/stop_signals.cpp
 )
 target_link_libraries(gnplab PRIVATE gnplab_cli CLI11::CLI11 gnplab_warnings)

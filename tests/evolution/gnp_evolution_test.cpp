@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "evolution/gnp_operators.hpp"
+#include "tests/support/faulty_world.hpp"
 
 namespace gnplab::evolution {
 
@@ -35,6 +36,17 @@ Problem pursuitProblem() {
   p.task.reward.kind = RewardKind::GnpBallPursuit;
   p.task.termination.any = {{TerminationKind::BallReached, kReachDistanceCm}, {TerminationKind::TooFarFromBall, kTooFarFromBallCm}};
   return p;
+}
+
+/// A short run: two elites, tournaments of 4.
+EvolutionConfig smallRun(int generations, int mutants, int crossovers) {
+  EvolutionConfig config;
+  config.generations = generations;
+  config.elites = 2;
+  config.mutants = mutants;
+  config.crossovers = crossovers;
+  config.tournament = 4;
+  return config;
 }
 
 }  // namespace
@@ -117,12 +129,7 @@ TEST(Reward, PseudoCode8RewardsAShrinkingAngleAndReachingTheBall) {
 
 TEST(GnpEvolution, ARunIsTheSameOnOneAndTwoThreadsAndImproves) {
   const auto lib = pursuitLibrary(2);
-  EvolutionConfig config;
-  config.generations = 8;
-  config.elites = 2;
-  config.mutants = 14;
-  config.crossovers = 8;
-  config.tournament = 4;
+  const EvolutionConfig config = smallRun(8, 14, 8);
   const auto run = [&](int threads) {
     gnp::GnpConfig prototype{lib, {}, {}, 6.8};
     GnpEvaluator evaluator(pursuitProblem(), prototype, threads);
@@ -141,6 +148,52 @@ TEST(GnpEvolution, ARunIsTheSameOnOneAndTwoThreadsAndImproves) {
   }
   EXPECT_EQ(popOne, popTwo) << "connections and learned values alike";
   EXPECT_GT(one.back().mean, one.front().mean) << "selection raises the mean";
+}
+
+// An individual whose episode breaks the physics guard is skipped with the worst fitness, said
+// with its generation, index, environment and step, and the run goes on; which ones are
+// skipped does not depend on the thread count.
+TEST(GnpEvolution, IndividualsThatBreakThePhysicsAreSkippedWithTheWorstFitness) {
+  const auto lib = pursuitLibrary(2);
+  const EvolutionConfig config = smallRun(3, 24, 14);
+  const auto tunnelling = [](const WorldConfig& c) -> std::unique_ptr<World> {
+    return std::make_unique<test::TunnellingWorld>(makeWorld(c), 130.0);  // the ball is at y = 150
+  };
+  const auto run = [&](int threads) {
+    gnp::GnpConfig prototype{lib, {}, {}, 6.8};
+    GnpEvaluator evaluator(pursuitProblem(), prototype, threads, tunnelling);
+    GnpEvolution evolution(config, lib, evaluator, 42);
+    std::vector<GenerationStats> history;
+    std::vector<std::vector<double>> fitness;
+    while (!evolution.done()) {
+      history.push_back(evolution.runGeneration());
+      fitness.push_back(evolution.fitness());
+    }
+    return std::make_tuple(history, fitness, evaluator.faults());
+  };
+  const auto [stats, fitness, faults] = run(2);
+  const auto [stats1, fitness1, faults1] = run(1);
+  long skipped = 0;
+  for (std::size_t g = 0; g < stats.size(); ++g) {
+    const long here = std::count(fitness[g].begin(), fitness[g].end(), kSkippedFitness);
+    EXPECT_GT(here, 0) << "generation " << g + 1 << ": some individuals reach the ball's side";
+    EXPECT_LT(here, config.populationSize()) << "generation " << g + 1;
+    EXPECT_EQ(stats[g].skipped, here);
+    EXPECT_TRUE(std::isfinite(stats[g].worst) && std::isfinite(stats[g].mean)) << "the figures are of the others";
+    EXPECT_GT(stats[g].worst, kSkippedFitness);
+    skipped += here;
+    EXPECT_EQ(fitness[g], fitness1[g]) << "generation " << g + 1;
+  }
+  ASSERT_EQ(static_cast<long>(faults.size()), skipped);
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    EXPECT_EQ(faults[i].generation, faults1[i].generation);
+    EXPECT_EQ(faults[i].index, faults1[i].index);
+    EXPECT_EQ(faults[i].message, faults1[i].message);
+    EXPECT_EQ(fitness[faults[i].generation - 1][faults[i].index], kSkippedFitness);
+    EXPECT_EQ(faults[i].message.rfind("environment 'start': physics fault at step ", 0), 0u) << faults[i].message;
+    EXPECT_NE(faults[i].message.find(", 182.5) is outside the 220 x 180 cm pitch; state: robot at ("), std::string::npos)
+        << faults[i].message;
+  }
 }
 
 }  // namespace gnplab::evolution

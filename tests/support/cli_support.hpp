@@ -39,6 +39,28 @@ inline Result runGnplab(const std::string& args, int timeoutS = 120) {
   return r;
 }
 
+/// Start `gnplab ARGS...` in the background, its stdout and stderr into `log`, with the
+/// environment variable `env` ("NAME=value") set when given; returns its PID.
+inline pid_t spawnGnplab(const std::vector<std::string>& args, const fs::path& log, const std::string& env = "") {
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  std::FILE* out = std::freopen(log.c_str(), "w", stdout);
+  if (out == nullptr || ::dup2(::fileno(stdout), 2) < 0) ::_exit(127);
+  if (!env.empty()) ::putenv(const_cast<char*>(env.c_str()));
+  std::vector<char*> argv{const_cast<char*>(GNPLAB_EXE)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  ::execv(GNPLAB_EXE, argv.data());
+  ::_exit(127);
+}
+
+/// Wait for a spawned gnplab: its exit status, or -signal if a signal ended it.
+inline int waitGnplab(pid_t pid) {
+  int raw = 0;
+  if (::waitpid(pid, &raw, 0) != pid) return -1000;
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : WIFSIGNALED(raw) ? -WTERMSIG(raw) : -1000;
+}
+
 inline Image readPng(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

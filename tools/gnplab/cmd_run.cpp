@@ -1,4 +1,4 @@
-/// gnplab run SCENARIO.yaml --out DIR
+/// gnplab run SCENARIO.yaml --out DIR, gnplab run --resume DIR
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -12,15 +12,21 @@
 #include "tools/gnplab/pictures.hpp"
 #include "tools/gnplab/evolution_run.hpp"
 #include "tools/gnplab/run_scenario.hpp"
+#include "tools/gnplab/stop_signals.hpp"
+#include "tools/scenario/checkpoint_file.hpp"
 #include "tools/scenario/output_folder.hpp"
 
 namespace gnplab::cli {
 
 namespace {
 
+constexpr int kDefaultCheckpointEvery = 5;  ///< [ours] generations between checkpoints: results never depend on it
+
 struct RunOptions {
   std::string scenario;
   std::filesystem::path out;
+  std::filesystem::path resume;  ///< the output folder of an interrupted run to go on with
+  int checkpointEvery = kDefaultCheckpointEvery;
   std::optional<std::uint64_t> seed;
   std::optional<std::string> backend;
   std::optional<long> steps;
@@ -48,43 +54,109 @@ class LineLog {
   int m_fd;
 };
 
-int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& recording, bool quiet) {
+/// The exit status of a run stopped by a signal: 128 + its number, as the shell reports one.
+int interruptedStatus() { return 128 + StopSignals::signal(); }
+
+int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& recording, const RunOptions& o,
+           const Checkpoint* resumeFrom) {
+  const bool quiet = o.quiet;
   const EvolutionSettings& e = *scenario.evolution;
   const int generations = e.generation.generations;
+  const std::filesystem::path checkpoint = checkpointPathFor(folder.target());
   if (!quiet) {
     std::cerr << "gnplab: evolving " << scenario.name << " (" << backendName(scenario.world.backend) << ", "
               << scenario.controller.gnp->library->size() << " nodes, population " << e.generation.populationSize() << ", "
               << generations << " generations, " << scenario.task.environments.size() << " environment(s), seed " << scenario.seed
               << "); generations.csv grows in " << folder.staging().string() << '\n';
+    if (resumeFrom) {
+      std::cerr << "gnplab: resuming after generation " << resumeFrom->state.generation << " from " << checkpoint.string() << '\n';
+    }
   }
   LineLog log(folder.staging() / "generations.csv");
   log.append(std::string(kGenerationsCsvHeader) + "\n");
+  if (resumeFrom) {
+    for (const evolution::GenerationStats& g : resumeFrom->generations) log.append(generationCsvLine(g));
+  }
   const bool terminal = !quiet && ::isatty(2);
-  double elapsed = 0.0;
-  const EvolutionResult result = runEvolution(scenario, recording, [&](const evolution::GenerationStats& g) {
-    log.append(generationCsvLine(g));
-    elapsed += g.wallTimeS;
-    if (quiet) return;
-    const double rate = elapsed > 0 ? g.generation / elapsed : 0.0;
-    std::fprintf(stderr, "%sgnplab: generation %d/%d  best %.2f  mean %.2f  (%.1f gen/s, ETA %.0f s)%s", terminal ? "\r" : "",
-                 g.generation, generations, g.best, g.mean, rate, rate > 0 ? (generations - g.generation) / rate : 0.0,
-                 terminal ? "   " : "\n");
-  });
+  double elapsed = resumeFrom ? resumeFrom->wallTimeS : 0.0;
+  EvolutionControl control;
+  control.resumeFrom = resumeFrom;
+  control.checkpointEvery = o.checkpointEvery;
+  control.writeCheckpoint = [&](const Checkpoint& c) { writeFileAtomically(checkpoint, checkpointYaml(c)); };
+  control.stopRequested = &StopSignals::requested;
+  const EvolutionResult result = runEvolution(
+      scenario, recording,
+      [&](const evolution::GenerationStats& g) {
+        log.append(generationCsvLine(g));
+        elapsed += g.wallTimeS;
+        if (quiet) return;
+        const double rate = elapsed > 0 ? g.generation / elapsed : 0.0;
+        std::fprintf(stderr, "%sgnplab: generation %d/%d  best %.2f  mean %.2f  (%.1f gen/s, ETA %.0f s)%s", terminal ? "\r" : "",
+                     g.generation, generations, g.best, g.mean, rate, rate > 0 ? (generations - g.generation) / rate : 0.0,
+                     terminal ? "   " : "\n");
+        if (g.skipped > 0) {
+          std::fprintf(stderr, "%sgnplab: generation %d: %ld evaluation(s) skipped by the physics guard (see summary.json)\n",
+                       terminal ? "\n" : "", g.generation, g.skipped);
+        }
+      },
+      control);
   if (terminal) std::fprintf(stderr, "\n");
+  if (!quiet) {
+    for (std::size_t i = 0; i < std::min<std::size_t>(result.faults.size(), 3); ++i) {
+      const evolution::EvaluationFault& f = result.faults[i];
+      std::fprintf(stderr, "gnplab: skipped generation %llu, %s %zu: %s\n", static_cast<unsigned long long>(f.generation),
+                   f.hillClimbing ? "hill-climbing candidate" : "individual", f.index, f.message.c_str());
+    }
+  }
   auto written = writeEvolutionOutputs(scenario, result, folder.staging());
   written.push_back(folder.staging() / "generations.csv");
-  const int status = drawPicturesAfterNumbers([&] { return writeEvolutionPictures(scenario, result, folder.staging()); },
-                                              folder.target(), written);
+  int status = drawPicturesAfterNumbers([&] { return writeEvolutionPictures(scenario, result, folder.staging()); },
+                                        folder.target(), written);
   written = folder.commit(written);
+  if (result.interrupted) {
+    std::fprintf(stderr, "gnplab: interrupted by %s after generation %zu of %d: %s holds what was done; go on with: gnplab run "
+                 "--resume %s\n", StopSignals::signalName(StopSignals::signal()), result.generations.size(), generations,
+                 folder.target().c_str(), folder.target().c_str());
+    return interruptedStatus();
+  }
+  std::error_code ignored;
+  std::filesystem::remove(checkpoint, ignored);  // the run is complete: nothing to resume
   if (!quiet) {
     const TestedIndividual& c = result.tested.front();
     std::fprintf(stderr, "gnplab: %d generations in %.2f s (%.1f gen/s, %ld world steps, %d threads); chosen: individual %zu "
                  "(fitness rank %d of the %zu re-tested) with test |angle| %.1f deg, desired speed %.2f\n",
                  generations, result.evolutionWallTimeS, generations / std::max(result.evolutionWallTimeS, 1e-9), result.worldSteps,
                  result.threads, c.index, c.fitnessRank, result.tested.size(), c.test[kBallAngleMetric], c.test[kDesiredSpeedMetric]);
+    if (!result.faults.empty()) std::fprintf(stderr, "gnplab: %zu evaluation(s) skipped by the physics guard\n", result.faults.size());
     for (const auto& path : written) std::cout << path.string() << '\n';
   }
   return status;
+}
+
+/// The scenario of `gnplab run --resume DIR`: the checkpoint's, checked against SCENARIO when
+/// that is given too.
+Scenario resumedScenario(const RunOptions& o, const Checkpoint& c, const std::string& checkpointPath, const ScenarioOverrides& overrides) {
+  if (overrides.seed || overrides.backend || overrides.steps) {
+    throw UsageError("--seed, --backend and --steps cannot change a run being resumed (" + checkpointPath + ")");
+  }
+  ScenarioOverrides threadsOnly;
+  threadsOnly.threads = overrides.threads;
+  Scenario s = parseScenario(c.scenarioYaml, checkpointPath + " (scenario)", threadsOnly);
+  if (!o.scenario.empty()) {
+    // Compared as resolved under one name and one thread count (neither changes a result).
+    ScenarioOverrides same;
+    same.threads = 1;
+    const Scenario given = loadScenario(o.scenario, {});
+    if (parseScenario(given.resolvedYaml, o.scenario, same).resolvedYaml != parseScenario(c.scenarioYaml, o.scenario, same).resolvedYaml) {
+      throw ConfigError(o.scenario + ": error: this is not the scenario the run in " + o.resume.string() +
+                        " was started with (" + c.scenarioSource + " as it was then); resume without naming a scenario, "
+                        "or start a new run into another folder");
+    }
+  }
+  if (!s.evolution) throw ConfigError(checkpointPath + ": error: the checkpoint's scenario does not evolve");
+  s.sourcePath = c.scenarioSource;
+  s.resolvedYaml = c.scenarioYaml;  // the outputs are those of the run that was started
+  return s;
 }
 
 int run(const RunOptions& o) {
@@ -93,15 +165,42 @@ int run(const RunOptions& o) {
   overrides.steps = o.steps;
   overrides.threads = o.threads;
   if (o.backend) overrides.backend = parseBackend(*o.backend);
-  const Scenario scenario = loadScenario(o.scenario, overrides);  // nothing is written before this succeeds
+  // Nothing is written before the scenario (or the checkpoint) has been read and checked.
+  std::optional<Checkpoint> checkpoint;
+  const std::filesystem::path out = o.out.empty() ? o.resume : o.out;
+  if (!o.resume.empty()) {
+    const std::string path = checkpointPathFor(o.resume).string();
+    if (!std::filesystem::exists(path)) {
+      throw ConfigError(path + ": error: no checkpoint to resume from (a run into " + o.resume.string() +
+                        " that was interrupted leaves one; a completed run removes it)");
+    }
+    checkpoint = readCheckpoint(path);
+    if (!o.out.empty() && checkpointPathFor(o.out) != checkpointPathFor(o.resume)) {
+      throw UsageError("--out must be the folder being resumed (" + o.resume.string() + ") or left out");
+    }
+  } else if (o.scenario.empty()) {
+    throw UsageError("name a scenario file, or --resume DIR to go on with an interrupted run");
+  } else if (o.out.empty()) {
+    throw UsageError("--out DIR is required");
+  }
+  const Scenario scenario = checkpoint ? resumedScenario(o, *checkpoint, checkpointPathFor(o.resume).string(), overrides)
+                                       : loadScenario(o.scenario, overrides);
   if (!o.quiet) {
     for (const std::string& w : scenario.warnings) std::cerr << w << '\n';
   }
-  OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
+  OutputFolder folder(out);  // refuses a folder it may not replace before anything runs
+  StopSignals stopSignals;   // from here on SIGINT and SIGTERM stop cleanly
   RunRecording recording;
   recording.keepTraces = scenario.output.tracePng;
   if (scenario.output.traceCsv) recording.traceFolder = folder.staging();
-  if (scenario.evolution) return evolve(scenario, folder, recording, o.quiet);
+  recording.stopRequested = &StopSignals::requested;
+  if (scenario.evolution) {
+    if (!checkpoint) {
+      std::error_code ignored;
+      std::filesystem::remove(checkpointPathFor(folder.target()), ignored);  // a new run: an old checkpoint no longer applies
+    }
+    return evolve(scenario, folder, recording, o, checkpoint ? &*checkpoint : nullptr);
+  }
   if (!o.quiet) {
     std::cerr << "gnplab: running " << scenario.name << " (" << backendName(scenario.world.backend) << ", "
               << scenario.controller.type << ", " << scenario.task.environments.size() << " environment(s), "
@@ -113,6 +212,12 @@ int run(const RunOptions& o) {
   const int status =
       drawPicturesAfterNumbers([&] { return writeRunPictures(scenario, result, folder.staging()); }, o.out, written);
   written = folder.commit(written);
+  if (result.interrupted) {
+    std::fprintf(stderr, "gnplab: interrupted by %s after %zu training episode(s): %s holds them and the tests (summary.json: "
+                 "\"interrupted\": true)\n", StopSignals::signalName(StopSignals::signal()),
+                 result.episodes.size() - scenario.task.testEnvironments.size(), folder.target().c_str());
+    return interruptedStatus();
+  }
   if (!o.quiet) {
     const MetricValues m = result.meanTotal(false);
     std::fprintf(stderr, "gnplab: %ld steps in %.3f s (%.0f steps/s):", result.steps(), result.wallTimeS,
@@ -131,8 +236,16 @@ int run(const RunOptions& o) {
 void addRunCommand(CLI::App& app, int& status) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "run a scenario and write its numbers and pictures into DIR");
-  cmd->add_option("scenario", options->scenario, "the scenario file")->required();
-  cmd->add_option("--out", options->out, "output folder (created if needed)")->required();
+  cmd->add_option("scenario", options->scenario, "the scenario file (optional with --resume)");
+  cmd->add_option("--out", options->out, "output folder (created if needed); with --resume, the folder resumed");
+  cmd->add_option("--resume", options->resume,
+                  "go on with the interrupted evolution whose output folder is DIR, from its checkpoint DIR.checkpoint.yaml")
+      ->type_name("DIR");
+  cmd->add_option("--checkpoint-every", options->checkpointEvery,
+                  "an evolution writes DIR.checkpoint.yaml after every N generations (0: only when stopped; results do not "
+                  "depend on it)")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
   cmd->add_option("--seed", options->seed, "override run.seed");
   cmd->add_option("--backend", options->backend, "override world.backend")->check(CLI::IsMember({"kinematic", "box2d"}));
   cmd->add_option("--steps", options->steps, "override run.steps and every environment's steps")
@@ -157,7 +270,14 @@ DIR is replaced as a whole: the outputs are written into a staging folder beside
 into place at the end, so DIR holds one run's complete outputs, never a mixture, and a failed
 or interrupted run leaves the earlier outputs as they were. DIR must be new, empty, or an
 earlier gnplab output folder. If the pictures cannot be drawn, the numeric outputs are still
-written, the error is reported and the exit status is 1.)");
+written, the error is reported and the exit status is 1.
+An evolution writes a checkpoint, DIR.checkpoint.yaml, every --checkpoint-every generations
+(atomically: a killed run leaves the previous one whole). SIGINT or SIGTERM stops a run cleanly
+after the current generation (or training episode): it writes the checkpoint and DIR with
+what was done (summary.json says "interrupted": true) and exits with 128 + the signal number;
+a second signal ends it at once. `gnplab run --resume DIR` goes on from the checkpoint and
+ends exactly as the uninterrupted run would have (all but the wall times); a completed run
+removes its checkpoint.)");
   cmd->callback([options, &status] { status = run(*options); });
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "controllers/gnp/dot.hpp"
@@ -32,7 +33,8 @@ double choiceScore(ChoiceMeasure measure, const MetricValues& test) {
   return 0.0;
 }
 
-EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recording, const GenerationCallback& onGeneration) {
+EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recording, const GenerationCallback& onGeneration,
+                             const EvolutionControl& control) {
   const EvolutionSettings& settings = *scenario.evolution;
   const gnp::GnpConfig& prototype = *scenario.controller.gnp;
   evolution::Problem problem{scenario.world, scenario.task, settings.fitness};
@@ -40,13 +42,40 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
   evolution::GnpEvolution evolution(settings.generation, prototype.library, evaluator, scenario.seed);
   EvolutionResult result;
   result.threads = evaluator.threads();
+  double before = 0.0;  // evolving time before the resume
+  std::vector<evolution::EvaluationFault> earlierFaults;
+  if (const Checkpoint* c = control.resumeFrom) {
+    evolution.restore(c->state);
+    evaluator.restoreWorldSteps(c->worldSteps);
+    result.generations = c->generations;
+    earlierFaults = c->faults;
+    before = c->wallTimeS;
+  }
   const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const auto allFaults = [&] {
+    std::vector<evolution::EvaluationFault> all = earlierFaults;
+    all.insert(all.end(), evaluator.faults().begin(), evaluator.faults().end());
+    return all;
+  };
   while (!evolution.done()) {
     result.generations.push_back(evolution.runGeneration());
     if (onGeneration) onGeneration(result.generations.back());
+    const bool stop = control.stopRequested && control.stopRequested();
+    const int g = evolution.generation();
+    if (control.writeCheckpoint && !evolution.done() &&
+        (stop || (control.checkpointEvery > 0 && g % control.checkpointEvery == 0))) {
+      control.writeCheckpoint(Checkpoint{scenario.sourcePath, scenario.resolvedYaml, evolution.state(), result.generations,
+                                         allFaults(), evaluator.worldSteps(), elapsed()});
+    }
+    if (stop && !evolution.done()) {
+      result.interrupted = true;
+      break;
+    }
   }
-  result.evolutionWallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.evolutionWallTimeS = elapsed();
   result.worldSteps = evaluator.worldSteps();
+  result.faults = allFaults();
 
   // Re-test the fittest on the held-out tests, all on the same episode seeds, and rank them by
   // the measurement (ties: the fitter first).
@@ -61,13 +90,22 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
     t.fitness = evolution.fitness()[t.index];
     t.individual = evolution.population()[t.index];
     gnp::GnpController controller = controllerFor(scenario, t.individual);
-    t.test = runController(scenario, controller, measureOnly, false).meanTotal(true);
-    t.score = choiceScore(settings.choose, t.test);
+    try {
+      t.test = runController(scenario, controller, measureOnly, false).meanTotal(true);
+      t.score = choiceScore(settings.choose, t.test);
+    } catch (const PhysicsFault& fault) {  // never chosen; reported with the evolution's skips
+      t.test.fill(std::numeric_limits<double>::quiet_NaN());
+      t.score = evolution::kSkippedFitness;
+      result.faults.push_back({static_cast<std::uint64_t>(evolution.generation()), t.index, false,
+                               std::string("re-testing: ") + fault.what()});
+    }
   }
   std::stable_sort(result.tested.begin(), result.tested.end(),
                    [](const TestedIndividual& a, const TestedIndividual& b) { return a.score > b.score; });
   gnp::GnpController chosen = controllerFor(scenario, result.tested.front().individual);
-  result.chosenRun = runController(scenario, chosen, recording, true);
+  RunRecording chosenRecording = recording;
+  chosenRecording.stopRequested = {};  // the chosen individual's run is part of what was done
+  result.chosenRun = runController(scenario, chosen, chosenRecording, true);
   return result;
 }
 
@@ -99,7 +137,7 @@ std::string generationCsvLine(const evolution::GenerationStats& s) {
   std::string line = std::to_string(s.generation);
   for (double v : {s.best, s.mean, s.worst, s.top[1], s.top[2], s.bestBeforeHillClimbing}) appendCsvNumber(line, v);
   line += s.hillClimbed ? ",yes," : ",no,";
-  line += std::to_string(s.hillClimbEvaluations) + "," + std::to_string(s.hillClimbSkipped);
+  line += std::to_string(s.hillClimbEvaluations) + "," + std::to_string(s.hillClimbSkipped) + "," + std::to_string(s.skipped);
   appendCsvNumber(line, s.wallTimeS);
   return line + "\n";
 }
@@ -144,6 +182,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+constexpr std::size_t kFaultsListed = 20;  ///< summary.json lists the first skipped evaluations (all are counted)
+
 std::string individualTitle(const Scenario& scenario, const TestedIndividual& t) {
   return scenario.name + " | chosen individual " + std::to_string(t.index) + " (fitness rank " + std::to_string(t.fitnessRank) +
          ", fitness " + numberText(std::round(t.fitness * 100) / 100) + ")";
@@ -169,7 +209,16 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
   Json j = summaryJsonHead(scenario);
   j["seed"] = scenario.seed;
   const EvolutionSettings& e = *scenario.evolution;
+  Json faults = Json::array();
+  for (const evolution::EvaluationFault& f : result.faults) {
+    if (faults.size() == kFaultsListed) break;
+    faults.push_back({{"generation", f.generation}, {"index", f.index}, {"hill_climbing", f.hillClimbing}, {"message", f.message}});
+  }
   j["evolution"] = {{"generations", e.generation.generations},
+                    {"generations_done", result.generations.size()},
+                    {"interrupted", result.interrupted},
+                    {"skipped_evaluations", result.faults.size()},
+                    {"skipped_listed", std::move(faults)},
                     {"population", e.generation.populationSize()},
                     {"threads", result.threads},
                     {"wall_time_s", result.evolutionWallTimeS},

@@ -12,6 +12,7 @@
 #include "controllers/gnp/individual.hpp"
 #include "evolution/gnp_evolution.hpp"
 #include "tools/gnplab/run_scenario.hpp"
+#include "tools/scenario/checkpoint_file.hpp"
 
 namespace gnplab {
 
@@ -32,14 +33,28 @@ struct EvolutionResult {
   double evolutionWallTimeS = 0.0;
   long worldSteps = 0;                   ///< simulated during evolution
   int threads = 1;
+  std::vector<evolution::EvaluationFault> faults;  ///< evaluations the physics guard stopped (skipped)
+  bool interrupted = false;  ///< stopped on request before its last generation (generations.size() were run)
 };
 
 /// Called after every generation (progress, generations.csv).
 using GenerationCallback = std::function<void(const evolution::GenerationStats&)>;
 
+/// What drives an evolution besides its progress: checkpoints, a resume, a stop.
+struct EvolutionControl {
+  int checkpointEvery = 0;  ///< write a checkpoint after every this many generations (0: never)
+  std::function<void(const Checkpoint&)> writeCheckpoint;  ///< writes one (atomically)
+  const Checkpoint* resumeFrom = nullptr;  ///< go on from here (a checkpoint of this scenario)
+  /// Asked after every generation; true ends the evolution there (a checkpoint is written
+  /// first), and the fittest so far are re-tested and the chosen one run as usual.
+  std::function<bool()> stopRequested;
+};
+
 /// Evolve, re-test, choose, and run the chosen individual with `recording` (its traces and
-/// node logs stream into recording.traceFolder).
-EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recording, const GenerationCallback& onGeneration);
+/// node logs stream into recording.traceFolder). Resumed, the result equals the uninterrupted
+/// run's in everything but the wall times.
+EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recording, const GenerationCallback& onGeneration,
+                             const EvolutionControl& control = {});
 
 /// The controller `gnplab run` runs the scenario's environments with: a fresh one of the
 /// scenario's type or, for a scenario that evolves, the individual evolved and chosen as
@@ -77,7 +92,7 @@ std::string testedIndividualsCsv(const EvolutionResult& result);
 std::string generationCsvLine(const evolution::GenerationStats& stats);
 inline constexpr std::string_view kGenerationsCsvHeader =
     "generation,best,mean,worst,second,third,best_before_hill_climbing,hill_climbed,hill_climb_evaluations,hill_climb_skipped,"
-    "wall_time_s";
+    "skipped,wall_time_s";
 
 /// Write what the run leaves besides the streamed files: scenario.resolved.yaml,
 /// individual.yaml/.dot, tested_individuals.csv, fitness.csv, summary.json.

@@ -1,5 +1,10 @@
 /// gnplab: the command line (CLI11). Every command lives in its own cmd_*.cpp.
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #include <iostream>
+#include <string_view>
 
 #include "render/render_error.hpp"
 #include "tools/gnplab/commands.hpp"
@@ -22,10 +27,39 @@ int drawPicturesAfterNumbers(const std::function<std::vector<std::filesystem::pa
   }
 }
 
+namespace {
+
+/// GNPLAB_CRASH_TEST=checkpoint-write:N kills the process with SIGKILL in the middle of its
+/// N-th checkpoint write (the temporary file cut to half its length, not yet renamed): the
+/// crash tests and tools/soak.sh check that such a run resumes to the uninterrupted result.
+long g_crashAtCheckpoint = 0;
+
+void crashInCheckpointWrite(const std::filesystem::path& temporary) {
+  if (temporary.filename().string().find(".checkpoint.yaml.") == std::string::npos || --g_crashAtCheckpoint != 0) return;
+  std::error_code ignored;
+  std::filesystem::resize_file(temporary, std::filesystem::file_size(temporary, ignored) / 2, ignored);
+  ::kill(::getpid(), SIGKILL);
+}
+
+void armCrashTest() {
+  const char* spec = std::getenv("GNPLAB_CRASH_TEST");
+  if (spec == nullptr) return;
+  constexpr std::string_view kKind = "checkpoint-write:";
+  const std::string_view s(spec);
+  if (s.rfind(kKind, 0) != 0 || (g_crashAtCheckpoint = std::atol(spec + kKind.size())) <= 0) {
+    std::cerr << "gnplab: error: GNPLAB_CRASH_TEST: expected checkpoint-write:N, got '" << s << "'\n";
+    std::exit(kExitUsage);
+  }
+  gnplab::setAtomicWriteHookForCrashTests(&crashInCheckpointWrite);
+}
+
+}  // namespace
+
 }  // namespace gnplab::cli
 
 int main(int argc, char** argv) {
   using namespace gnplab::cli;
+  armCrashTest();
   CLI::App app{"gnplab - Genetic Network Programming with Fuzzy-RL nodes for FIRA robot soccer", "gnplab"};
   app.set_version_flag("--version", "gnplab " + std::string(gnplab::kGnplabVersion));
   app.require_subcommand(1);

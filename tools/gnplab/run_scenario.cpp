@@ -130,6 +130,8 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
         ++out.partStepsByWall[static_cast<std::size_t>(part)][static_cast<std::size_t>(wall)];
       }
     });
+  } catch (const PhysicsFault& e) {  // keeps its type: an evolution skips such an individual
+    throw PhysicsFault(e.step(), (test ? "test environment '" : "environment '") + env.name + "': " + e.what());
   } catch (const std::exception& e) {
     throw std::runtime_error((test ? "test environment '" : "environment '") + env.name + "', step " +
                              std::to_string(world.state().step) + ": " + e.what());
@@ -164,6 +166,10 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
   std::uint64_t index = training ? 0 : scenario.task.environments.size();
   const auto runAll = [&](const std::vector<Environment>& environments, bool test) {
     for (const Environment& env : environments) {
+      if (!test && recording.stopRequested && recording.stopRequested()) {
+        result.interrupted = true;
+        break;
+      }
       EpisodeFiles files;
       if (!recording.traceFolder.empty()) {
         const std::string name = traceFileName(scenario, env, test);
@@ -280,6 +286,7 @@ std::string summaryJson(const Scenario& scenario, const RunResult& result) {
   Json j = summaryJsonHead(scenario);
   j["reward"] = rewardName(scenario.task.reward.kind);
   j["seed"] = scenario.seed;
+  j["interrupted"] = result.interrupted;  // the training stopped early on SIGINT or SIGTERM
   j["steps"] = result.steps();
   j["wall_time_s"] = result.wallTimeS;
   j["steps_per_second"] = result.wallTimeS > 0 ? static_cast<double>(result.steps()) / result.wallTimeS : 0.0;

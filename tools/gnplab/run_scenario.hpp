@@ -2,6 +2,7 @@
 /// `gnplab run`: one scenario — its environments in order, then its held-out test
 /// environments — and the numbers and files it leaves.
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -34,6 +35,7 @@ struct RunResult {
   std::vector<std::filesystem::path> traceFiles;  ///< the trace CSV files streamed during the run
   double wallTimeS = 0.0;               ///< time of the episodes themselves, s
   double trainingWallTimeS = 0.0;       ///< the part of it spent on the training (non-test) episodes
+  bool interrupted = false;             ///< the training stopped on request before its last environment
 
   /// World steps simulated (in the training episodes only: `training`).
   long steps() const;
@@ -55,6 +57,9 @@ struct RunResult {
 struct RunRecording {
   bool keepTraces = true;              ///< each episode's (bounded) trace in EpisodeResult::trace
   std::filesystem::path traceFolder;   ///< stream every step of each episode as CSV into this folder
+  /// Asked before each training episode; true ends the training there (RunResult::interrupted)
+  /// and the run goes on with its tests.
+  std::function<bool()> stopRequested{};
 };
 
 /// Run the scenario on its backend with a fresh controller. Learning carries over from one

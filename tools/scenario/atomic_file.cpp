@@ -17,6 +17,8 @@ namespace {
 
 constexpr std::string_view kTemporaryKinds[] = {".tmp-", ".staging-", ".old-"};
 
+void (*g_crashTestHook)(const std::filesystem::path&) = nullptr;
+
 /// The PID at the end of a temporary name, or 0 if the name is not one.
 pid_t temporaryOwner(std::string_view name, std::string_view prefix) {
   if (!name.starts_with(prefix)) return 0;
@@ -58,6 +60,8 @@ void removeStaleTemporaries(const std::filesystem::path& dir, std::string_view p
   }
 }
 
+void setAtomicWriteHookForCrashTests(void (*hook)(const std::filesystem::path&)) { g_crashTestHook = hook; }
+
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   struct stat st {};
@@ -77,6 +81,7 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) fail("create a temporary file");
   const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  if (g_crashTestHook != nullptr && std::fflush(f) == 0) g_crashTestHook(tmp);
   const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
   if (std::fclose(f) != 0 || !written || !flushed) fail("write");
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("rename the temporary file into place");

@@ -19,6 +19,11 @@ class OutputRefused : public std::runtime_error {
 /// and OutputRefused when `path` exists and is not a regular file (a device, a folder, a FIFO).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
+/// Crash tests only: `hook` is called with the temporary file of every atomic write once its
+/// content is written and before it is renamed into place (gnplab's main sets one from
+/// GNPLAB_CRASH_TEST; see tools/gnplab/main.cpp). nullptr removes it.
+void setAtomicWriteHookForCrashTests(void (*hook)(const std::filesystem::path& temporary));
+
 /// "." + name: the hidden name temporaries are built from.
 std::string hiddenName(std::string_view name);
 

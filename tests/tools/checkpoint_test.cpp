@@ -1,0 +1,362 @@
+// Checkpoints and resume: the checkpoint file round-trips exactly and refuses what is not one;
+// an evolution stopped and resumed (in process, and as a `gnplab run` killed with SIGKILL
+// between checkpoints, killed inside a checkpoint write, or stopped with SIGTERM) ends exactly
+// as the uninterrupted run, in every output but the wall times.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <iostream>
+
+#include <chrono>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
+
+#include "tests/support/cli_support.hpp"
+#include "tools/gnplab/evolution_run.hpp"
+#include "tools/scenario/checkpoint_file.hpp"
+#include "tools/scenario/config_node.hpp"
+
+namespace gnplab {
+namespace {
+
+using namespace gnplab::test;
+
+const std::string kScenarios = GNPLAB_SOURCE_DIR "/scenarios/";
+
+/// A scenario's text with `key: value` replaced at its first occurrence.
+std::string withValue(std::string text, const std::string& key, const std::string& value) {
+  const std::size_t at = text.find(key + ": ");
+  EXPECT_NE(at, std::string::npos) << key;
+  const std::size_t from = at + key.size() + 2;
+  return text.replace(from, text.find('\n', from) - from, value);
+}
+
+/// Chapter 5's scenario cut to `generations` (hill climbing at 1, 6, ...), with `threads`.
+Scenario shortEvolution(int generations, int threads) {
+  const std::string text = withValue(readFile(kScenarios + "ch5_gnp_fuzzy_rl.yaml"), "  generations", std::to_string(generations));
+  ScenarioOverrides o;
+  o.threads = threads;
+  return parseScenario(text, kScenarios + "ch5_gnp_fuzzy_rl.yaml", o);
+}
+
+const RunRecording kNoFiles{.keepTraces = false, .traceFolder = {}};
+
+/// Everything of two generations' figures but their wall time.
+void expectSameGeneration(const evolution::GenerationStats& a, const evolution::GenerationStats& b) {
+  EXPECT_EQ(a.generation, b.generation);
+  EXPECT_EQ(a.best, b.best) << a.generation;
+  EXPECT_EQ(a.mean, b.mean) << a.generation;
+  EXPECT_EQ(a.worst, b.worst) << a.generation;
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_TRUE(a.top[k] == b.top[k] || (std::isnan(a.top[k]) && std::isnan(b.top[k])));
+  EXPECT_EQ(a.hillClimbed, b.hillClimbed);
+  EXPECT_EQ(a.bestBeforeHillClimbing, b.bestBeforeHillClimbing);
+  EXPECT_EQ(a.hillClimbEvaluations, b.hillClimbEvaluations);
+  EXPECT_EQ(a.hillClimbSkipped, b.hillClimbSkipped);
+  EXPECT_EQ(a.skipped, b.skipped);
+}
+
+/// Stop after `after` generations; keep the checkpoint written then.
+EvolutionResult interruptedAfter(const Scenario& s, int after, std::optional<Checkpoint>& written) {
+  int done = 0;
+  EvolutionControl control;
+  control.stopRequested = [&] { return done >= after; };
+  control.writeCheckpoint = [&](const Checkpoint& c) { written = c; };
+  return runEvolution(s, kNoFiles, [&](const evolution::GenerationStats&) { ++done; }, control);
+}
+
+TEST(Checkpoint, AResumedEvolutionEndsAsTheUninterruptedOne) {
+  const EvolutionResult whole = runEvolution(shortEvolution(8, 2), kNoFiles, {});
+  std::optional<Checkpoint> checkpoint;
+  const EvolutionResult first = interruptedAfter(shortEvolution(8, 2), 3, checkpoint);
+  ASSERT_TRUE(first.interrupted);
+  ASSERT_EQ(first.generations.size(), 3u);
+  ASSERT_TRUE(checkpoint);
+  EXPECT_EQ(checkpoint->state.generation, 3);
+  // Through the file, and on another thread count: the same end.
+  const Checkpoint read = [&] {
+    const fs::path path = fs::temp_directory_path() / ("gnplab_checkpoint_" + std::to_string(::getpid()) + ".yaml");
+    std::ofstream(path) << checkpointYaml(*checkpoint);
+    Checkpoint c = readCheckpoint(path.string());
+    fs::remove(path);
+    return c;
+  }();
+  EXPECT_EQ(checkpointYaml(read), checkpointYaml(*checkpoint));
+  EvolutionControl control;
+  control.resumeFrom = &read;
+  const EvolutionResult resumed = runEvolution(shortEvolution(8, 1), kNoFiles, {}, control);
+  EXPECT_FALSE(resumed.interrupted);
+  ASSERT_EQ(resumed.generations.size(), whole.generations.size());
+  for (std::size_t g = 0; g < whole.generations.size(); ++g) expectSameGeneration(resumed.generations[g], whole.generations[g]);
+  EXPECT_EQ(resumed.worldSteps, whole.worldSteps);
+  ASSERT_EQ(resumed.tested.size(), whole.tested.size());
+  for (std::size_t r = 0; r < whole.tested.size(); ++r) {
+    EXPECT_EQ(resumed.tested[r].index, whole.tested[r].index);
+    EXPECT_EQ(resumed.tested[r].fitness, whole.tested[r].fitness);
+    EXPECT_EQ(resumed.tested[r].individual, whole.tested[r].individual);
+  }
+  // An interrupted run still re-tests and chooses among what it evolved.
+  EXPECT_FALSE(first.tested.empty());
+  EXPECT_EQ(first.tested.front().fitness, first.generations.back().top[static_cast<std::size_t>(first.tested.front().fitnessRank - 1)]);
+}
+
+TEST(Checkpoint, TheFileKeepsEveryNumberExactlyTheNonFiniteOnesIncluded) {
+  std::optional<Checkpoint> checkpoint;
+  (void)interruptedAfter(shortEvolution(4, 2), 1, checkpoint);
+  ASSERT_TRUE(checkpoint);
+  Checkpoint c = *checkpoint;
+  c.generations.front().worst = evolution::kSkippedFitness;
+  c.generations.front().top[2] = std::numeric_limits<double>::quiet_NaN();
+  c.state.known[7] = true;
+  c.state.knownFitness[7] = evolution::kSkippedFitness;
+  c.state.population[3].q = {0.1, -1e-300, 1.0 / 3.0};
+  c.faults.push_back({1, 7, false, "environment 'wall1': physics fault at step 3: \"quoted\"\nsecond line"});
+  const std::string text = checkpointYaml(c);
+  const fs::path path = fs::temp_directory_path() / ("gnplab_checkpoint_nf_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path) << text;
+  const Checkpoint read = readCheckpoint(path.string());
+  fs::remove(path);
+  EXPECT_EQ(checkpointYaml(read), text);
+  EXPECT_EQ(read.generations.front().worst, evolution::kSkippedFitness);
+  EXPECT_TRUE(std::isnan(read.generations.front().top[2]));
+  EXPECT_EQ(read.state.knownFitness[7], evolution::kSkippedFitness);
+  EXPECT_EQ(read.state.population[3].q, c.state.population[3].q);
+  EXPECT_EQ(read.faults.back().message, c.faults.back().message);
+  EXPECT_EQ(read.scenarioYaml, c.scenarioYaml);
+}
+
+TEST(Checkpoint, WhatDoesNotFitTheRunIsRefused) {
+  std::optional<Checkpoint> checkpoint;
+  (void)interruptedAfter(shortEvolution(4, 1), 2, checkpoint);
+  ASSERT_TRUE(checkpoint);
+  const auto refused = [&](Checkpoint c, const std::string& says) {
+    EvolutionControl control;
+    control.resumeFrom = &c;
+    try {
+      (void)runEvolution(shortEvolution(4, 1), kNoFiles, {}, control);
+      ADD_FAILURE() << "accepted; expected: " << says;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  Checkpoint fewer = *checkpoint;
+  fewer.state.population.pop_back();
+  refused(fewer, "the checkpoint holds 199 individuals; the population has 200");
+  Checkpoint wrongTarget = *checkpoint;
+  wrongTarget.state.population[5].connections[0] = 9999;
+  refused(wrongTarget, "individual 5 of the checkpoint");
+  Checkpoint late = *checkpoint;
+  late.state.generation = 4;
+  refused(late, "after generation 4 of a run of 4");
+}
+
+// Each malformed checkpoint is refused with the file, line and column and the key.
+TEST_F(Cli, AMalformedCheckpointIsALocatedError) {
+  std::optional<Checkpoint> checkpoint;
+  (void)interruptedAfter(shortEvolution(4, 1), 1, checkpoint);
+  ASSERT_TRUE(checkpoint);
+  const std::string good = checkpointYaml(*checkpoint);
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const std::size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {replaced("format: gnplab-checkpoint", "format: gnplab-q-table"), "format: expected 'gnplab-checkpoint'"},
+      {replaced("generations_done: 1", "generations_done: 2"), "generations: expected the figures of the 2 generations done"},
+      {replaced("connections: [", "connections: [x, "), "population[0].connections[0]: expected a number"},
+      {replaced("{generation: 1, best:", "{generation: 1, colour: 3, best:"), "generations[0].colour: unknown key"},
+      {replaced("world_steps: ", "world_steps: -"), "world_steps: expected an integer"},
+  };
+  for (const auto& [text, says] : cases) {
+    const fs::path path = write("c.checkpoint.yaml", text);
+    try {
+      (void)readCheckpoint(path.string());
+      ADD_FAILURE() << "accepted; expected: " << says;
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind(path.string() + ":", 0), 0u) << what;
+      EXPECT_NE(what.find(says), std::string::npos) << what;
+    }
+  }
+}
+
+// --- gnplab run --resume ------------------------------------------------------------------------
+
+/// An output folder's files, each as text, with the wall times taken out: the last column of
+/// generations.csv, and summary.json's wall_time_s, generations_per_second, steps_per_second
+/// (and threads: a run may be resumed on another thread count).
+std::map<std::string, std::string> outputsWithoutTimes(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    std::string text = readFile(e.path());
+    if (name == "generations.csv") {
+      std::string cut;
+      std::istringstream lines(text);
+      for (std::string line; std::getline(lines, line);) cut += line.substr(0, line.rfind(',')) + "\n";
+      text = cut;
+    } else if (name == "summary.json") {
+      nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+      const std::function<void(nlohmann::ordered_json&)> strip = [&](nlohmann::ordered_json& v) {
+        if (v.is_object()) {
+          for (const char* key : {"wall_time_s", "generations_per_second", "steps_per_second", "threads"}) v.erase(key);
+          for (auto& [k, child] : v.items()) strip(child);
+        } else if (v.is_array()) {
+          for (auto& child : v) strip(child);
+        }
+      };
+      strip(j);
+      text = j.dump(1);
+    }
+    files[name] = text;
+  }
+  return files;
+}
+
+void expectSameOutputs(const fs::path& a, const fs::path& b) {
+  const auto x = outputsWithoutTimes(a), y = outputsWithoutTimes(b);
+  ASSERT_GE(x.size(), 10u);
+  EXPECT_EQ(x.size(), y.size());
+  for (const auto& [name, text] : x) {
+    const auto other = y.find(name);
+    if (other == y.end()) {
+      ADD_FAILURE() << name << " is missing from " << b;
+    } else {
+      const auto at = std::mismatch(text.begin(), text.end(), other->second.begin(), other->second.end());
+      EXPECT_TRUE(text == other->second) << name << " differs between " << a << " and " << b << " at byte "
+                                         << (at.first - text.begin()) << ": "
+                                         << text.substr(static_cast<std::size_t>(std::max<long>(0, at.first - text.begin() - 80)), 160);
+    }
+  }
+}
+
+/// The default scenario resolved (absolute paths), cut to 30 generations, without pictures.
+fs::path writeResumeScenario(const fs::path& dir) {
+  std::string text = loadScenario(kScenarios + "default.yaml").resolvedYaml;
+  text = withValue(text, "  generations", "30");
+  for (const char* key : {"  test_trace_images", "  trace_png", "  window_plot"}) text = withValue(text, key, "false");
+  std::ofstream(dir / "resume.yaml") << text;
+  return dir / "resume.yaml";
+}
+
+/// Wait until the run has written a checkpoint of at least `generations` generations.
+bool waitForCheckpoint(const fs::path& path, int generations) {
+  for (int i = 0; i < 60000; ++i) {
+    if (fs::exists(path)) {
+      const std::string text = readFile(path);
+      const std::size_t at = text.find("generations_done: ");
+      if (at != std::string::npos && std::atoi(text.c_str() + at + 18) >= generations) return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+/// Each test gets a fresh folder; the uninterrupted reference run is made once for all.
+class Resume : public Cli {
+ protected:
+  static void SetUpTestSuite() {
+    shared = fs::temp_directory_path() / ("gnplab_resume_" + std::to_string(::getpid()));
+    fs::remove_all(shared);
+    fs::create_directories(shared);
+    scenario = writeResumeScenario(shared);
+    reference = shared / "reference";
+    const Result r = runGnplab("run " + scenario.string() + " --out " + reference.string() + " --checkpoint-every 0 --quiet");
+    referenceMade = r.status == 0 && !fs::exists(checkpointPathFor(reference));
+    if (!referenceMade) std::cerr << r.output;
+  }
+  static void TearDownTestSuite() { fs::remove_all(shared); }
+  void SetUp() override {
+    Cli::SetUp();
+    ASSERT_TRUE(referenceMade) << "the uninterrupted reference run failed";
+  }
+  static std::vector<std::string> runArgs(const fs::path& out) {
+    return {"run", scenario.string(), "--out", out.string(), "--checkpoint-every", "3"};
+  }
+  static inline fs::path shared, scenario, reference;
+  static inline bool referenceMade = false;
+};
+
+TEST_F(Resume, ARunKilledBetweenCheckpointsResumesToTheUninterruptedResult) {
+  const fs::path out = dir / "killed";
+  const pid_t pid = spawnGnplab(runArgs(out), dir / "killed.log");
+  ASSERT_TRUE(waitForCheckpoint(checkpointPathFor(out), 3)) << readFile(dir / "killed.log");
+  ::kill(pid, SIGKILL);
+  ASSERT_EQ(waitGnplab(pid), -SIGKILL) << "the run ended before it could be killed";
+  EXPECT_FALSE(fs::exists(out)) << "a killed run leaves no output folder";
+  const Checkpoint left = readCheckpoint(checkpointPathFor(out).string());  // whole
+  EXPECT_EQ(left.state.generation % 3, 0);
+  const Result r = runGnplab("run --resume " + out.string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  expectSameOutputs(reference, out);
+  EXPECT_FALSE(fs::exists(checkpointPathFor(out))) << "a completed run removes its checkpoint";
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path() << " was left";
+    EXPECT_EQ(e.path().filename().string().find(".staging-"), std::string::npos) << e.path() << " was left";
+  }
+}
+
+TEST_F(Resume, AKillInsideACheckpointWriteLosesOnlyTheLastInterval) {
+  const fs::path out = dir / "torn";
+  const pid_t pid = spawnGnplab(runArgs(out), dir / "torn.log", "GNPLAB_CRASH_TEST=checkpoint-write:3");
+  ASSERT_EQ(waitGnplab(pid), -SIGKILL) << readFile(dir / "torn.log");
+  const Checkpoint left = readCheckpoint(checkpointPathFor(out).string());  // the second, whole
+  EXPECT_EQ(left.state.generation, 6);
+  bool torn = false;  // the third, cut in half under its temporary name
+  for (const auto& e : fs::directory_iterator(dir)) torn |= e.path().filename().string().find(".torn.checkpoint.yaml.tmp-") == 0;
+  EXPECT_TRUE(torn);
+  const Result r = runGnplab("run --resume " + out.string() + " --checkpoint-every 5 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  expectSameOutputs(reference, out);
+}
+
+TEST_F(Resume, SigtermStopsCleanlyWithWhatWasDoneAndTheRunResumes) {
+  const fs::path out = dir / "stopped";
+  const pid_t pid = spawnGnplab(runArgs(out), dir / "stopped.log");
+  ASSERT_TRUE(waitForCheckpoint(checkpointPathFor(out), 3)) << readFile(dir / "stopped.log");
+  ::kill(pid, SIGTERM);
+  ASSERT_EQ(waitGnplab(pid), 128 + SIGTERM) << readFile(dir / "stopped.log");
+  const std::string log = readFile(dir / "stopped.log");
+  EXPECT_NE(log.find("interrupted by SIGTERM after generation "), std::string::npos) << log;
+  EXPECT_NE(log.find("gnplab run --resume " + out.string()), std::string::npos) << log;
+  // What was done is in place, and says so.
+  const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  EXPECT_TRUE(summary["evolution"]["interrupted"].get<bool>());
+  const int done = summary["evolution"]["generations_done"].get<int>();
+  EXPECT_GE(done, 3);
+  EXPECT_LT(done, 30);
+  EXPECT_EQ(readCheckpoint(checkpointPathFor(out).string()).state.generation, done);
+  EXPECT_TRUE(fs::exists(out / "individual.yaml"));
+  // Resumed (here on one thread): the uninterrupted result.
+  const Result r = runGnplab("run " + scenario.string() + " --resume " + out.string() + " --threads 1 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  expectSameOutputs(reference, out);
+}
+
+TEST_F(Resume, WhatCannotBeResumedIsSaidClearly) {
+  const Result none = runGnplab("run --resume " + (dir / "never").string());
+  EXPECT_EQ(none.status, 2) << none.output;
+  EXPECT_NE(none.output.find("never.checkpoint.yaml: error: no checkpoint to resume from"), std::string::npos) << none.output;
+  // A checkpoint, then another scenario named with it, or a change of seed.
+  const fs::path out = dir / "o";
+  const pid_t pid = spawnGnplab(runArgs(out), dir / "o.log");
+  ASSERT_TRUE(waitForCheckpoint(checkpointPathFor(out), 3));
+  ::kill(pid, SIGKILL);
+  waitGnplab(pid);
+  const Result other = runGnplab("run " + kScenarios + "ch5_gnp_fuzzy_rl.yaml --resume " + out.string());
+  EXPECT_EQ(other.status, 2) << other.output;
+  EXPECT_NE(other.output.find("is not the scenario the run in"), std::string::npos) << other.output;
+  const Result seed = runGnplab("run --resume " + out.string() + " --seed 3");
+  EXPECT_EQ(seed.status, 2) << seed.output;
+  EXPECT_NE(seed.output.find("cannot change a run being resumed"), std::string::npos) << seed.output;
+  const Result noScenario = runGnplab("run --out " + out.string());
+  EXPECT_EQ(noScenario.status, 2) << noScenario.output;
+  EXPECT_TRUE(fs::exists(checkpointPathFor(out))) << "a refused resume keeps the checkpoint";
+}
+
+}  // namespace
+}  // namespace gnplab
