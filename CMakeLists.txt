@@ -14,6 +14,8 @@ option(GNPLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(GNPLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GNPLAB_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(GNPLAB_WERROR "Treat compiler warnings as errors" OFF)
+option(GNPLAB_TSAN "Build with ThreadSanitizer (the parallel evaluator's race check)" OFF)
+option(GNPLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with AddressSanitizer and UBSan)" OFF)
 
 # build/gnplab, build/gnplab_tests, ... : every executable lands at the top of the build tree.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -26,9 +28,19 @@ endif()
 # Results must not depend on whether the compiler fuses a*b + c into one rounding (an FMA
 # target, another compiler version): tests/tools/golden_test.cpp pins them.
 add_compile_options(-ffp-contract=off)
-if(GNPLAB_SANITIZE)
+if(GNPLAB_SANITIZE OR GNPLAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GNPLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GNPLAB_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14; tools/fuzz.sh does")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in every library
+endif()
+if(GNPLAB_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -45,4 +57,7 @@ add_subdirectory(tools)
 if(GNPLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GNPLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -63,7 +63,12 @@ const char* OffscreenContext::rendererName() {
 
 }  // namespace gnplab
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)  // clang's spelling of GCC's __SANITIZE_ADDRESS__
+#define GNPLAB_ADDRESS_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(GNPLAB_ADDRESS_SANITIZER)
 // LeakSanitizer reads this at exit, so a sanitizer build of any gnplab program is usable as it
 // is, with no LSAN_OPTIONS. (It lives here because this file is linked into every program that
 // can create an OSMesa context.) Mesa's OSMesa keeps its framebuffers in a process-wide list

@@ -2,6 +2,7 @@
 /// The episode loop: sense → act → step → guard → reward → terminate? → record. A template over the
 /// agent and the sink, so a concrete controller is called without a virtual dispatch and
 /// nothing here allocates.
+#include <type_traits>
 #include <utility>
 
 #include "sim/ball_placement.hpp"
@@ -30,12 +31,14 @@ struct StepView {
 struct EpisodeEnd {
   long steps = 0;           ///< steps run
   bool terminated = false;  ///< ended by the termination rule (else by the step limit)
+  bool stopped = false;     ///< ended because the sink returned false (a stop request)
 };
 
 /// Run at most `steps` steps from the world's current state. Agent: `WheelCommand
 /// act(const Observation&)` and, when a reward function is given, `void learn(const
 /// Transition&)` after every step: the step where the rule fires is `terminated`, the last
-/// step of the limit `truncated`. Sink: callable with a StepView. After the sink, the ball
+/// step of the limit `truncated`. Sink: callable with a StepView; a sink that returns bool ends
+/// the episode after the step where it returns false (EpisodeEnd::stopped). After the sink, the ball
 /// placement rule may put the ball somewhere new (drawing from `rng`); the agent then acts on
 /// what it observes there. Throws PhysicsFault at the step the world's state goes wrong.
 template <class Agent, class Sink>
@@ -52,7 +55,12 @@ EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFuncti
     if (reward.kind != RewardKind::None) {
       agent.learn(Transition{before, command, r, after, terminated, !terminated && t + 1 == steps});
     }
-    sink(StepView{before, command, after, world.state(), r, terminated});
+    const StepView view{before, command, after, world.state(), r, terminated};
+    if constexpr (std::is_same_v<std::invoke_result_t<Sink&, const StepView&>, bool>) {
+      if (!sink(view)) return {t + 1, terminated, !terminated};
+    } else {
+      sink(view);
+    }
     if (terminated) return {t + 1, true};
     before = after;
     if (placement.kind != BallPlacementKind::None) {

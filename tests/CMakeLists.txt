@@ -22,6 +22,7 @@ add_executable(gnplab_tests
   controllers/rl/td_learner_test.cpp
   evolution/gnp_evolution_test.cpp
   evolution/hill_climbing_test.cpp
+  evolution/parallel_evaluator_test.cpp
   render/heat_map_test.cpp
   render/plot_test.cpp
   render/png_test.cpp
@@ -57,4 +58,11 @@ if(GNPLAB_BUILD_BENCHMARKS)
   add_executable(gnplab_bench bench/gnplab_bench.cpp)
   target_link_libraries(gnplab_bench PRIVATE gnplab_cli benchmark::benchmark PkgConfig::FUZZYLITE gnplab_warnings)
   target_compile_definitions(gnplab_bench PRIVATE GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# The ThreadSanitizer build (GNPLAB_TSAN, tools/check_sanitizers.sh) runs the parallel
+# evaluator's tests: the layers below tools/ only, so it builds in a few minutes.
+if(GNPLAB_TSAN)
+  add_executable(gnplab_tsan_tests evolution/gnp_evolution_test.cpp evolution/parallel_evaluator_test.cpp)
+  target_link_libraries(gnplab_tsan_tests PRIVATE gnplab_evolution GTest::gtest_main gnplab_warnings)
 endif()

@@ -234,10 +234,13 @@ void expectSameOutputs(const fs::path& a, const fs::path& b) {
   }
 }
 
-/// The default scenario resolved (absolute paths), cut to 30 generations, without pictures.
+/// The main job resolved (absolute paths), cut to 30 generations of 40 individuals (hill
+/// climbing at 1, 6, ...), without pictures: a few seconds, even under the sanitizers.
 fs::path writeResumeScenario(const fs::path& dir) {
   std::string text = loadScenario(kScenarios + "default.yaml").resolvedYaml;
   text = withValue(text, "  generations", "30");
+  text = withValue(text, "  mutants", "17");
+  text = withValue(text, "  crossovers", "20");
   for (const char* key : {"  test_trace_images", "  trace_png", "  window_plot"}) text = withValue(text, key, "false");
   std::ofstream(dir / "resume.yaml") << text;
   return dir / "resume.yaml";
@@ -356,6 +359,43 @@ TEST_F(Resume, WhatCannotBeResumedIsSaidClearly) {
   const Result noScenario = runGnplab("run --out " + out.string());
   EXPECT_EQ(noScenario.status, 2) << noScenario.output;
   EXPECT_TRUE(fs::exists(checkpointPathFor(out))) << "a refused resume keeps the checkpoint";
+}
+
+}  // namespace
+}  // namespace gnplab
+
+namespace gnplab {
+namespace {
+
+// A training run (no evolution) stops within its episode on SIGINT: the steps it ran are
+// written and measured, the held-out tests still run, and the outputs say it was interrupted.
+TEST_F(Cli, ATrainingRunStopsCleanlyOnSigintWithWhatItRan) {
+  const fs::path out = dir / "o";
+  const long steps = 5000000;  // about 5 s uninterrupted
+  const pid_t pid = spawnGnplab({"run", kScenarios + "sec3_3_fuzzy_rl.yaml", "--out", out.string(), "--steps", std::to_string(steps)},
+                                dir / "o.log");
+  // Stop once the trace has grown (the run is inside its one long episode).
+  for (int i = 0; i < 20000; ++i) {
+    bool growing = false;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      growing |= e.is_directory() && e.path().filename().string().rfind(".o.staging-", 0) == 0 && fs::exists(e.path() / "trace.csv") &&
+                 fs::file_size(e.path() / "trace.csv") > 100000;
+    }
+    if (growing) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ::kill(pid, SIGINT);
+  ASSERT_EQ(waitGnplab(pid), 128 + SIGINT) << readFile(dir / "o.log");
+  EXPECT_NE(readFile(dir / "o.log").find("interrupted by SIGINT after "), std::string::npos) << readFile(dir / "o.log");
+  const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  EXPECT_TRUE(summary["interrupted"].get<bool>());
+  const long ran = summary["steps"].get<long>();
+  EXPECT_GT(ran, 1000);
+  EXPECT_LT(ran, steps);
+  // The trace holds exactly the steps that ran (and the start row).
+  const std::string trace = readFile(out / "trace.csv");
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), ran + 2) << "a header, the start and one row per step";
+  EXPECT_TRUE(fs::exists(out / "q_table.yaml"));
 }
 
 }  // namespace

@@ -195,9 +195,13 @@ int run(const RunOptions& o) {
   if (scenario.output.traceCsv) recording.traceFolder = folder.staging();
   recording.stopRequested = &StopSignals::requested;
   if (scenario.evolution) {
-    if (!checkpoint) {
+    if (const std::filesystem::path old = checkpointPathFor(folder.target()); !checkpoint && std::filesystem::exists(old)) {
+      if (!o.quiet) {
+        std::cerr << "gnplab: warning: " << old.string() << " of an interrupted run is replaced by this new run (gnplab run --resume "
+                  << folder.target().string() << " goes on with an interrupted one)\n";
+      }
       std::error_code ignored;
-      std::filesystem::remove(checkpointPathFor(folder.target()), ignored);  // a new run: an old checkpoint no longer applies
+      std::filesystem::remove(old, ignored);
     }
     return evolve(scenario, folder, recording, o, checkpoint ? &*checkpoint : nullptr);
   }
@@ -210,11 +214,11 @@ int run(const RunOptions& o) {
   const RunResult result = runScenario(scenario, recording);
   auto written = writeRunOutputs(scenario, result, folder.staging());
   const int status =
-      drawPicturesAfterNumbers([&] { return writeRunPictures(scenario, result, folder.staging()); }, o.out, written);
+      drawPicturesAfterNumbers([&] { return writeRunPictures(scenario, result, folder.staging()); }, folder.target(), written);
   written = folder.commit(written);
   if (result.interrupted) {
-    std::fprintf(stderr, "gnplab: interrupted by %s after %zu training episode(s): %s holds them and the tests (summary.json: "
-                 "\"interrupted\": true)\n", StopSignals::signalName(StopSignals::signal()),
+    std::fprintf(stderr, "gnplab: interrupted by %s after %ld training step(s) in %zu episode(s): %s holds them and the tests "
+                 "(summary.json: \"interrupted\": true)\n", StopSignals::signalName(StopSignals::signal()), result.trainingSteps(),
                  result.episodes.size() - scenario.task.testEnvironments.size(), folder.target().c_str());
     return interruptedStatus();
   }

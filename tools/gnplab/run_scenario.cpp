@@ -77,13 +77,17 @@ struct PartRow {
 };
 
 /// The files an episode streams: its trace and, for a controller made of parts, its node log.
+constexpr long kStopCheckSteps = 256;  ///< how often a long episode asks whether to stop (about 50 µs)
+
 struct EpisodeFiles {
   std::filesystem::path trace;
   std::filesystem::path nodes;
 };
 
+/// `stopRequested` (may be empty) is asked every kStopCheckSteps steps; true ends the episode there.
 EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environment& env, const Scenario& scenario,
-                           bool test, std::uint64_t seed, const EpisodeFiles& files, bool keepTrace) {
+                           bool test, std::uint64_t seed, const EpisodeFiles& files, bool keepTrace,
+                           const std::function<bool()>& stopRequested) {
   world.reset(env.start);
   controller.reset(seed);
   std::optional<CsvStream<TraceRow>> csv;
@@ -121,7 +125,7 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
   try {
     Rng placementRng = ballPlacementRng(seed);
     out.end = runEpisode(world, controller, env.steps, reward, termination, scenario.task.ballPlacement.forEpisode(test), placementRng,
-                         [&](const StepView& v) {
+                         [&](const StepView& v) -> bool {
       record(v.state, v.command);
       metrics.add(v.after, v.state);
       if (nodes) nodes->add({v.state.step, controller.partInCharge()});
@@ -129,6 +133,7 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
         const int wall = v.after.wallDistanceCm < scenario.metrics.wallCloseCm ? wallNumber(v.after.nearestWall) : 0;
         ++out.partStepsByWall[static_cast<std::size_t>(part)][static_cast<std::size_t>(wall)];
       }
+      return !(stopRequested && v.state.step % kStopCheckSteps == 0 && stopRequested());
     });
   } catch (const PhysicsFault& e) {  // keeps its type: an evolution skips such an individual
     throw PhysicsFault(e.step(), (test ? "test environment '" : "environment '") + env.name + "': " + e.what());
@@ -187,7 +192,11 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
       const std::unique_ptr<Controller> copy = test ? controller.clone() : nullptr;
       if (copy) copy->setTesting(true);
       result.episodes.push_back(runEpisodeOf(*world, test ? *copy : controller, env, scenario, test, deriveSeed(scenario.seed, {index++}),
-                                             files, recording.keepTraces));
+                                             files, recording.keepTraces, test ? std::function<bool()>{} : recording.stopRequested));
+      if (result.episodes.back().end.stopped) {  // a training episode cut short: the tests still run
+        result.interrupted = true;
+        break;
+      }
     }
   };
   if (training) runAll(scenario.task.environments, false);

@@ -35,7 +35,7 @@ struct RunResult {
   std::vector<std::filesystem::path> traceFiles;  ///< the trace CSV files streamed during the run
   double wallTimeS = 0.0;               ///< time of the episodes themselves, s
   double trainingWallTimeS = 0.0;       ///< the part of it spent on the training (non-test) episodes
-  bool interrupted = false;             ///< the training stopped on request before its last environment
+  bool interrupted = false;             ///< the training stopped on request before its end
 
   /// World steps simulated (in the training episodes only: `training`).
   long steps() const;
@@ -57,8 +57,9 @@ struct RunResult {
 struct RunRecording {
   bool keepTraces = true;              ///< each episode's (bounded) trace in EpisodeResult::trace
   std::filesystem::path traceFolder;   ///< stream every step of each episode as CSV into this folder
-  /// Asked before each training episode; true ends the training there (RunResult::interrupted)
-  /// and the run goes on with its tests.
+  /// Asked before each training episode and every 256 steps of one; true ends the training
+  /// there (the episode cut short is kept as far as it ran; RunResult::interrupted) and the
+  /// run goes on with its tests.
   std::function<bool()> stopRequested{};
 };
 

@@ -1,5 +1,6 @@
 #include "tools/scenario/config_node.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -132,23 +133,57 @@ void checkUniqueKeys(const YAML::Node& node, const std::string& file) {
   }
 }
 
+/// Where each document of a stream starts: the mark of its first node. Written by hand because
+/// yaml-cpp 0.7's LoadAll can loop for ever on some malformed input, pushing one null document
+/// after another until memory runs out (found by tests/fuzz; fixed upstream after 0.8,
+/// jbeder/yaml-cpp#1319): gnplab asks the parser for two documents at most.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+
+  void OnDocumentStart(const YAML::Mark&) override { m_first = true; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { node(mark); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { node(mark); }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { node(mark); }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (m_first) starts.push_back(mark);
+    m_first = false;
+  }
+  bool m_first = false;
+};
+
+[[noreturn]] void notYaml(const YAML::ParserException& e, const std::string& displayName) {
+  const std::string why = e.msg == kYamlDepthMessage ? "nested too deeply (yaml-cpp reads about 500 levels)" : e.msg;
+  throw ConfigError(formatMark(displayName, e.mark) + ": error: not valid YAML: " + why);
+}
+
 }  // namespace
 
 ConfigNode ConfigNode::loadString(const std::string& text, const std::string& displayName) {
-  std::vector<YAML::Node> documents;
+  DocumentStarts documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    while (documents.starts.size() < 2 && parser.HandleNextDocument(documents)) {
+    }
+    if (documents.starts.size() < 2) root = YAML::Load(text);  // the one document, as nodes
   } catch (const YAML::ParserException& e) {
-    const std::string why = e.msg == kYamlDepthMessage ? "nested too deeply (yaml-cpp reads about 500 levels)" : e.msg;
-    throw ConfigError(formatMark(displayName, e.mark) + ": error: not valid YAML: " + why);
+    notYaml(e, displayName);
   }
-  if (documents.empty() || documents[0].IsNull()) throw ConfigError(displayName + ":1:1: error: empty file, expected a mapping of keys");
-  if (documents.size() > 1) {
-    throw ConfigError(formatMark(displayName, documents[1].Mark()) +
+  if (documents.starts.size() > 1) {
+    throw ConfigError(formatMark(displayName, documents.starts[1]) +
                       ": error: a second YAML document starts here; the file must be one document, wholly read "
                       "(remove '---' or '...', and check that the first key is not indented)");
   }
-  const YAML::Node& root = documents[0];
+  if (!root.IsDefined() || root.IsNull()) throw ConfigError(displayName + ":1:1: error: empty file, expected a mapping of keys");
   if (!root.IsMap()) throw ConfigError(displayName + ":1:1: error: expected a mapping of keys at the top level");
   checkUniqueKeys(root, displayName);
   return ConfigNode(std::make_shared<Node>(Node{root, {}, displayName + ":1:1"}), std::make_shared<const std::string>(displayName), "");
