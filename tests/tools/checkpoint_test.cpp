@@ -234,11 +234,12 @@ void expectSameOutputs(const fs::path& a, const fs::path& b) {
   }
 }
 
-/// The main job resolved (absolute paths), cut to 30 generations of 40 individuals (hill
-/// climbing at 1, 6, ...), without pictures: a few seconds, even under the sanitizers.
+/// The main job resolved (absolute paths), cut to 15 generations of 40 individuals, hill
+/// climbing its best at 1, 6 and 11, without pictures: a second (some 15 s under the sanitizers).
 fs::path writeResumeScenario(const fs::path& dir) {
   std::string text = loadScenario(kScenarios + "default.yaml").resolvedYaml;
-  text = withValue(text, "  generations", "30");
+  text = withValue(text, "  generations", "15");
+  text = withValue(text, "  hill_climbing", "{every: 5, elites: 1, skip_unused: true}");
   text = withValue(text, "  mutants", "17");
   text = withValue(text, "  crossovers", "20");
   for (const char* key : {"  test_trace_images", "  trace_png", "  window_plot"}) text = withValue(text, key, "false");
@@ -331,7 +332,7 @@ TEST_F(Resume, SigtermStopsCleanlyWithWhatWasDoneAndTheRunResumes) {
   EXPECT_TRUE(summary["evolution"]["interrupted"].get<bool>());
   const int done = summary["evolution"]["generations_done"].get<int>();
   EXPECT_GE(done, 3);
-  EXPECT_LT(done, 30);
+  EXPECT_LT(done, 15);
   EXPECT_EQ(readCheckpoint(checkpointPathFor(out).string()).state.generation, done);
   EXPECT_TRUE(fs::exists(out / "individual.yaml"));
   // Resumed (here on one thread): the uninterrupted result.
