@@ -9,7 +9,7 @@
 #
 # Defaults: both backends; on the kinematic one 200 generations (the main job, about 15 s
 # uninterrupted), a checkpoint every 3 generations and kills within 4 s of each start; on Box2D
-# 20 generations (about 90 s; 4 s a generation), a checkpoint every generation and kills within
+# 20 generations (about 30 s), a checkpoint every generation and kills within
 # 12 s; out/soak. Needs build/gnplab (tools/setup.sh).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
