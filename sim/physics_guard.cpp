@@ -8,10 +8,13 @@ namespace gnplab {
 
 namespace {
 
-std::string point(const Eigen::Vector2d& p) { return "(" + numberText(p.x()) + ", " + numberText(p.y()) + ")"; }
-
-bool onPitch(const Eigen::Vector2d& p, const Field& f) {
-  return p.x() >= 0.0 && p.x() <= f.widthCm && p.y() >= 0.0 && p.y() <= f.heightCm;
+std::string point(const Eigen::Vector2d& p) {
+  std::string s = "(";  // (built in steps: GCC 12 warns falsely, -Wrestrict, on "(" + std::string&&)
+  s += numberText(p.x());
+  s += ", ";
+  s += numberText(p.y());
+  s += ")";
+  return s;
 }
 
 }  // namespace

@@ -23,6 +23,11 @@ class PhysicsFault : public std::runtime_error {
   long m_step;
 };
 
+/// The point is on the pitch (its boundary included); false for NaN.
+inline bool onPitch(const Eigen::Vector2d& p, const Field& f) {
+  return p.x() >= 0.0 && p.x() <= f.widthCm && p.y() >= 0.0 && p.y() <= f.heightCm;
+}
+
 /// What is wrong with the state ("robot centre (-2.5, 40) is outside the 220 x 180 cm pitch"),
 /// or an empty string when nothing is.
 std::string physicsViolation(const WorldState& state, const Field& field);
@@ -34,10 +39,8 @@ std::string describeState(const WorldState& state);
 inline void checkPhysics(const WorldState& state, const Field& field) {
   const RobotState& r = state.robot;
   const BallState& b = state.ball;
-  // The fast path: a finite state with both centres on the pitch. (NaN fails every comparison.)
-  const bool fine = r.position.x() >= 0.0 && r.position.x() <= field.widthCm && r.position.y() >= 0.0 &&
-                    r.position.y() <= field.heightCm && b.position.x() >= 0.0 && b.position.x() <= field.widthCm &&
-                    b.position.y() >= 0.0 && b.position.y() <= field.heightCm && std::isfinite(r.headingDeg) &&
+  // The fast path, a handful of comparisons (onPitch is false for a NaN position).
+  const bool fine = onPitch(r.position, field) && onPitch(b.position, field) && std::isfinite(r.headingDeg) &&
                     std::isfinite(r.speed) && std::isfinite(r.leftWheel) && std::isfinite(r.rightWheel) &&
                     std::isfinite(b.velocity.x()) && std::isfinite(b.velocity.y());
   if (!fine) {

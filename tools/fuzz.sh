@@ -7,7 +7,7 @@
 #   tools/fuzz.sh --replay      only replay the committed cases (regression run)
 #
 # Seeds: tests/corpus/fuzz/TARGET/ (committed, grown by hand with what a run found worth
-# keeping) and tests/corpus/malformed/. New corpus entries go to build-sanitize/corpus/TARGET/;
+# keeping), tests/corpus/malformed/, and the shipped scenarios/ and scenarios/trained/ tables. New corpus entries go to build-sanitize/corpus/TARGET/;
 # a crash is written to build-sanitize/findings/ — commit it to tests/corpus/fuzz/TARGET/ with the
 # fix, so that every later run replays it.
 set -euo pipefail
@@ -37,8 +37,13 @@ status=0
 for t in "${TARGETS[@]}"; do
   seeds="tests/corpus/fuzz/$t"
   mkdir -p "$seeds" "$BUILD/corpus/$t"
+  # Read-only seeds besides the target's own: the shipped scenarios and trained tables.
+  shipped=()
+  [[ $t == scenario ]] && shipped=(scenarios)
+  [[ $t == q_table ]] && shipped=(scenarios/trained)
   # Replay: every committed case, and the malformed-input corpus, must pass.
   cases=("$seeds"/* tests/corpus/malformed/*)
+  for d in "${shipped[@]}"; do cases+=("$d"/*.yaml); done
   if ! "$BUILD/fuzz_$t" -runs=0 "${cases[@]}" >"$BUILD/findings/$t.replay.log" 2>&1; then
     echo "gnplab fuzz: $t: a committed case fails; see $BUILD/findings/$t.replay.log" >&2
     status=1
@@ -47,7 +52,7 @@ for t in "${TARGETS[@]}"; do
   ((REPLAY_ONLY)) && { echo "gnplab fuzz: $t: ${#cases[@]} committed cases pass" >&2; continue; }
   max_len=16384
   [[ $t == checkpoint ]] && max_len=65536  # a checkpoint of the main job's 200 individuals is about 48 kB
-  if "$BUILD/fuzz_$t" "$BUILD/corpus/$t" "$seeds" tests/corpus/malformed -max_total_time="$SECONDS_EACH" -max_len="$max_len" \
+  if "$BUILD/fuzz_$t" "$BUILD/corpus/$t" "$seeds" "${shipped[@]}" tests/corpus/malformed -max_total_time="$SECONDS_EACH" -max_len="$max_len" \
       -timeout=10 -rss_limit_mb=4096 -artifact_prefix="$BUILD/findings/$t-" -print_final_stats=1 \
       >"$BUILD/findings/$t.log" 2>&1; then
     echo "gnplab fuzz: $t: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$BUILD/findings/$t.log" | grep -o '[0-9]*$') inputs in ${SECONDS_EACH} s, no finding" >&2
