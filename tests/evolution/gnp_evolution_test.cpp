@@ -6,22 +6,13 @@
 
 #include "evolution/gnp_operators.hpp"
 #include "tests/support/faulty_world.hpp"
+#include "tests/support/gnp_support.hpp"
 
 namespace gnplab::evolution {
 
 namespace {
 
-std::shared_ptr<const gnp::NodeLibrary> pursuitLibrary(int subNodes) {
-  using namespace gnp;
-  JudgmentFunction angle{"ball_angle", ObservationSource::BallAngle, {-10, 10}, std::nullopt, {"left", "ahead", "right"}, std::nullopt};
-  JudgmentFunction distance{"ball_distance", ObservationSource::BallDistance, {20, 50}, std::nullopt, {"near", "mid", "far"}, std::nullopt};
-  std::vector<ProcessingFunction> p{{"turn_left", ActionKind::Turn, 10, 0, {}, {}, 1},
-                                    {"turn_right", ActionKind::Turn, -10, 0, {}, {}, 1},
-                                    {"high_speed", ActionKind::SetSpeed, 0, 2.0, {}, {}, 1},
-                                    {"low_speed", ActionKind::SetSpeed, 0, 1.0, {}, {}, 1}};
-  return std::make_shared<const NodeLibrary>(std::vector<JudgmentFunction>{angle, distance}, std::vector<int>{3, 3}, p,
-                                             std::vector<int>{3, 3, 3, 3}, subNodes, TimeConfig{});
-}
+using test::pursuitLibrary;
 
 Problem pursuitProblem() {
   Problem p;

@@ -5,23 +5,14 @@
 
 #include "evolution/gnp_evaluator.hpp"
 #include "sim/random.hpp"
+#include "tests/support/gnp_support.hpp"
 
 namespace gnplab::evolution {
 namespace {
 
-std::shared_ptr<const gnp::NodeLibrary> library() {
-  using namespace gnp;
-  JudgmentFunction angle{"ball_angle", ObservationSource::BallAngle, {-10, 10}, std::nullopt, {"left", "ahead", "right"}, std::nullopt};
-  JudgmentFunction distance{"ball_distance", ObservationSource::BallDistance, {20, 50}, std::nullopt, {"near", "mid", "far"}, std::nullopt};
-  std::vector<ProcessingFunction> p{{"turn_left", ActionKind::Turn, 10, 0, {}, {}, 1},
-                                    {"turn_right", ActionKind::Turn, -10, 0, {}, {}, 1},
-                                    {"high_speed", ActionKind::SetSpeed, 0, 2.0, {}, {}, 1}};
-  return std::make_shared<const NodeLibrary>(std::vector<JudgmentFunction>{angle, distance}, std::vector<int>{3, 3}, p, std::vector<int>{3, 3, 3}, 2,
-                                             TimeConfig{});
-}
 
 TEST(ParallelEvaluator, TwoThreadsGiveWhatOneGivesOnEitherBackend) {
-  const auto lib = library();
+  const auto lib = test::pursuitLibrary(2);
   for (const Backend backend : {Backend::Kinematic, Backend::Box2D}) {
     Problem problem;
     problem.world.backend = backend;

@@ -110,8 +110,8 @@ int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& r
   }
   auto written = writeEvolutionOutputs(scenario, result, folder.staging());
   written.push_back(folder.staging() / "generations.csv");
-  int status = drawPicturesAfterNumbers([&] { return writeEvolutionPictures(scenario, result, folder.staging()); },
-                                        folder.target(), written);
+  const int status = drawPicturesAfterNumbers([&] { return writeEvolutionPictures(scenario, result, folder.staging()); },
+                                              folder.target(), written);
   written = folder.commit(written);
   if (result.interrupted) {
     std::fprintf(stderr, "gnplab: interrupted by %s after generation %zu of %d: %s holds what was done; go on with: gnplab run "
@@ -168,14 +168,14 @@ int run(const RunOptions& o) {
   // Nothing is written before the scenario (or the checkpoint) has been read and checked.
   std::optional<Checkpoint> checkpoint;
   const std::filesystem::path out = o.out.empty() ? o.resume : o.out;
+  const std::string checkpointPath = o.resume.empty() ? std::string() : checkpointPathFor(o.resume).string();
   if (!o.resume.empty()) {
-    const std::string path = checkpointPathFor(o.resume).string();
-    if (!std::filesystem::exists(path)) {
-      throw ConfigError(path + ": error: no checkpoint to resume from (a run into " + o.resume.string() +
+    if (!std::filesystem::exists(checkpointPath)) {
+      throw ConfigError(checkpointPath + ": error: no checkpoint to resume from (a run into " + o.resume.string() +
                         " that was interrupted leaves one; a completed run removes it)");
     }
-    checkpoint = readCheckpoint(path);
-    if (!o.out.empty() && checkpointPathFor(o.out) != checkpointPathFor(o.resume)) {
+    checkpoint = readCheckpoint(checkpointPath);
+    if (!o.out.empty() && checkpointPathFor(o.out).string() != checkpointPath) {
       throw UsageError("--out must be the folder being resumed (" + o.resume.string() + ") or left out");
     }
   } else if (o.scenario.empty()) {
@@ -183,7 +183,7 @@ int run(const RunOptions& o) {
   } else if (o.out.empty()) {
     throw UsageError("--out DIR is required");
   }
-  const Scenario scenario = checkpoint ? resumedScenario(o, *checkpoint, checkpointPathFor(o.resume).string(), overrides)
+  const Scenario scenario = checkpoint ? resumedScenario(o, *checkpoint, checkpointPath, overrides)
                                        : loadScenario(o.scenario, overrides);
   if (!o.quiet) {
     for (const std::string& w : scenario.warnings) std::cerr << w << '\n';

@@ -76,9 +76,9 @@ struct PartRow {
   int part;
 };
 
-/// The files an episode streams: its trace and, for a controller made of parts, its node log.
 constexpr long kStopCheckSteps = 256;  ///< how often a long episode asks whether to stop (about 50 µs)
 
+/// The files an episode streams: its trace and, for a controller made of parts, its node log.
 struct EpisodeFiles {
   std::filesystem::path trace;
   std::filesystem::path nodes;
