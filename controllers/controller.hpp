@@ -4,6 +4,7 @@
 /// algorithm) plugs into a graph unchanged.
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +17,15 @@
 namespace gnplab {
 
 class FuzzySystem;
+
+/// What a controller carries from one training episode to the next: its learned values (a
+/// Q-table, a GNP-RL individual's Q) and counts (state visits). A training run's checkpoint
+/// saves it between episodes; a resumed run puts it back. reset(seed) restores the rest.
+struct LearnedState {
+  std::vector<double> values;
+  std::vector<long> counts;
+  bool operator==(const LearnedState&) const = default;
+};
 
 class Controller {
  public:
@@ -33,6 +43,12 @@ class Controller {
   virtual void learn(const Transition& /*transition*/) {}
   /// An independent copy (learned state included), so each thread owns its own.
   virtual std::unique_ptr<Controller> clone() const = 0;
+  /// What it learned so far (empty: it learns nothing) and its restoration; restore throws
+  /// std::invalid_argument when the state does not fit this controller.
+  virtual LearnedState learnedState() const { return {}; }
+  virtual void restoreLearnedState(const LearnedState& state) {
+    if (!state.values.empty() || !state.counts.empty()) throw std::invalid_argument("a " + std::string(name()) + " controller learns nothing to restore");
+  }
   /// The controller's type name as written in scenarios.
   virtual std::string_view name() const = 0;
   /// What it learned so far, to be saved (a learning Fuzzy-RL: its Q-table); none by default.

@@ -62,6 +62,12 @@ WheelCommand FuzzyRlController::act(const Observation& raw) {
   return toWheels(Drive{turn, m_params.speed}, m_params.wheelSeparationCm);
 }
 
+void FuzzyRlController::restoreLearnedState(const LearnedState& state) {
+  if (state.counts.size() != m_visits.size()) throw std::invalid_argument("the visit counts do not fit the controller's states");
+  m_learner.setTable(state.values);
+  m_visits = state.counts;
+}
+
 std::vector<Artefact> FuzzyRlController::artefacts() const {
   if (!m_params.learn) return {};
   QTableArtefact table;

@@ -60,6 +60,8 @@ class FuzzyRlController final : public Controller {
   std::string_view name() const override { return "fuzzy_rl"; }
   /// The Q-table, when the controller learns.
   std::vector<Artefact> artefacts() const override;
+  LearnedState learnedState() const override { return {m_learner.table(), m_visits}; }
+  void restoreLearnedState(const LearnedState& state) override;
 
   const TdLearner& learner() const { return m_learner; }
   const FuzzyStateSpace& stateSpace() const { return m_space; }

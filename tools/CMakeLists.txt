@@ -25,6 +25,7 @@ add_library(gnplab_cli
   gnplab/evolution_run.cpp
   gnplab/pictures.cpp
   gnplab/run_scenario.cpp
+  gnplab/training_checkpoint.cpp
   gnplab/sweep.cpp
 )
 target_link_libraries(gnplab_cli PUBLIC gnplab_scenario nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PRIVATE gnplab_warnings)

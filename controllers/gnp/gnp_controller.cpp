@@ -42,6 +42,13 @@ void GnpController::setIndividual(const Individual& individual) {
   if (m_recordUse) std::fill(m_used.begin(), m_used.end(), 0);
 }
 
+void GnpController::restoreLearnedState(const LearnedState& state) {
+  if (state.values.size() != m_individual.q.size() || !state.counts.empty()) {
+    throw std::invalid_argument("the Q values do not fit the individual");
+  }
+  m_individual.q = state.values;
+}
+
 void GnpController::setTesting(bool testing) {
   for (const auto& c : m_controllers) {
     if (c) c->setTesting(testing);

@@ -40,6 +40,9 @@ class GnpController final : public Controller {
   void learn(const Transition& transition) override;
   std::unique_ptr<Controller> clone() const override { return std::make_unique<GnpController>(*this); }
   std::string_view name() const override { return "gnp"; }
+  /// GNP-RL learns its individual's Q values (SPEC §4.1); the embedded controllers learn nothing.
+  LearnedState learnedState() const override { return {m_individual.q, {}}; }
+  void restoreLearnedState(const LearnedState& state) override;
   int partCount() const override { return m_library->size(); }
   int partInCharge() const override { return m_inCharge; }
   std::string partName(int part) const override { return m_library->nodeLabel(part); }

@@ -1,7 +1,7 @@
 // Checkpoints and resume: the checkpoint file round-trips exactly and refuses what is not one;
-// an evolution stopped and resumed (in process, and as a `gnplab run` killed with SIGKILL
-// between checkpoints, killed inside a checkpoint write, or stopped with SIGTERM) ends exactly
-// as the uninterrupted run, in every output but the wall times.
+// an evolution or a training run stopped and resumed (in process, and as a `gnplab run` killed
+// with SIGKILL between checkpoints, killed inside a checkpoint write, or stopped with SIGTERM)
+// ends exactly as the uninterrupted run, in every output but the wall times.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -15,7 +15,9 @@
 #include <thread>
 
 #include "tests/support/cli_support.hpp"
+#include "tests/support/scenario_support.hpp"
 #include "tools/gnplab/evolution_run.hpp"
+#include "tools/gnplab/training_checkpoint.hpp"
 #include "tools/scenario/checkpoint_file.hpp"
 #include "tools/scenario/config_node.hpp"
 
@@ -127,6 +129,77 @@ TEST(Checkpoint, TheFileKeepsEveryNumberExactlyTheNonFiniteOnesIncluded) {
   EXPECT_EQ(read.scenarioYaml, c.scenarioYaml);
 }
 
+/// Chapter 4's training cut to `episodes` random episodes of 500 steps (resolved: absolute
+/// paths), on `backend`, with `output` for its output section's flags.
+std::string shortTrainingText(int episodes, const std::string& backend, const std::string& traceCsv = "true") {
+  std::string text = loadScenario(kScenarios + "ch4_fuzzy_rl_walls.yaml").resolvedYaml;
+  text = withValue(text, "  backend", backend);
+  text = withValue(text, "  random_environments", "{count: " + std::to_string(episodes) + ", seed: 11, steps: 500, robot_speed: 0}");
+  text = withValue(text, "  trace_csv", traceCsv);
+  for (const char* key : {"  test_trace_images", "  window_plot"}) text = withValue(text, key, "false");
+  return text;
+}
+
+/// Everything two runs measured, episode by episode, and what they learned.
+void expectSameRun(const RunResult& a, const RunResult& b) {
+  ASSERT_EQ(a.episodes.size(), b.episodes.size());
+  for (std::size_t i = 0; i < a.episodes.size(); ++i) {
+    const EpisodeResult &x = a.episodes[i], &y = b.episodes[i];
+    EXPECT_EQ(x.environment, y.environment);
+    EXPECT_EQ(x.end.steps, y.end.steps) << x.environment;
+    EXPECT_TRUE(test::sameMetrics(metricValues(x.total), metricValues(y.total))) << x.environment;
+    EXPECT_TRUE(test::sameMetrics(metricValues(x.late), metricValues(y.late))) << x.environment;
+    ASSERT_EQ(x.windows.size(), y.windows.size()) << x.environment;
+    for (std::size_t w = 0; w < x.windows.size(); ++w) {
+      EXPECT_EQ(x.windows[w].startStep, y.windows[w].startStep);
+      EXPECT_TRUE(test::sameMetrics(metricValues(x.windows[w]), metricValues(y.windows[w]))) << x.environment << " window " << w;
+    }
+  }
+  ASSERT_EQ(a.artefacts.size(), 1u);
+  ASSERT_EQ(b.artefacts.size(), 1u);
+  const auto& p = std::get<QTableArtefact>(a.artefacts[0].content);
+  const auto& q = std::get<QTableArtefact>(b.artefacts[0].content);
+  EXPECT_EQ(p.q, q.q);
+  EXPECT_EQ(p.visits, q.visits);
+}
+
+TEST(Checkpoint, AResumedTrainingRunEndsAsTheUninterruptedOne) {
+  for (const std::string backend : {"kinematic", "box2d"}) {
+    SCOPED_TRACE(backend);
+    const Scenario s = parseScenario(shortTrainingText(12, backend), "short_ch4.yaml");
+    const RunResult whole = runScenario(s, kNoFiles);
+    // The stop is asked before each episode and at its step 256: the 12th time is inside
+    // episode 6, which is cut short; the checkpoint written then holds episodes 1 to 5.
+    int asked = 0;
+    RunRecording stopping = kNoFiles;
+    stopping.stopRequested = [&] { return ++asked == 12; };
+    std::vector<std::size_t> checkpointed;
+    std::optional<Checkpoint> last;
+    TrainingControl control;
+    control.checkpointSteps = 1000;
+    control.writeCheckpoint = [&](const TrainingProgress& p, std::span<const EpisodeResult> episodes, double wallTimeS) {
+      EXPECT_EQ(episodes.size(), p.episodes.size());
+      checkpointed.push_back(p.episodes.size());
+      last = Checkpoint{s.sourcePath, s.resolvedYaml, {}, {}, {}, 0, wallTimeS, p};
+    };
+    const RunResult first = runScenario(s, stopping, control);
+    EXPECT_TRUE(first.interrupted);
+    EXPECT_EQ(first.episodes.size(), 6u + s.task.testEnvironments.size()) << "the episode cut short, then the tests";
+    EXPECT_EQ(checkpointed, (std::vector<std::size_t>{2, 4, 5})) << "every 1000 steps, and on the stop";
+    // Through the file, then resumed.
+    ASSERT_TRUE(last);
+    const fs::path file = fs::temp_directory_path() / ("gnplab_training_checkpoint_" + std::to_string(::getpid()) + ".yaml");
+    std::ofstream(file) << checkpointYaml(*last);
+    Checkpoint back = readCheckpoint(file.string());
+    fs::remove(file);
+    ASSERT_TRUE(back.training);
+    EXPECT_EQ(back.training->learned, last->training->learned);
+    TrainingControl resume;
+    resume.resumeFrom = &back;
+    expectSameRun(whole, runScenario(s, kNoFiles, resume));
+  }
+}
+
 TEST(Checkpoint, WhatDoesNotFitTheRunIsRefused) {
   std::optional<Checkpoint> checkpoint;
   (void)interruptedAfter(shortEvolution(4, 1), 2, checkpoint);
@@ -219,7 +292,7 @@ std::map<std::string, std::string> outputsWithoutTimes(const fs::path& dir) {
 
 void expectSameOutputs(const fs::path& a, const fs::path& b) {
   const auto x = outputsWithoutTimes(a), y = outputsWithoutTimes(b);
-  ASSERT_GE(x.size(), 10u);
+  ASSERT_GE(x.size(), 5u);
   EXPECT_EQ(x.size(), y.size());
   for (const auto& [name, text] : x) {
     const auto other = y.find(name);
@@ -247,13 +320,14 @@ fs::path writeResumeScenario(const fs::path& dir) {
   return dir / "resume.yaml";
 }
 
-/// Wait until the run has written a checkpoint of at least `generations` generations.
-bool waitForCheckpoint(const fs::path& path, int generations) {
+/// Wait until the run has written a checkpoint of at least `done` generations (or, with
+/// `key` training_episodes_done, training episodes).
+bool waitForCheckpoint(const fs::path& path, int done, const std::string& key = "generations_done") {
   for (int i = 0; i < 60000; ++i) {
     if (fs::exists(path)) {
       const std::string text = readFile(path);
-      const std::size_t at = text.find("generations_done: ");
-      if (at != std::string::npos && std::atoi(text.c_str() + at + 18) >= generations) return true;
+      const std::size_t at = text.find(key + ": ");
+      if (at != std::string::npos && std::atoi(text.c_str() + at + key.size() + 2) >= done) return true;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
@@ -397,6 +471,107 @@ TEST_F(Cli, ATrainingRunStopsCleanlyOnSigintWithWhatItRan) {
   const std::string trace = readFile(out / "trace.csv");
   EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), ran + 2) << "a header, the start and one row per step";
   EXPECT_TRUE(fs::exists(out / "q_table.yaml"));
+}
+
+/// Training runs of chapter 4 cut to 100 episodes on Box2D (about 0.3 s), checkpointed every
+/// 5000 steps: with streamed traces (the checkpoint keeps hard links to them) and without (it
+/// keeps the picture traces). The uninterrupted reference runs are made once for all.
+class TrainingResume : public Cli {
+ protected:
+  static void SetUpTestSuite() {
+    shared = fs::temp_directory_path() / ("gnplab_training_resume_" + std::to_string(::getpid()));
+    fs::remove_all(shared);
+    fs::create_directories(shared);
+    for (const std::string csv : {"true", "false"}) {
+      const fs::path scenario = shared / ("training_csv_" + csv + ".yaml");
+      std::ofstream(scenario) << shortTrainingText(100, "box2d", csv);
+      const fs::path reference = shared / ("reference_csv_" + csv);
+      const Result r = runGnplab("run " + scenario.string() + " --out " + reference.string() + " --checkpoint-steps 0 --quiet");
+      referencesMade &= r.status == 0 && !fs::exists(checkpointPathFor(reference)) && !fs::exists(checkpointFilesFor(reference));
+      if (r.status != 0) std::cerr << r.output;
+    }
+  }
+  static void TearDownTestSuite() { fs::remove_all(shared); }
+  void SetUp() override {
+    Cli::SetUp();
+    ASSERT_TRUE(referencesMade) << "an uninterrupted reference run failed";
+  }
+  static std::vector<std::string> runArgs(const fs::path& out, const std::string& csv = "true") {
+    return {"run", (shared / ("training_csv_" + csv + ".yaml")).string(), "--out", out.string(), "--checkpoint-steps", "5000"};
+  }
+  static fs::path reference(const std::string& csv = "true") { return shared / ("reference_csv_" + csv); }
+  /// Resume `out`, then check it against the reference and that nothing of the checkpoint is left.
+  void expectResumedToReference(const fs::path& out, const std::string& csv = "true") {
+    const Result r = runGnplab("run --resume " + out.string() + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    expectSameOutputs(reference(csv), out);
+    EXPECT_FALSE(fs::exists(checkpointPathFor(out))) << "a completed run removes its checkpoint";
+    EXPECT_FALSE(fs::exists(checkpointFilesFor(out))) << "and the checkpoint's files";
+  }
+  static inline fs::path shared;
+  static inline bool referencesMade = true;
+};
+
+TEST_F(TrainingResume, ARunKilledBetweenCheckpointsResumesToTheUninterruptedResult) {
+  const fs::path out = dir / "killed";
+  const pid_t pid = spawnGnplab(runArgs(out), dir / "killed.log");
+  ASSERT_TRUE(waitForCheckpoint(checkpointPathFor(out), 20, "training_episodes_done")) << readFile(dir / "killed.log");
+  ::kill(pid, SIGKILL);
+  ASSERT_EQ(waitGnplab(pid), -SIGKILL) << "the run ended before it could be killed";
+  const Checkpoint left = readCheckpoint(checkpointPathFor(out).string());  // whole
+  ASSERT_TRUE(left.training);
+  EXPECT_EQ(left.training->episodes.size() % 10, 0u) << "every 5000 steps: every 10 episodes";
+  EXPECT_EQ(left.training->files.size(), left.training->episodes.size()) << "one streamed trace per episode";
+  expectResumedToReference(out);
+}
+
+TEST_F(TrainingResume, AKillInsideACheckpointWriteLosesOnlyTheLastInterval) {
+  const fs::path out = dir / "torn";
+  const pid_t pid = spawnGnplab(runArgs(out), dir / "torn.log", "GNPLAB_CRASH_TEST=checkpoint-write:3");
+  ASSERT_EQ(waitGnplab(pid), -SIGKILL) << readFile(dir / "torn.log");
+  const Checkpoint left = readCheckpoint(checkpointPathFor(out).string());  // the second, whole
+  ASSERT_TRUE(left.training);
+  EXPECT_EQ(left.training->episodes.size(), 20u);
+  EXPECT_GT(std::distance(fs::directory_iterator(checkpointFilesFor(out)), fs::directory_iterator()), 20)
+      << "the third checkpoint's files were linked before its torn write";
+  expectResumedToReference(out);
+}
+
+TEST_F(TrainingResume, AFileOfTheCheckpointCutShortIsRefusedByName) {
+  const fs::path out = dir / "cut";
+  ASSERT_EQ(waitGnplab(spawnGnplab(runArgs(out), dir / "cut.log", "GNPLAB_CRASH_TEST=checkpoint-write:2")), -SIGKILL);
+  const fs::path trace = checkpointFilesFor(out) / "trace_start7.csv";
+  const std::uintmax_t bytes = fs::file_size(trace);
+  fs::resize_file(trace, bytes - 10);  // what a power cut may leave of a file never fsync'ed
+  const Result r = runGnplab("run --resume " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("trace_start7.csv, a file of the checkpoint, is cut short or changed (" + std::to_string(bytes - 10) +
+                          " bytes, not " + std::to_string(bytes) + ")"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(checkpointPathFor(out))) << "a refused resume keeps the checkpoint";
+}
+
+TEST_F(TrainingResume, SigtermStopsInsideAnEpisodeAndTheRunResumesWithItsPictureTraces) {
+  const fs::path out = dir / "stopped";
+  const pid_t pid = spawnGnplab(runArgs(out, "false"), dir / "stopped.log");
+  ASSERT_TRUE(waitForCheckpoint(checkpointPathFor(out), 10, "training_episodes_done")) << readFile(dir / "stopped.log");
+  ::kill(pid, SIGTERM);
+  ASSERT_EQ(waitGnplab(pid), 128 + SIGTERM) << readFile(dir / "stopped.log");
+  const std::string log = readFile(dir / "stopped.log");
+  EXPECT_NE(log.find("interrupted by SIGTERM after "), std::string::npos) << log;
+  EXPECT_NE(log.find("gnplab run --resume " + out.string()), std::string::npos) << log;
+  EXPECT_TRUE(nlohmann::json::parse(readFile(out / "summary.json"))["interrupted"].get<bool>());
+  // The checkpoint written on the stop: the episodes finished before it, each with its picture
+  // trace (no trace is streamed), and nothing of the episode cut short.
+  const Checkpoint left = readCheckpoint(checkpointPathFor(out).string());
+  ASSERT_TRUE(left.training);
+  const std::size_t done = left.training->episodes.size();
+  EXPECT_GE(done, 10u);
+  EXPECT_LT(done, 100u);
+  EXPECT_TRUE(left.training->files.empty());
+  for (std::size_t i = 0; i < done; ++i) EXPECT_EQ(left.training->pictureTraces[i], "picture_trace_" + std::to_string(i + 1) + ".csv");
+  expectResumedToReference(out, "false");
 }
 
 }  // namespace

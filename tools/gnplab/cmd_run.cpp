@@ -13,6 +13,7 @@
 #include "tools/gnplab/evolution_run.hpp"
 #include "tools/gnplab/run_scenario.hpp"
 #include "tools/gnplab/stop_signals.hpp"
+#include "tools/gnplab/training_checkpoint.hpp"
 #include "tools/scenario/checkpoint_file.hpp"
 #include "tools/scenario/output_folder.hpp"
 
@@ -21,12 +22,14 @@ namespace gnplab::cli {
 namespace {
 
 constexpr int kDefaultCheckpointEvery = 5;  ///< [ours] generations between checkpoints: results never depend on it
+constexpr long kDefaultCheckpointSteps = 100'000;  ///< [ours] training steps between checkpoints (about 0.3 s of kinematic training)
 
 struct RunOptions {
   std::string scenario;
   std::filesystem::path out;
   std::filesystem::path resume;  ///< the output folder of an interrupted run to go on with
   int checkpointEvery = kDefaultCheckpointEvery;
+  long checkpointSteps = kDefaultCheckpointSteps;
   std::optional<std::uint64_t> seed;
   std::optional<std::string> backend;
   std::optional<long> steps;
@@ -119,8 +122,7 @@ int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& r
                  folder.target().c_str(), folder.target().c_str());
     return interruptedStatus();
   }
-  std::error_code ignored;
-  std::filesystem::remove(checkpoint, ignored);  // the run is complete: nothing to resume
+  removeCheckpoint(folder.target());  // the run is complete: nothing to resume
   if (!quiet) {
     const TestedIndividual& c = result.tested.front();
     std::fprintf(stderr, "gnplab: %d generations in %.2f s (%.1f gen/s, %ld world steps, %d threads); chosen: individual %zu "
@@ -128,6 +130,53 @@ int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& r
                  generations, result.evolutionWallTimeS, generations / std::max(result.evolutionWallTimeS, 1e-9), result.worldSteps,
                  result.threads, c.index, c.fitnessRank, result.tested.size(), c.test[kBallAngleMetric], c.test[kDesiredSpeedMetric]);
     if (!result.faults.empty()) std::fprintf(stderr, "gnplab: %zu evaluation(s) skipped by the physics guard\n", result.faults.size());
+    for (const auto& path : written) std::cout << path.string() << '\n';
+  }
+  return status;
+}
+
+int train(const Scenario& scenario, OutputFolder& folder, const RunRecording& recording, const RunOptions& o, Checkpoint* resumeFrom) {
+  TrainingCheckpointFiles files(scenario, folder.target(), folder.staging(), recording.keepTraces);
+  TrainingControl control;
+  control.checkpointSteps = o.checkpointSteps;
+  control.writeCheckpoint = [&](const TrainingProgress& p, std::span<const EpisodeResult> episodes, double wallTimeS) {
+    files.write(p, episodes, wallTimeS);
+  };
+  if (resumeFrom) {
+    files.restore(*resumeFrom);
+    control.resumeFrom = resumeFrom;
+  }
+  if (!o.quiet) {
+    std::cerr << "gnplab: running " << scenario.name << " (" << backendName(scenario.world.backend) << ", "
+              << scenario.controller.type << ", " << scenario.task.environments.size() << " environment(s), "
+              << totalSteps(scenario.task) << " steps, " << scenario.task.testEnvironments.size() << " test(s), seed "
+              << scenario.seed << ")\n";
+    if (resumeFrom) {
+      std::cerr << "gnplab: resuming after training episode " << resumeFrom->training->episodes.size() << " from "
+                << checkpointPathFor(folder.target()).string() << '\n';
+    }
+  }
+  const RunResult result = runScenario(scenario, recording, control);
+  auto written = writeRunOutputs(scenario, result, folder.staging());
+  const int status =
+      drawPicturesAfterNumbers([&] { return writeRunPictures(scenario, result, folder.staging()); }, folder.target(), written);
+  written = folder.commit(written);
+  if (result.interrupted) {
+    std::fprintf(stderr, "gnplab: interrupted by %s after %ld training step(s) in %zu episode(s): %s holds them and the tests "
+                 "(summary.json: \"interrupted\": true); go on with: gnplab run --resume %s\n", StopSignals::signalName(StopSignals::signal()),
+                 result.trainingSteps(), result.episodes.size() - scenario.task.testEnvironments.size(), folder.target().c_str(),
+                 folder.target().c_str());
+    return interruptedStatus();
+  }
+  removeCheckpoint(folder.target());  // the run is complete: nothing to resume
+  if (!o.quiet) {
+    const MetricValues m = result.meanTotal(false);
+    std::fprintf(stderr, "gnplab: %ld steps in %.3f s (%.0f steps/s):", result.steps(), result.wallTimeS,
+                 result.wallTimeS > 0 ? static_cast<double>(result.steps()) / result.wallTimeS : 0.0);
+    for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
+      std::fprintf(stderr, "%s %s %.4g", i ? "," : "", std::string(kSpanMetrics[i].name).c_str(), m[i]);
+    }
+    std::fprintf(stderr, "\n");
     for (const auto& path : written) std::cout << path.string() << '\n';
   }
   return status;
@@ -153,7 +202,10 @@ Scenario resumedScenario(const RunOptions& o, const Checkpoint& c, const std::st
                         "or start a new run into another folder");
     }
   }
-  if (!s.evolution) throw ConfigError(checkpointPath + ": error: the checkpoint's scenario does not evolve");
+  if (static_cast<bool>(s.evolution) == c.training.has_value()) {
+    throw ConfigError(checkpointPath + ": error: a " + (c.training ? "training" : "evolution") + " checkpoint of a scenario that " +
+                      (s.evolution ? "evolves" : "does not evolve"));
+  }
   s.sourcePath = c.scenarioSource;
   s.resolvedYaml = c.scenarioYaml;  // the outputs are those of the run that was started
   return s;
@@ -194,45 +246,15 @@ int run(const RunOptions& o) {
   recording.keepTraces = scenario.output.tracePng;
   if (scenario.output.traceCsv) recording.traceFolder = folder.staging();
   recording.stopRequested = &StopSignals::requested;
-  if (scenario.evolution) {
-    if (const std::filesystem::path old = checkpointPathFor(folder.target()); !checkpoint && std::filesystem::exists(old)) {
-      if (!o.quiet) {
-        std::cerr << "gnplab: warning: " << old.string() << " of an interrupted run is replaced by this new run (gnplab run --resume "
-                  << folder.target().string() << " goes on with an interrupted one)\n";
-      }
-      std::error_code ignored;
-      std::filesystem::remove(old, ignored);
+  if (const std::filesystem::path old = checkpointPathFor(folder.target()); !checkpoint) {
+    if (!o.quiet && std::filesystem::exists(old)) {
+      std::cerr << "gnplab: warning: " << old.string() << " of an interrupted run is replaced by this new run (gnplab run --resume "
+                << folder.target().string() << " goes on with an interrupted one)\n";
     }
-    return evolve(scenario, folder, recording, o, checkpoint ? &*checkpoint : nullptr);
+    removeCheckpoint(folder.target());
   }
-  if (!o.quiet) {
-    std::cerr << "gnplab: running " << scenario.name << " (" << backendName(scenario.world.backend) << ", "
-              << scenario.controller.type << ", " << scenario.task.environments.size() << " environment(s), "
-              << totalSteps(scenario.task) << " steps, " << scenario.task.testEnvironments.size() << " test(s), seed "
-              << scenario.seed << ")\n";
-  }
-  const RunResult result = runScenario(scenario, recording);
-  auto written = writeRunOutputs(scenario, result, folder.staging());
-  const int status =
-      drawPicturesAfterNumbers([&] { return writeRunPictures(scenario, result, folder.staging()); }, folder.target(), written);
-  written = folder.commit(written);
-  if (result.interrupted) {
-    std::fprintf(stderr, "gnplab: interrupted by %s after %ld training step(s) in %zu episode(s): %s holds them and the tests "
-                 "(summary.json: \"interrupted\": true)\n", StopSignals::signalName(StopSignals::signal()), result.trainingSteps(),
-                 result.episodes.size() - scenario.task.testEnvironments.size(), folder.target().c_str());
-    return interruptedStatus();
-  }
-  if (!o.quiet) {
-    const MetricValues m = result.meanTotal(false);
-    std::fprintf(stderr, "gnplab: %ld steps in %.3f s (%.0f steps/s):", result.steps(), result.wallTimeS,
-                 result.wallTimeS > 0 ? static_cast<double>(result.steps()) / result.wallTimeS : 0.0);
-    for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
-      std::fprintf(stderr, "%s %s %.4g", i ? "," : "", std::string(kSpanMetrics[i].name).c_str(), m[i]);
-    }
-    std::fprintf(stderr, "\n");
-    for (const auto& path : written) std::cout << path.string() << '\n';
-  }
-  return status;
+  if (scenario.evolution) return evolve(scenario, folder, recording, o, checkpoint ? &*checkpoint : nullptr);
+  return train(scenario, folder, recording, o, checkpoint ? &*checkpoint : nullptr);
 }
 
 }  // namespace
@@ -243,12 +265,17 @@ void addRunCommand(CLI::App& app, int& status) {
   cmd->add_option("scenario", options->scenario, "the scenario file (optional with --resume)");
   cmd->add_option("--out", options->out, "output folder (created if needed); with --resume, the folder resumed");
   cmd->add_option("--resume", options->resume,
-                  "go on with the interrupted evolution whose output folder is DIR, from its checkpoint DIR.checkpoint.yaml")
+                  "go on with the interrupted run whose output folder is DIR, from its checkpoint DIR.checkpoint.yaml")
       ->type_name("DIR");
   cmd->add_option("--checkpoint-every", options->checkpointEvery,
                   "an evolution writes DIR.checkpoint.yaml after every N generations (0: only when stopped; results do not "
                   "depend on it)")
       ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--checkpoint-steps", options->checkpointSteps,
+                  "a training run writes DIR.checkpoint.yaml after the first episode that ends past every N training steps "
+                  "(0: only when stopped; results do not depend on it)")
+      ->check(CLI::Range(0L, kMaxSteps))
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "override run.seed");
   cmd->add_option("--backend", options->backend, "override world.backend")->check(CLI::IsMember({"kinematic", "box2d"}));
@@ -275,11 +302,13 @@ into place at the end, so DIR holds one run's complete outputs, never a mixture,
 or interrupted run leaves the earlier outputs as they were. DIR must be new, empty, or an
 earlier gnplab output folder. If the pictures cannot be drawn, the numeric outputs are still
 written, the error is reported and the exit status is 1.
-An evolution writes a checkpoint, DIR.checkpoint.yaml, every --checkpoint-every generations
-(atomically: a killed run leaves the previous one whole). SIGINT or SIGTERM stops a run cleanly
-after the current generation (or training episode): it writes the checkpoint and DIR with
-what was done (summary.json says "interrupted": true) and exits with 128 + the signal number;
-a second signal ends it at once. `gnplab run --resume DIR` goes on from the checkpoint and
+An evolution writes a checkpoint, DIR.checkpoint.yaml, every --checkpoint-every generations; a
+training run writes one between episodes, every --checkpoint-steps training steps, and keeps
+its episodes' traces in DIR.checkpoint.files/ (atomically: a killed run leaves the previous
+checkpoint whole). SIGINT or SIGTERM stops a run cleanly after the current generation (a
+training run within its episode): it writes the checkpoint and DIR with what was done
+(summary.json says "interrupted": true) and exits with 128 + the signal number; a second
+signal ends it at once. `gnplab run --resume DIR` goes on from the checkpoint and
 ends exactly as the uninterrupted run would have (all but the wall times); a completed run
 removes its checkpoint.)");
   cmd->callback([options, &status] { status = run(*options); });

@@ -151,33 +151,65 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
   return out;
 }
 
-/// The file name of an episode's trace: trace.csv for a run of one episode.
-std::string traceFileName(const Scenario& scenario, const Environment& env, bool test) {
+}  // namespace
+
+std::string episodeTraceFileName(const Scenario& scenario, const Environment& env, bool test) {
   if (scenario.task.environments.size() + scenario.task.testEnvironments.size() == 1) return "trace.csv";
   return (test ? "test_trace_" : "trace_") + env.name + ".csv";
 }
 
-}  // namespace
-
-RunResult runScenario(const Scenario& scenario, const RunRecording& recording) {
+RunResult runScenario(const Scenario& scenario, const RunRecording& recording, const TrainingControl& control) {
   const std::unique_ptr<Controller> controller = scenario.controller.make();
-  return runController(scenario, *controller, recording, true);
+  return runController(scenario, *controller, recording, true, control);
 }
 
-RunResult runController(const Scenario& scenario, Controller& controller, const RunRecording& recording, bool training) {
+RunResult runController(const Scenario& scenario, Controller& controller, const RunRecording& recording, bool training,
+                        const TrainingControl& control) {
   const std::unique_ptr<World> world = makeWorld(scenario.world);
   RunResult result;
   const auto t0 = std::chrono::steady_clock::now();
-  std::uint64_t index = training ? 0 : scenario.task.environments.size();
-  const auto runAll = [&](const std::vector<Environment>& environments, bool test) {
+  double earlierWallTimeS = 0.0;  // a resumed run's training time before its checkpoint
+  std::size_t done = 0;           // training episodes done (those of the checkpoint resumed from)
+  if (const Checkpoint* c = control.resumeFrom) {
+    controller.restoreLearnedState(c->training->learned);
+    result.episodes = c->training->episodes;
+    for (const std::string& f : c->training->files) result.traceFiles.push_back(recording.traceFolder / f);
+    done = result.episodes.size();
+    earlierWallTimeS = c->wallTimeS;
+  }
+  const auto elapsed = [&] { return earlierWallTimeS + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  // The training state at the start of the current episode: what a checkpoint saves.
+  const bool checkpoints = training && control.writeCheckpoint;
+  LearnedState learnedAtStart;
+  std::size_t filesAtStart = result.traceFiles.size();
+  const auto markEpisodeStart = [&] {
+    learnedAtStart = controller.learnedState();
+    filesAtStart = result.traceFiles.size();
+  };
+  const auto writeCheckpoint = [&](std::size_t episodes) {  // the first `episodes` are done
+    TrainingProgress p;
+    p.learned = learnedAtStart;
+    for (std::size_t i = 0; i < episodes; ++i) {
+      EpisodeResult e = result.episodes[i];
+      e.trace = Trace{{}, e.trace.stride};
+      p.episodes.push_back(std::move(e));
+    }
+    for (std::size_t i = 0; i < filesAtStart; ++i) p.files.push_back(result.traceFiles[i].filename().string());
+    control.writeCheckpoint(p, std::span<const EpisodeResult>(result.episodes.data(), episodes), elapsed());
+  };
+  long stepsDone = result.trainingSteps();
+  std::uint64_t index = training ? done : scenario.task.environments.size();
+  const auto runAll = [&](std::span<const Environment> environments, bool test) {
     for (const Environment& env : environments) {
+      if (checkpoints && !test) markEpisodeStart();
       if (!test && recording.stopRequested && recording.stopRequested()) {
         result.interrupted = true;
+        if (checkpoints) writeCheckpoint(result.episodes.size());
         break;
       }
       EpisodeFiles files;
       if (!recording.traceFolder.empty()) {
-        const std::string name = traceFileName(scenario, env, test);
+        const std::string name = episodeTraceFileName(scenario, env, test);
         files.trace = recording.traceFolder / name;
         result.traceFiles.push_back(files.trace);
         if (controller.partCount() > 0) {
@@ -195,14 +227,21 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
                                              files, recording.keepTraces, test ? std::function<bool()>{} : recording.stopRequested));
       if (result.episodes.back().end.stopped) {  // a training episode cut short: the tests still run
         result.interrupted = true;
+        if (checkpoints) writeCheckpoint(result.episodes.size() - 1);
         break;
+      }
+      if (test) continue;
+      const long before = std::exchange(stepsDone, stepsDone + result.episodes.back().end.steps);
+      if (checkpoints && control.checkpointSteps > 0 && stepsDone / control.checkpointSteps > before / control.checkpointSteps) {
+        markEpisodeStart();  // of the next episode
+        writeCheckpoint(result.episodes.size());
       }
     }
   };
-  if (training) runAll(scenario.task.environments, false);
-  result.trainingWallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (training) runAll(std::span(scenario.task.environments).subspan(std::min(done, scenario.task.environments.size())), false);
+  result.trainingWallTimeS = elapsed();
   runAll(scenario.task.testEnvironments, true);
-  result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.wallTimeS = elapsed();
   result.artefacts = controller.artefacts();
   return result;
 }

@@ -4,30 +4,16 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "controllers/artefact.hpp"
-#include "sim/episode.hpp"
-#include "sim/metrics.hpp"
-#include "sim/trace.hpp"
+#include "sim/episode_result.hpp"
+#include "tools/scenario/checkpoint_file.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace gnplab {
-
-/// One episode of a run.
-struct EpisodeResult {
-  std::string environment;  ///< the environment's name
-  bool test = false;        ///< a held-out test episode (measured, not learned from)
-  EpisodeEnd end;           ///< steps run, and whether the termination rule ended it
-  Trace trace;  ///< for pictures: every step, or every k-th of a long episode (see TraceRecorder)
-  SpanMetrics total;
-  SpanMetrics late;                  ///< from metrics.late_from_step on
-  std::vector<SpanMetrics> windows;  ///< when metrics.window_steps > 0
-  /// A controller made of parts: per part, the steps it was in charge with the robot near no
-  /// wall ([0]) or within metrics.wall_close_cm of Wall k ([k]); empty for other controllers.
-  std::vector<std::array<long, 1 + kWallCount>> partStepsByWall;
-};
 
 struct RunResult {
   std::vector<EpisodeResult> episodes;  ///< the environments in order, then the test environments
@@ -63,16 +49,36 @@ struct RunRecording {
   std::function<bool()> stopRequested{};
 };
 
+/// The file name of an episode's streamed trace: trace.csv for a run of one episode, else
+/// trace_ENV.csv or test_trace_ENV.csv.
+std::string episodeTraceFileName(const Scenario& scenario, const Environment& env, bool test);
+
+/// A training run's checkpoints: written between training episodes, where the world is reset and
+/// the controller's learned state is all that carries over (an episode is never resumed midway:
+/// Box2D's contact state cannot be restored exactly).
+struct TrainingControl {
+  /// Write a checkpoint after the first training episode that ends at or past each multiple of
+  /// this many training steps (0: only when stopped).
+  long checkpointSteps = 0;
+  /// Writes one: the progress (episodes without their traces) and the episodes themselves, whose
+  /// traces the writer may keep. A stopped run writes the progress before the episode cut short.
+  std::function<void(const TrainingProgress&, std::span<const EpisodeResult>, double wallTimeS)> writeCheckpoint;
+  /// Go on after this checkpoint's episodes (their picture traces loaded by the caller, their
+  /// streamed files back in recording.traceFolder).
+  const Checkpoint* resumeFrom = nullptr;
+};
+
 /// Run the scenario on its backend with a fresh controller. Learning carries over from one
 /// environment to the next; test episodes neither learn nor stop at the termination rule. Memory does not grow with the number
 /// of steps. An error names the environment and the step (learning that diverged, a file that
 /// cannot be written).
-RunResult runScenario(const Scenario& scenario, const RunRecording& recording = {});
+RunResult runScenario(const Scenario& scenario, const RunRecording& recording = {}, const TrainingControl& control = {});
 
 /// The same with a given controller (an evolved individual); `training` false runs only the
 /// test environments. A controller made of parts also gets a node log beside each trace
 /// (nodes.csv, nodes_ENV.csv, test_nodes_ENV.csv: step, node, function).
-RunResult runController(const Scenario& scenario, Controller& controller, const RunRecording& recording, bool training);
+RunResult runController(const Scenario& scenario, Controller& controller, const RunRecording& recording, bool training,
+                        const TrainingControl& control = {});
 
 /// The fields every summary.json opens with: format and gnplab versions, scenario and its
 /// file, backend, controller.

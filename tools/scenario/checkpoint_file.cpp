@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <span>
+#include <type_traits>
 
 #include "sim/number_text.hpp"
 #include "tools/scenario/config_node.hpp"
@@ -36,22 +38,138 @@ long readCount(const ConfigNode& map, std::string_view key) {
   return static_cast<long>(map.integer(key, 0, 0, std::numeric_limits<long long>::max()));
 }
 
-}  // namespace
-
-std::filesystem::path checkpointPathFor(const std::filesystem::path& outDir) {
-  std::filesystem::path dir = std::filesystem::absolute(outDir).lexically_normal();
-  if (!dir.has_filename()) dir = dir.parent_path();  // "out/" is the folder "out"
-  return dir.parent_path() / (dir.filename().string() + ".checkpoint.yaml");
+/// A whole count in a sequence (a long written as a YAML number).
+long readCountItem(const ConfigNode& item) {
+  const double v = item.asNumber(-1, 9e15);
+  if (v != std::floor(v)) item.failHere("expected a whole number");
+  return static_cast<long>(v);
 }
 
-std::string checkpointYaml(const Checkpoint& c) {
+// A span's metrics as one flow sequence, in the order of SpanMetrics's fields.
+constexpr const char* kSpanComment = "start_step, steps, |ball angle|, desired speed, wall close, collisions, contact, ball distance, steps to ball";
+
+SpanMetrics readSpan(const ConfigNode& node) {
+  const std::vector<ConfigNode> v = node.items();
+  if (v.size() != 9) node.failHere(std::string("expected 9 numbers: ") + kSpanComment);
+  SpanMetrics m;
+  m.startStep = readCountItem(v[0]);
+  m.steps = readCountItem(v[1]);
+  m.meanAbsBallAngleDeg = readNumber(v[2]);
+  m.desiredSpeedFraction = readNumber(v[3]);
+  m.wallCloseSteps = readCountItem(v[4]);
+  m.wallCollisions = readCountItem(v[5]);
+  m.wallContactSteps = readCountItem(v[6]);
+  m.finalBallDistanceCm = readNumber(v[7]);
+  m.stepsToReachBall = readCountItem(v[8]);
+  return m;
+}
+
+/// A string as a YAML double-quoted scalar.
+std::string quoted(const std::string& text) {
   YAML::Emitter out;
-  out << YAML::BeginMap;
-  out << YAML::Key << "format" << YAML::Value << "gnplab-checkpoint";
-  out << YAML::Key << "version" << YAML::Value << kCheckpointFormatVersion;
-  out << YAML::Key << "gnplab" << YAML::Value << std::string(kGnplabVersion);
-  out << YAML::Key << "scenario_source" << YAML::Value << c.scenarioSource;
-  out << YAML::Key << "scenario" << YAML::Value << YAML::Literal << c.scenarioYaml;
+  out << YAML::DoubleQuoted << text;
+  return out.c_str();
+}
+
+// The training part is written as text rather than through YAML::Emitter, which takes some
+// 70 µs per episode: with each episode's line rendered once (trainingEpisodeYaml), a checkpoint
+// of chapter 4's 2000 episodes costs a few ms instead of 0.14 s.
+template <class T>
+void appendFlowSequence(std::string& out, const std::vector<T>& values) {
+  out += '[';
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out += ", ";
+    if constexpr (std::is_floating_point_v<T>) {
+      out += yamlNumber(values[i]);
+    } else {
+      out += std::to_string(values[i]);
+    }
+  }
+  out += ']';
+}
+
+void appendSpan(std::string& out, const SpanMetrics& m) {
+  out += '[';
+  for (long v : {m.startStep, m.steps}) out += std::to_string(v) + ", ";
+  for (double v : {m.meanAbsBallAngleDeg, m.desiredSpeedFraction}) out += yamlNumber(v) + ", ";
+  for (long v : {m.wallCloseSteps, m.wallCollisions, m.wallContactSteps}) out += std::to_string(v) + ", ";
+  out += yamlNumber(m.finalBallDistanceCm) + ", " + std::to_string(m.stepsToReachBall) + ']';
+}
+
+std::string trainingYaml(const TrainingProgress& t, std::span<const std::string> episodeLines) {
+  std::string out = "training_episodes_done: " + std::to_string(t.episodes.size()) + "\nlearned:\n  values: ";
+  appendFlowSequence(out, t.learned.values);
+  out += "\n  counts: ";
+  appendFlowSequence(out, t.learned.counts);
+  out += std::string("\nepisodes:") + (t.episodes.empty() ? " []" : "") + "  # spans: " + kSpanComment + "\n";
+  for (std::size_t i = 0; i < t.episodes.size(); ++i) {
+    out += i < episodeLines.size() ? episodeLines[i] : trainingEpisodeYaml(t.episodes[i], i < t.pictureTraces.size() ? t.pictureTraces[i] : "");
+  }
+  out += t.files.empty() ? "files: []\n" : "files:\n";
+  for (const std::string& f : t.files) out += "  - " + quoted(f) + "\n";
+  out += t.fileBytes.empty() ? "file_bytes: {}\n" : "file_bytes:\n";
+  for (const auto& [name, bytes] : t.fileBytes) out += "  " + quoted(name) + ": " + std::to_string(bytes) + "\n";
+  return out;
+}
+
+/// A file name in the checkpoint's files folder: a plain name, never a path out of it.
+std::string readFileName(const ConfigNode& node) {
+  std::string name = node.asText();
+  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") node.failHere("expected a file name");
+  return name;
+}
+
+TrainingProgress readTraining(const ConfigNode& root) {
+  TrainingProgress t;
+  root.require("training_episodes_done");
+  const auto done = static_cast<std::size_t>(root.integer("training_episodes_done", 0, 0, std::numeric_limits<int>::max()));
+  root.require("learned");
+  const ConfigNode learned = root.map("learned");
+  for (const ConfigNode& v : learned.sequence("values")) t.learned.values.push_back(readNumber(v));
+  for (const ConfigNode& v : learned.sequence("counts")) t.learned.counts.push_back(readCountItem(v));
+  learned.finish();
+  root.require("episodes");
+  for (const ConfigNode& e : root.sequence("episodes")) {
+    if (!e.isMap()) e.failHere("expected a mapping of an episode's figures");
+    EpisodeResult r;
+    r.environment = e.text("environment", "");
+    e.require("steps");
+    r.end.steps = static_cast<long>(e.integer("steps", 0, 0, std::numeric_limits<long>::max()));
+    r.end.terminated = e.flag("terminated", false);
+    e.require("total");
+    r.total = readSpan(e.child("total"));
+    e.require("late");
+    r.late = readSpan(e.child("late"));
+    for (const ConfigNode& w : e.sequence("windows")) r.windows.push_back(readSpan(w));
+    for (const ConfigNode& p : e.sequence("part_steps_by_wall")) {
+      const std::vector<ConfigNode> v = p.items();
+      if (v.size() != 1 + kWallCount) p.failHere("expected " + std::to_string(1 + kWallCount) + " step counts");
+      auto& counts = r.partStepsByWall.emplace_back();
+      for (std::size_t k = 0; k < v.size(); ++k) counts[k] = readCountItem(v[k]);
+    }
+    t.pictureTraces.push_back(e.has("picture_trace") ? readFileName(e.child("picture_trace")) : std::string());
+    r.trace.stride = static_cast<long>(e.integer("trace_stride", 1, 1, std::numeric_limits<long>::max()));
+    e.finish();
+    t.episodes.push_back(std::move(r));
+  }
+  if (t.episodes.size() != done) root.fail("episodes", "expected the figures of the " + std::to_string(done) + " episodes done");
+  for (const ConfigNode& f : root.sequence("files")) t.files.push_back(readFileName(f));
+  root.require("file_bytes");
+  for (const auto& [name, bytes] : root.map("file_bytes").entries()) {
+    if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") bytes.failHere("expected a file name");
+    t.fileBytes[name] = static_cast<std::uintmax_t>(readCountItem(bytes));
+  }
+  const auto known = [&](const ConfigNode& at, const std::string& name) {
+    if (!t.fileBytes.contains(name)) at.fail("file_bytes", "has no size for " + name);
+  };
+  for (const std::string& f : t.files) known(root, f);
+  for (const std::string& f : t.pictureTraces) {
+    if (!f.empty()) known(root, f);
+  }
+  return t;
+}
+
+void emitEvolution(YAML::Emitter& out, const Checkpoint& c) {
   out << YAML::Key << "generations_done" << YAML::Value << c.state.generation;
   out << YAML::Key << "world_steps" << YAML::Value << c.worldSteps;
   out << YAML::Key << "wall_time_s" << YAML::Value << yamlNumber(c.wallTimeS);
@@ -91,9 +209,58 @@ std::string checkpointYaml(const Checkpoint& c) {
     for (double v : ind.q) out << yamlNumber(v);
     out << YAML::EndSeq << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::EndSeq;
+}
+
+}  // namespace
+
+std::string trainingEpisodeYaml(const EpisodeResult& e, const std::string& pictureTrace) {
+  std::string out = "  - {environment: " + quoted(e.environment) + ", steps: " + std::to_string(e.end.steps) +
+                    ", terminated: " + (e.end.terminated ? "true" : "false") + ", total: ";
+  appendSpan(out, e.total);
+  out += ", late: ";
+  appendSpan(out, e.late);
+  out += ", windows: [";
+  for (std::size_t w = 0; w < e.windows.size(); ++w) {
+    if (w > 0) out += ", ";
+    appendSpan(out, e.windows[w]);
+  }
+  out += "], part_steps_by_wall: [";
+  for (std::size_t p = 0; p < e.partStepsByWall.size(); ++p) {
+    if (p > 0) out += ", ";
+    appendFlowSequence(out, std::vector<long>(e.partStepsByWall[p].begin(), e.partStepsByWall[p].end()));
+  }
+  out += ']';
+  if (!pictureTrace.empty()) out += ", picture_trace: " + quoted(pictureTrace) + ", trace_stride: " + std::to_string(e.trace.stride);
+  return out + "}\n";
+}
+
+std::filesystem::path checkpointFilesFor(const std::filesystem::path& outDir) {
+  std::filesystem::path p = checkpointPathFor(outDir);
+  return p.replace_extension(".files");
+}
+
+std::filesystem::path checkpointPathFor(const std::filesystem::path& outDir) {
+  std::filesystem::path dir = std::filesystem::absolute(outDir).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();  // "out/" is the folder "out"
+  return dir.parent_path() / (dir.filename().string() + ".checkpoint.yaml");
+}
+
+std::string checkpointYaml(const Checkpoint& c, std::span<const std::string> episodeLines) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << "gnplab-checkpoint";
+  out << YAML::Key << "version" << YAML::Value << kCheckpointFormatVersion;
+  out << YAML::Key << "gnplab" << YAML::Value << std::string(kGnplabVersion);
+  out << YAML::Key << "scenario_source" << YAML::Value << c.scenarioSource;
+  out << YAML::Key << "scenario" << YAML::Value << YAML::Literal << c.scenarioYaml;
+  out << YAML::Key << "kind" << YAML::Value << (c.training ? "training" : "evolution");
+  if (c.training) out << YAML::Key << "wall_time_s" << YAML::Value << yamlNumber(c.wallTimeS);
+  if (!c.training) emitEvolution(out, c);
+  out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error("cannot write the checkpoint: " + out.GetLastError());
-  return std::string(out.c_str()) + "\n";
+  // A training checkpoint's own keys follow as text, in the same top-level block mapping.
+  return std::string(out.c_str()) + "\n" + (c.training ? trainingYaml(*c.training, episodeLines) : "");
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
@@ -104,6 +271,14 @@ Checkpoint readCheckpoint(const std::string& path) {
   root.require("scenario");
   c.scenarioSource = root.text("scenario_source", "");
   c.scenarioYaml = root.text("scenario", "");
+  const std::string kind = root.text("kind", "evolution");
+  if (kind == "training") {
+    c.wallTimeS = root.number("wall_time_s", 0.0, 0.0, 1e12);
+    c.training = readTraining(root);
+    root.finish();
+    return c;
+  }
+  if (kind != "evolution") root.fail("kind", "expected evolution or training");
   root.require("generations_done");
   c.state.generation = static_cast<int>(root.integer("generations_done", 0, 1, std::numeric_limits<int>::max()));
   c.worldSteps = readCount(root, "world_steps");

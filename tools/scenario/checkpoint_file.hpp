@@ -1,18 +1,42 @@
 #pragma once
-/// An evolution's checkpoint (versioned YAML, written atomically): the resolved scenario, the
-/// generations done with their figures, and the population bred for the next generation.
-/// Breeding and evaluation draw from (seed, generation) only, so a run resumed from it ends
-/// exactly as the same run uninterrupted.
+/// A run's checkpoint (versioned YAML, written atomically), from which `gnplab run --resume`
+/// goes on and ends exactly as the same run uninterrupted:
+/// - an evolution's: the resolved scenario, the generations done with their figures, and the
+///   population bred for the next generation (breeding and evaluation draw from (seed,
+///   generation) only);
+/// - a training run's, between two training episodes: what the controller learned and the
+///   episodes done (every episode starts from a reset world and draws from (seed, episode)).
+#include <cstdint>
 #include <filesystem>
+#include <map>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "controllers/controller.hpp"
 #include "evolution/gnp_evaluator.hpp"
 #include "evolution/gnp_evolution.hpp"
+#include "sim/episode_result.hpp"
 
 namespace gnplab {
 
 inline constexpr int kCheckpointFormatVersion = 1;
+
+/// Where a training run (a scenario without `evolution`) stands after some training episodes.
+struct TrainingProgress {
+  LearnedState learned;                 ///< the controller's, after those episodes
+  std::vector<EpisodeResult> episodes;  ///< the training episodes done, in order
+  /// Per episode done, the file in the checkpoint's files folder its picture trace is read back
+  /// from ("": the run keeps no traces).
+  std::vector<std::string> pictureTraces;
+  /// The files of those episodes kept in the checkpoint's files folder (streamed traces, node
+  /// logs, picture traces): a resumed run puts them back into its output folder.
+  std::vector<std::string> files;
+  /// The size of every file of the files folder the checkpoint relies on: a resumed run refuses
+  /// a file of another size (one cut short by a power cut: only the checkpoint is fsync'ed).
+  std::map<std::string, std::uintmax_t> fileBytes;
+};
 
 struct Checkpoint {
   std::string scenarioSource;  ///< the scenario file the run started from
@@ -21,16 +45,23 @@ struct Checkpoint {
   std::vector<evolution::GenerationStats> generations;  ///< one per generation done
   std::vector<evolution::EvaluationFault> faults;       ///< the evaluations skipped so far
   long worldSteps = 0;
-  double wallTimeS = 0.0;  ///< evolving time before the checkpoint, s
+  double wallTimeS = 0.0;  ///< evolving (or training) time before the checkpoint, s
+  std::optional<TrainingProgress> training;  ///< set: a training run's checkpoint (the evolution fields above unused)
 };
 
-/// The checkpoint as YAML text.
-std::string checkpointYaml(const Checkpoint& checkpoint);
+/// The checkpoint as YAML text. A training checkpoint's episodes are written as `episodeLines`
+/// says, as far as it goes (one trainingEpisodeYaml per episode, in order), and rendered here
+/// beyond: a writer of many checkpoints renders each episode once.
+std::string checkpointYaml(const Checkpoint& checkpoint, std::span<const std::string> episodeLines = {});
+/// One training episode's entry in the checkpoint (a line), with the file of its picture trace.
+std::string trainingEpisodeYaml(const EpisodeResult& episode, const std::string& pictureTrace);
 /// Read a checkpoint; throws ConfigError (file:line:column, key) when the file is not one. Its
 /// individuals are checked against the scenario's node list when the run restores them.
 Checkpoint readCheckpoint(const std::string& path);
 /// Where a run into output folder DIR keeps its checkpoint: DIR.checkpoint.yaml beside DIR
 /// (never inside: DIR is replaced as a whole only when the run ends).
 std::filesystem::path checkpointPathFor(const std::filesystem::path& outDir);
+/// Where a training run's checkpoint keeps the files of its episodes: DIR.checkpoint.files/.
+std::filesystem::path checkpointFilesFor(const std::filesystem::path& outDir);
 
 }  // namespace gnplab

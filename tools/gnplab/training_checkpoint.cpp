@@ -1,0 +1,111 @@
+#include "tools/gnplab/training_checkpoint.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+#include "tools/scenario/atomic_file.hpp"
+#include "tools/scenario/config_node.hpp"
+
+namespace gnplab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// `to` becomes another name of `from` (replacing what `to` was).
+void linkReplacing(const fs::path& from, const fs::path& to) {
+  std::error_code ignored;
+  fs::remove(to, ignored);
+  if (::link(from.c_str(), to.c_str()) != 0) {
+    throw std::runtime_error(to.string() + ": cannot link to " + from.string() + ": " + std::strerror(errno));
+  }
+}
+
+}  // namespace
+
+TrainingCheckpointFiles::TrainingCheckpointFiles(const Scenario& scenario, const fs::path& target, fs::path staging, bool keepTraces)
+    : m_scenario(scenario), m_checkpoint(checkpointPathFor(target)), m_files(checkpointFilesFor(target)), m_staging(std::move(staging)),
+      m_keepTraces(keepTraces) {}
+
+void TrainingCheckpointFiles::write(const TrainingProgress& progress, std::span<const EpisodeResult> episodes, double wallTimeS) {
+  std::error_code ec;
+  fs::create_directories(m_files, ec);
+  if (ec) throw std::runtime_error(m_files.string() + ": cannot create the folder: " + ec.message());
+  Checkpoint c{m_scenario.sourcePath, m_scenario.resolvedYaml, {}, {}, {}, 0, wallTimeS, progress};
+  for (const std::string& f : progress.files) {
+    if (!m_bytes.contains(f)) {
+      linkReplacing(m_staging / f, m_files / f);
+      m_bytes[f] = fs::file_size(m_files / f);
+    }
+  }
+  std::vector<std::string>& pictures = c.training->pictureTraces;
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    if (!m_keepTraces) {
+      pictures.emplace_back();
+      continue;
+    }
+    // A streamed trace of every step is the picture trace itself (TraceRecorder keeps every
+    // step when its stride is 1); any other is written out.
+    const std::string streamed = episodeTraceFileName(m_scenario, m_scenario.task.environments[i], false);
+    if (episodes[i].trace.stride == 1 && m_bytes.contains(streamed)) {
+      pictures.push_back(streamed);
+      continue;
+    }
+    pictures.push_back("picture_trace_" + std::to_string(i + 1) + ".csv");
+    if (m_bytes.contains(pictures.back())) continue;
+    const fs::path path = m_files / pictures.back();
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << traceToCsv(episodes[i].trace);
+    out.close();
+    if (!out) throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno));
+    m_bytes[pictures.back()] = fs::file_size(path);
+  }
+  for (const std::string& f : progress.files) c.training->fileBytes[f] = m_bytes.at(f);
+  for (const std::string& f : pictures) {
+    if (!f.empty()) c.training->fileBytes[f] = m_bytes.at(f);
+  }
+  for (std::size_t i = m_episodeLines.size(); i < episodes.size(); ++i) {
+    m_episodeLines.push_back(trainingEpisodeYaml(progress.episodes[i], pictures[i]));
+  }
+  writeFileAtomically(m_checkpoint, checkpointYaml(c, m_episodeLines));
+}
+
+void TrainingCheckpointFiles::restore(Checkpoint& c) {
+  TrainingProgress& t = *c.training;
+  const auto kept = [&](const std::string& name) {
+    const fs::path path = m_files / name;
+    std::error_code ec;
+    const std::uintmax_t bytes = fs::file_size(path, ec);
+    if (ec || bytes != t.fileBytes.at(name)) {
+      throw ConfigError(m_checkpoint.string() + ": error: " + path.string() + ", a file of the checkpoint, is " +
+                        (ec ? std::string("missing") : "cut short or changed (" + std::to_string(bytes) + " bytes, not " +
+                                                           std::to_string(t.fileBytes.at(name)) + ")"));
+    }
+    m_bytes[name] = bytes;
+    return path;
+  };
+  for (const std::string& f : t.files) linkReplacing(kept(f), m_staging / f);
+  for (std::size_t i = 0; i < t.episodes.size(); ++i) {
+    if (t.pictureTraces[i].empty()) continue;
+    const fs::path path = kept(t.pictureTraces[i]);
+    std::ifstream in(path, std::ios::binary);
+    const long stride = t.episodes[i].trace.stride;
+    try {
+      t.episodes[i].trace = parseTraceCsv(in, path.string());
+    } catch (const std::runtime_error& e) {
+      throw ConfigError(m_checkpoint.string() + ": error: " + e.what());
+    }
+    t.episodes[i].trace.stride = stride;
+  }
+}
+
+void removeCheckpoint(const fs::path& target) {
+  std::error_code ignored;
+  fs::remove(checkpointPathFor(target), ignored);
+  fs::remove_all(checkpointFilesFor(target), ignored);
+}
+
+}  // namespace gnplab
