@@ -285,6 +285,10 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
     }
     plot.series = {best, mean, worst};
   }
+  if (result.interrupted) {
+    plot.xLabel += " (interrupted after " + std::to_string(result.generations.size()) + " of " +
+                   std::to_string(scenario.evolution->generation.generations) + ")";
+  }
   writePng(outDir / "fitness.png", renderPlot(context, plot, scenario.render.plot));
   writeFileAtomically(outDir / "fitness.csv", plotCsv(plot));
   const gnp::NodeLibrary& library = *scenario.controller.gnp->library;
