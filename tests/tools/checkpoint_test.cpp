@@ -334,13 +334,19 @@ bool waitForCheckpoint(const fs::path& path, int done, const std::string& key = 
   return false;
 }
 
+/// A new empty folder for a test suite's shared files, named by `stem` and the process.
+fs::path freshSuiteFolder(const std::string& stem) {
+  const fs::path dir = fs::temp_directory_path() / (stem + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
 /// Each test gets a fresh folder; the uninterrupted reference run is made once for all.
 class Resume : public Cli {
  protected:
   static void SetUpTestSuite() {
-    shared = fs::temp_directory_path() / ("gnplab_resume_" + std::to_string(::getpid()));
-    fs::remove_all(shared);
-    fs::create_directories(shared);
+    shared = freshSuiteFolder("gnplab_resume_");
     scenario = writeResumeScenario(shared);
     reference = shared / "reference";
     const Result r = runGnplab("run " + scenario.string() + " --out " + reference.string() + " --checkpoint-every 0 --quiet");
@@ -479,9 +485,7 @@ TEST_F(Cli, ATrainingRunStopsCleanlyOnSigintWithWhatItRan) {
 class TrainingResume : public Cli {
  protected:
   static void SetUpTestSuite() {
-    shared = fs::temp_directory_path() / ("gnplab_training_resume_" + std::to_string(::getpid()));
-    fs::remove_all(shared);
-    fs::create_directories(shared);
+    shared = freshSuiteFolder("gnplab_training_resume_");
     for (const std::string csv : {"true", "false"}) {
       const fs::path scenario = shared / ("training_csv_" + csv + ".yaml");
       std::ofstream(scenario) << shortTrainingText(100, "box2d", csv);

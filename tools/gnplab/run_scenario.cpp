@@ -178,35 +178,32 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
     earlierWallTimeS = c->wallTimeS;
   }
   const auto elapsed = [&] { return earlierWallTimeS + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  // The training state at the start of the current episode: what a checkpoint saves.
+  // A checkpoint of the first `episodes` training episodes, the controller as it was after them
+  // and the first `files` trace files (theirs).
   const bool checkpoints = training && control.writeCheckpoint;
-  LearnedState learnedAtStart;
-  std::size_t filesAtStart = result.traceFiles.size();
-  const auto markEpisodeStart = [&] {
-    learnedAtStart = controller.learnedState();
-    filesAtStart = result.traceFiles.size();
-  };
-  const auto writeCheckpoint = [&](std::size_t episodes) {  // the first `episodes` are done
+  const auto writeCheckpoint = [&](std::size_t episodes, LearnedState learned, std::size_t files) {
     TrainingProgress p;
-    p.learned = learnedAtStart;
+    p.learned = std::move(learned);
     for (std::size_t i = 0; i < episodes; ++i) {
       EpisodeResult e = result.episodes[i];
       e.trace = Trace{{}, e.trace.stride};
       p.episodes.push_back(std::move(e));
     }
-    for (std::size_t i = 0; i < filesAtStart; ++i) p.files.push_back(result.traceFiles[i].filename().string());
+    for (std::size_t i = 0; i < files; ++i) p.files.push_back(result.traceFiles[i].filename().string());
     control.writeCheckpoint(p, std::span<const EpisodeResult>(result.episodes.data(), episodes), elapsed());
   };
+  LearnedState learnedAtStart;  // of the current episode: what a stop inside it saves
   long stepsDone = result.trainingSteps();
   std::uint64_t index = training ? done : scenario.task.environments.size();
   const auto runAll = [&](std::span<const Environment> environments, bool test) {
     for (const Environment& env : environments) {
-      if (checkpoints && !test) markEpisodeStart();
+      const std::size_t filesAtStart = result.traceFiles.size();
       if (!test && recording.stopRequested && recording.stopRequested()) {
         result.interrupted = true;
-        if (checkpoints) writeCheckpoint(result.episodes.size());
+        if (checkpoints) writeCheckpoint(result.episodes.size(), controller.learnedState(), filesAtStart);
         break;
       }
+      if (checkpoints && !test) learnedAtStart = controller.learnedState();
       EpisodeFiles files;
       if (!recording.traceFolder.empty()) {
         const std::string name = episodeTraceFileName(scenario, env, test);
@@ -227,14 +224,13 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
                                              files, recording.keepTraces, test ? std::function<bool()>{} : recording.stopRequested));
       if (result.episodes.back().end.stopped) {  // a training episode cut short: the tests still run
         result.interrupted = true;
-        if (checkpoints) writeCheckpoint(result.episodes.size() - 1);
+        if (checkpoints) writeCheckpoint(result.episodes.size() - 1, std::move(learnedAtStart), filesAtStart);
         break;
       }
       if (test) continue;
       const long before = std::exchange(stepsDone, stepsDone + result.episodes.back().end.steps);
       if (checkpoints && control.checkpointSteps > 0 && stepsDone / control.checkpointSteps > before / control.checkpointSteps) {
-        markEpisodeStart();  // of the next episode
-        writeCheckpoint(result.episodes.size());
+        writeCheckpoint(result.episodes.size(), controller.learnedState(), result.traceFiles.size());
       }
     }
   };

@@ -63,10 +63,7 @@ void TrainingCheckpointFiles::write(const TrainingProgress& progress, std::span<
     if (!out) throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno));
     m_bytes[pictures.back()] = fs::file_size(path);
   }
-  for (const std::string& f : progress.files) c.training->fileBytes[f] = m_bytes.at(f);
-  for (const std::string& f : pictures) {
-    if (!f.empty()) c.training->fileBytes[f] = m_bytes.at(f);
-  }
+  c.training->fileBytes = m_bytes;  // all of them are of these episodes
   for (std::size_t i = m_episodeLines.size(); i < episodes.size(); ++i) {
     m_episodeLines.push_back(trainingEpisodeYaml(progress.episodes[i], pictures[i]));
   }

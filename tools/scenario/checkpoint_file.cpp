@@ -113,9 +113,11 @@ std::string trainingYaml(const TrainingProgress& t, std::span<const std::string>
 }
 
 /// A file name in the checkpoint's files folder: a plain name, never a path out of it.
+bool isPlainFileName(const std::string& name) { return !name.empty() && name.find('/') == std::string::npos && name != "." && name != ".."; }
+
 std::string readFileName(const ConfigNode& node) {
   std::string name = node.asText();
-  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") node.failHere("expected a file name");
+  if (!isPlainFileName(name)) node.failHere("expected a file name");
   return name;
 }
 
@@ -156,7 +158,7 @@ TrainingProgress readTraining(const ConfigNode& root) {
   for (const ConfigNode& f : root.sequence("files")) t.files.push_back(readFileName(f));
   root.require("file_bytes");
   for (const auto& [name, bytes] : root.map("file_bytes").entries()) {
-    if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") bytes.failHere("expected a file name");
+    if (!isPlainFileName(name)) bytes.failHere("expected a file name");
     t.fileBytes[name] = static_cast<std::uintmax_t>(readCountItem(bytes));
   }
   const auto known = [&](const ConfigNode& at, const std::string& name) {
