@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "tests/support/cli_support.hpp"
+#include "render/trace_image.hpp"
 #include "tests/support/scenario_support.hpp"
 #include "tools/gnplab/evolution_run.hpp"
 #include "tools/gnplab/training_checkpoint.hpp"
@@ -197,6 +198,23 @@ TEST(Checkpoint, AResumedTrainingRunEndsAsTheUninterruptedOne) {
     TrainingControl resume;
     resume.resumeFrom = &back;
     expectSameRun(whole, runScenario(s, kNoFiles, resume));
+  }
+}
+
+TEST(RunRecording, OnlyDrawnTracesKeepsTheTrainingTracesATraceImageDrawsAndEveryTest) {
+  const Scenario s = parseScenario(shortTrainingText(12, "kinematic"), "short_ch4.yaml");
+  RunRecording recording;
+  recording.onlyDrawnTraces = true;
+  const RunResult thin = runScenario(s, recording);
+  const RunResult all = runScenario(s);
+  const std::vector<std::size_t> drawn = shownLayers(12);
+  ASSERT_EQ(drawn.size(), 8u);
+  for (std::size_t i = 0; i < thin.episodes.size(); ++i) {
+    const bool kept = thin.episodes[i].test || std::find(drawn.begin(), drawn.end(), i) != drawn.end();
+    EXPECT_EQ(thin.episodes[i].trace.rows.empty(), !kept) << i;
+    if (kept) {
+      EXPECT_EQ(traceToCsv(thin.episodes[i].trace), traceToCsv(all.episodes[i].trace)) << i;
+    }
   }
 }
 
@@ -566,15 +584,20 @@ TEST_F(TrainingResume, SigtermStopsInsideAnEpisodeAndTheRunResumesWithItsPicture
   EXPECT_NE(log.find("interrupted by SIGTERM after "), std::string::npos) << log;
   EXPECT_NE(log.find("gnplab run --resume " + out.string()), std::string::npos) << log;
   EXPECT_TRUE(nlohmann::json::parse(readFile(out / "summary.json"))["interrupted"].get<bool>());
-  // The checkpoint written on the stop: the episodes finished before it, each with its picture
-  // trace (no trace is streamed), and nothing of the episode cut short.
+  // The checkpoint written on the stop: the episodes finished before it, each of those that
+  // trace.png draws with its picture trace (no trace is streamed), and nothing of the episode
+  // cut short.
   const Checkpoint left = readCheckpoint(checkpointPathFor(out).string());
   ASSERT_TRUE(left.training);
   const std::size_t done = left.training->episodes.size();
   EXPECT_GE(done, 10u);
   EXPECT_LT(done, 100u);
   EXPECT_TRUE(left.training->files.empty());
-  for (std::size_t i = 0; i < done; ++i) EXPECT_EQ(left.training->pictureTraces[i], "picture_trace_" + std::to_string(i + 1) + ".csv");
+  const std::vector<std::size_t> drawn = shownLayers(100);
+  for (std::size_t i = 0; i < done; ++i) {
+    const bool isDrawn = std::find(drawn.begin(), drawn.end(), i) != drawn.end();
+    EXPECT_EQ(left.training->pictureTraces[i], isDrawn ? "picture_trace_" + std::to_string(i + 1) + ".csv" : "") << i;
+  }
   expectResumedToReference(out, "false");
 }
 

@@ -136,7 +136,7 @@ int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& r
 }
 
 int train(const Scenario& scenario, OutputFolder& folder, const RunRecording& recording, const RunOptions& o, Checkpoint* resumeFrom) {
-  TrainingCheckpointFiles files(scenario, folder.target(), folder.staging(), recording.keepTraces);
+  TrainingCheckpointFiles files(scenario, folder.target(), folder.staging());
   TrainingControl control;
   control.checkpointSteps = o.checkpointSteps;
   control.writeCheckpoint = [&](const TrainingProgress& p, std::span<const EpisodeResult> episodes, double wallTimeS) {
@@ -244,6 +244,7 @@ int run(const RunOptions& o) {
   StopSignals stopSignals;   // from here on SIGINT and SIGTERM stop cleanly
   RunRecording recording;
   recording.keepTraces = scenario.output.tracePng;
+  recording.onlyDrawnTraces = true;
   if (scenario.output.traceCsv) recording.traceFolder = folder.staging();
   recording.stopRequested = &StopSignals::requested;
   if (const std::filesystem::path old = checkpointPathFor(folder.target()); !checkpoint) {

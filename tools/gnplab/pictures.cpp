@@ -56,16 +56,17 @@ namespace {
 
 /// One image of the episodes that are (or are not) tests, a layer each.
 Image episodesImage(OffscreenContext& context, const Scenario& scenario, const RunResult& result, bool test) {
-  std::vector<const EpisodeResult*> episodes;
+  std::vector<const EpisodeResult*> episodes, traced;  // traced: those whose trace was kept
   long steps = 0;
   for (const EpisodeResult& e : result.episodes) {
     if (e.test != test) continue;
     episodes.push_back(&e);
+    if (!e.trace.rows.empty()) traced.push_back(&e);
     steps += e.end.steps;
   }
   std::vector<TraceLayer> layers;
-  for (std::size_t i : shownLayers(episodes.size())) {
-    layers.push_back({&episodes[i]->trace, result.episodes.size() == 1 ? scenario.name : episodes[i]->environment});
+  for (std::size_t i : shownLayers(traced.size())) {
+    layers.push_back({&traced[i]->trace, result.episodes.size() == 1 ? scenario.name : traced[i]->environment});
   }
   TraceImageConfig options = scenario.render.trace;
   options.caption = traceCaption(scenario, steps) + (test ? " | held-out tests" : "");

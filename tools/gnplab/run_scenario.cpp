@@ -1,5 +1,6 @@
 #include "tools/gnplab/run_scenario.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <optional>
 #include <nlohmann/json.hpp>
 
+#include "render/trace_image.hpp"
 #include "sim/csv.hpp"
 #include "sim/number_text.hpp"
 #include "sim/random.hpp"
@@ -195,6 +197,11 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
   LearnedState learnedAtStart;  // of the current episode: what a stop inside it saves
   long stepsDone = result.trainingSteps();
   std::uint64_t index = training ? done : scenario.task.environments.size();
+  const std::vector<std::size_t> drawn = shownLayers(scenario.task.environments.size());
+  const auto keepsTrace = [&](bool test) {
+    const std::size_t i = index;  // the training episode's place among the environments
+    return recording.keepTraces && (test || !recording.onlyDrawnTraces || std::find(drawn.begin(), drawn.end(), i) != drawn.end());
+  };
   const auto runAll = [&](std::span<const Environment> environments, bool test) {
     for (const Environment& env : environments) {
       const std::size_t filesAtStart = result.traceFiles.size();
@@ -220,8 +227,9 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
       // whatever it does to the controller is not kept, and tests do not depend on each other.
       const std::unique_ptr<Controller> copy = test ? controller.clone() : nullptr;
       if (copy) copy->setTesting(true);
+      const bool keepTrace = keepsTrace(test);
       result.episodes.push_back(runEpisodeOf(*world, test ? *copy : controller, env, scenario, test, deriveSeed(scenario.seed, {index++}),
-                                             files, recording.keepTraces, test ? std::function<bool()>{} : recording.stopRequested));
+                                             files, keepTrace, test ? std::function<bool()>{} : recording.stopRequested));
       if (result.episodes.back().end.stopped) {  // a training episode cut short: the tests still run
         result.interrupted = true;
         if (checkpoints) writeCheckpoint(result.episodes.size() - 1, std::move(learnedAtStart), filesAtStart);

@@ -42,6 +42,9 @@ struct RunResult {
 /// What a run keeps of its steps besides the metrics.
 struct RunRecording {
   bool keepTraces = true;              ///< each episode's (bounded) trace in EpisodeResult::trace
+  /// ... but of the training episodes only those a trace image draws (shownLayers: at most 8),
+  /// so that memory and checkpoints stay small however many episodes a run has.
+  bool onlyDrawnTraces = false;
   std::filesystem::path traceFolder;   ///< stream every step of each episode as CSV into this folder
   /// Asked before each training episode and every 256 steps of one; true ends the training
   /// there (the episode cut short is kept as far as it ran; RunResult::interrupted) and the

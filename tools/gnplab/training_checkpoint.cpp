@@ -26,9 +26,8 @@ void linkReplacing(const fs::path& from, const fs::path& to) {
 
 }  // namespace
 
-TrainingCheckpointFiles::TrainingCheckpointFiles(const Scenario& scenario, const fs::path& target, fs::path staging, bool keepTraces)
-    : m_scenario(scenario), m_checkpoint(checkpointPathFor(target)), m_files(checkpointFilesFor(target)), m_staging(std::move(staging)),
-      m_keepTraces(keepTraces) {}
+TrainingCheckpointFiles::TrainingCheckpointFiles(const Scenario& scenario, const fs::path& target, fs::path staging)
+    : m_scenario(scenario), m_checkpoint(checkpointPathFor(target)), m_files(checkpointFilesFor(target)), m_staging(std::move(staging)) {}
 
 void TrainingCheckpointFiles::write(const TrainingProgress& progress, std::span<const EpisodeResult> episodes, double wallTimeS) {
   std::error_code ec;
@@ -43,7 +42,7 @@ void TrainingCheckpointFiles::write(const TrainingProgress& progress, std::span<
   }
   std::vector<std::string>& pictures = c.training->pictureTraces;
   for (std::size_t i = 0; i < episodes.size(); ++i) {
-    if (!m_keepTraces) {
+    if (episodes[i].trace.rows.empty()) {  // no trace kept (RunRecording::onlyDrawnTraces)
       pictures.emplace_back();
       continue;
     }

@@ -15,9 +15,8 @@ namespace gnplab {
 
 class TrainingCheckpointFiles {
  public:
-  /// For a run of `scenario` into `target` that writes into `staging`; `keepTraces`: the run
-  /// keeps picture traces (RunRecording::keepTraces).
-  TrainingCheckpointFiles(const Scenario& scenario, const std::filesystem::path& target, std::filesystem::path staging, bool keepTraces);
+  /// For a run of `scenario` into `target` that writes into `staging`.
+  TrainingCheckpointFiles(const Scenario& scenario, const std::filesystem::path& target, std::filesystem::path staging);
 
   /// The episodes' files first, then the checkpoint that names them: a run killed in between
   /// leaves the previous checkpoint whole (a file it names is never replaced by another run's).
@@ -29,7 +28,6 @@ class TrainingCheckpointFiles {
  private:
   const Scenario& m_scenario;
   std::filesystem::path m_checkpoint, m_files, m_staging;
-  bool m_keepTraces;
   std::map<std::string, std::uintmax_t> m_bytes;  ///< the files in m_files that belong to this run, and their sizes
   std::vector<std::string> m_episodeLines;  ///< the episodes done, as the checkpoint writes them (each rendered once)
 };
