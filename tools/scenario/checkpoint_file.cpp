@@ -38,9 +38,9 @@ long readCount(const ConfigNode& map, std::string_view key) {
   return static_cast<long>(map.integer(key, 0, 0, std::numeric_limits<long long>::max()));
 }
 
-/// A whole count in a sequence (a long written as a YAML number).
-long readCountItem(const ConfigNode& item) {
-  const double v = item.asNumber(-1, 9e15);
+/// A whole count in a sequence (a long written as a YAML number), at least `min`.
+long readCountItem(const ConfigNode& item, long min = 0) {
+  const double v = item.asNumber(static_cast<double>(min), 9e15);
   if (v != std::floor(v)) item.failHere("expected a whole number");
   return static_cast<long>(v);
 }
@@ -60,7 +60,7 @@ SpanMetrics readSpan(const ConfigNode& node) {
   m.wallCollisions = readCountItem(v[5]);
   m.wallContactSteps = readCountItem(v[6]);
   m.finalBallDistanceCm = readNumber(v[7]);
-  m.stepsToReachBall = readCountItem(v[8]);
+  m.stepsToReachBall = readCountItem(v[8], -1);  // −1: never reached
   return m;
 }
 

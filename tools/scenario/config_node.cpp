@@ -159,11 +159,6 @@ class DocumentStarts final : public YAML::EventHandler {
   bool m_first = false;
 };
 
-[[noreturn]] void notYaml(const YAML::ParserException& e, const std::string& displayName) {
-  const std::string why = e.msg == kYamlDepthMessage ? "nested too deeply (yaml-cpp reads about 500 levels)" : e.msg;
-  throw ConfigError(formatMark(displayName, e.mark) + ": error: not valid YAML: " + why);
-}
-
 }  // namespace
 
 ConfigNode ConfigNode::loadString(const std::string& text, const std::string& displayName) {
@@ -176,7 +171,8 @@ ConfigNode ConfigNode::loadString(const std::string& text, const std::string& di
     }
     if (documents.starts.size() < 2) root = YAML::Load(text);  // the one document, as nodes
   } catch (const YAML::ParserException& e) {
-    notYaml(e, displayName);
+    const std::string why = e.msg == kYamlDepthMessage ? "nested too deeply (yaml-cpp reads about 500 levels)" : e.msg;
+    throw ConfigError(formatMark(displayName, e.mark) + ": error: not valid YAML: " + why);
   }
   if (documents.starts.size() > 1) {
     throw ConfigError(formatMark(displayName, documents.starts[1]) +
