@@ -73,6 +73,23 @@ TEST_F(Transfer, ASweepEvolvesAScenarioThatEvolvesAsGnplabRunDoes) {
   ASSERT_TRUE(r.runs.front().test.has_value());
   EXPECT_TRUE(test::sameMetrics(*r.runs.front().test, evolved.chosenRun.meanTotal(true)));
   EXPECT_FALSE(r.runs.front().transferTest.has_value());  // not asked for
+  // Its fitness per generation, as the run's, summarised at the last generation.
+  const std::vector<evolution::GenerationStats>& generations = r.runs.front().generations;
+  ASSERT_EQ(generations.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(generations[k].best, evolved.generations[k].best);
+    EXPECT_EQ(generations[k].top, evolved.generations[k].top);
+  }
+  const SweepGroup& g = r.groups.front();
+  EXPECT_EQ(g.bestFitness.n, 1);
+  EXPECT_EQ(g.bestFitness.mean, evolved.generations.back().best);
+  EXPECT_DOUBLE_EQ(g.top3Fitness.mean, (generations[2].top[0] + generations[2].top[1] + generations[2].top[2]) / 3);
+  (void)writeSweepOutputs(r, dir / "out");
+  EXPECT_NE(test::readFile(dir / "out" / "sweep.csv").find(",best_fitness,top3_fitness,"), std::string::npos);
+  EXPECT_NE(test::readFile(dir / "out" / "sweep.json").find("\"top3_fitness\""), std::string::npos);
+  (void)writeSweepPictures(r, dir / "out");
+  EXPECT_GT(test::readPng(dir / "out" / "fitness.png").width, 0);
+  EXPECT_NE(test::readFile(dir / "out" / "fitness.csv").find("(kinematic, 1 seed)\",3,"), std::string::npos);
 }
 
 TEST_F(Transfer, ASuiteMustHaveTestsAndThePitchOfEveryScenario) {

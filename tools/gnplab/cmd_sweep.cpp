@@ -35,6 +35,8 @@ void addSweepCommand(CLI::App& app, int& status) {
   sweep.json     per scenario and backend: mean, sample standard deviation and count of each metric
   windows_ball_angle.png/.csv, windows_wall_close.png/.csv   the per-window mean |angle from
                  ball| and steps close to a wall, averaged over seeds
+  fitness.png/.csv   for evolving scenarios: the top-3 fitness (mean of the three fittest) per generation,
+                 averaged over seeds (sweep.csv/.json: best_fitness, top3_fitness at the end)
   transfer.md, transfer.csv   with --transfer: per scenario and backend trained on, the held-out
                  tests on both backends (mean and sd over seeds)
 A scenario that evolves is evolved, and its chosen individual run, as gnplab run does.

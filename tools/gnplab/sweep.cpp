@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -55,6 +56,16 @@ std::array<MeanSd, kSpanMetrics.size()> statistics(const std::vector<const Sweep
   return out;
 }
 
+double lastBestFitness(const SweepRun& run) {
+  return run.generations.empty() ? std::numeric_limits<double>::quiet_NaN() : run.generations.back().best;
+}
+
+double top3Mean(const evolution::GenerationStats& g) { return (g.top[0] + g.top[1] + g.top[2]) / 3.0; }
+
+double lastTop3Fitness(const SweepRun& run) {
+  return run.generations.empty() ? std::numeric_limits<double>::quiet_NaN() : top3Mean(run.generations.back());
+}
+
 }  // namespace
 
 SweepResult runSweep(const SweepConfig& options) {
@@ -104,9 +115,11 @@ SweepResult runSweep(const SweepConfig& options) {
         const bool tested = suite || !s.task.testEnvironments.empty();
         const bool transfer = options.transfer && tested;
         const std::optional<Backend> other = transfer ? std::optional(otherBackend(job.backend)) : std::nullopt;
-        const TransferredRun run = runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}}, {}, suite ? &*suite : nullptr);
-        const RunResult& r = run.source;
         SweepRun& out = result.runs[i];
+        const auto onGeneration = [&out](const evolution::GenerationStats& g) { out.generations.push_back(g); };
+        const TransferredRun run =
+            runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}}, onGeneration, suite ? &*suite : nullptr);
+        const RunResult& r = run.source;
         if (transfer) out.transferTest = run.transferred.meanTotal(true);
         out.scenarioIndex = job.scenario;
         out.scenario = s.name;
@@ -153,6 +166,13 @@ SweepResult runSweep(const SweepConfig& options) {
     g.late = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return &r.late; });
     g.test = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return r.test ? &*r.test : nullptr; });
     g.transferTest = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return r.transferTest ? &*r.transferTest : nullptr; });
+    std::vector<double> best, top3;
+    for (const SweepRun* r : g.runs) {
+      best.push_back(lastBestFitness(*r));
+      top3.push_back(lastTop3Fitness(*r));
+    }
+    g.bestFitness = meanSd(best);
+    g.top3Fitness = meanSd(top3);
   }
   return result;
 }
@@ -177,15 +197,16 @@ GroupTable transferTable(const SweepResult& result) {
   return table;
 }
 
+Json meanSdJson(const MeanSd& m) {
+  Json one = {{"n", m.n}};
+  one["mean"] = m.n > 0 ? Json(m.mean) : Json(nullptr);
+  one["sd"] = m.n > 0 ? Json(m.sd) : Json(nullptr);
+  return one;
+}
+
 Json statsJson(const std::array<MeanSd, kSpanMetrics.size()>& stats) {
   Json j = Json::object();
-  for (std::size_t i = 0; i < stats.size(); ++i) {
-    const MeanSd& m = stats[i];
-    Json one = {{"n", m.n}};
-    one["mean"] = m.n > 0 ? Json(m.mean) : Json(nullptr);
-    one["sd"] = m.n > 0 ? Json(m.sd) : Json(nullptr);
-    j[std::string(kSpanMetrics[i].name)] = std::move(one);
-  }
+  for (std::size_t i = 0; i < stats.size(); ++i) j[std::string(kSpanMetrics[i].name)] = meanSdJson(stats[i]);
   return j;
 }
 
@@ -206,6 +227,8 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
     if (std::string_view(prefix) == "transfer_test_" && !anyTransfer) continue;
     for (const SpanMetricInfo& m : kSpanMetrics) csv.append(",").append(prefix).append(m.name);
   }
+  const bool anyEvolution = std::any_of(result.runs.begin(), result.runs.end(), [](const SweepRun& r) { return !r.generations.empty(); });
+  if (anyEvolution) csv += ",best_fitness,top3_fitness";
   csv += ",wall_time_s,training_wall_time_s,training_steps\n";
   for (const SweepRun& r : result.runs) {
     csv += csvField(r.scenario) + "," + std::string(backendName(r.backend)) + "," + std::to_string(r.seed);
@@ -216,6 +239,10 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
       for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) {
         appendCsvNumber(csv, *values ? (**values)[i] : std::numeric_limits<double>::quiet_NaN());
       }
+    }
+    if (anyEvolution) {
+      appendCsvNumber(csv, lastBestFitness(r));
+      appendCsvNumber(csv, lastTop3Fitness(r));
     }
     appendCsvNumber(csv, r.wallTimeS);
     appendCsvNumber(csv, r.trainingWallTimeS);
@@ -234,6 +261,11 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
     gj["metrics"] = statsJson(g.total);
     gj["late_metrics"] = statsJson(g.late);
     if (g.hasTest) gj["test_metrics"] = statsJson(g.test);
+    if (g.bestFitness.n > 0) {
+      gj["generations"] = g.runs.front()->generations.size();
+      gj["best_fitness"] = meanSdJson(g.bestFitness);
+      gj["top3_fitness"] = meanSdJson(g.top3Fitness);
+    }
     if (g.hasTransfer) {
       gj["transfer_tested_on"] = backendName(otherBackend(g.backend));
       gj["transfer_test_metrics"] = statsJson(g.transferTest);
@@ -254,9 +286,55 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
   return written;
 }
 
+namespace {
+
+/// Each evolving group's top-3 fitness (the mean of the three fittest, Figures 5.12, 5.13) per
+/// generation, mean over its seeds, with a bar of one standard deviation at every tenth of the
+/// run; the first hill-climbing group's generations marked. Empty when nothing evolves.
+LinePlot sweepFitnessPlot(const SweepResult& result) {
+  LinePlot plot;
+  bool marked = false;
+  for (const SweepGroup& g : result.groups) {
+    const std::vector<evolution::GenerationStats>& first = g.runs.front()->generations;
+    if (first.empty()) continue;
+    PlotSeries top3{.name = g.scenario + " (" + std::string(backendName(g.backend)) + ", " + std::to_string(g.runs.size()) + (g.runs.size() == 1 ? " seed)" : " seeds)")};
+    const std::size_t barEvery = std::max<std::size_t>(1, first.size() / 10);
+    for (std::size_t k = 0; k < first.size(); ++k) {
+      std::vector<double> values;
+      for (const SweepRun* r : g.runs) {
+        if (k < r->generations.size()) values.push_back(top3Mean(r->generations[k]));
+      }
+      const MeanSd m = meanSd(values);
+      top3.x.push_back(static_cast<double>(k + 1));
+      top3.y.push_back(m.mean);
+      top3.yError.push_back((k + 1) % barEvery == 0 && m.n > 1 ? m.sd : std::numeric_limits<double>::quiet_NaN());
+    }
+    plot.series.push_back(std::move(top3));
+    const bool climbs = std::any_of(first.begin(), first.end(), [](const evolution::GenerationStats& s) { return s.hillClimbed; });
+    if (!marked && climbs) {
+      marked = true;
+      for (const evolution::GenerationStats& s : first) {
+        if (s.hillClimbed) plot.markers.push_back({static_cast<double>(s.generation), s.generation == 1 ? "hill climbing" : ""});
+      }
+    }
+  }
+  plot.title = "top 3 fitness per generation, mean over seeds (bars: one standard deviation)";
+  plot.xLabel = "generation";
+  plot.yLabel = "fitness";
+  return plot;
+}
+
+}  // namespace
+
 std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result, const std::filesystem::path& outDir) {
   std::vector<std::filesystem::path> written;
   OffscreenContext context;
+  if (const LinePlot fitness = sweepFitnessPlot(result); !fitness.series.empty()) {
+    writePng(outDir / "fitness.png", renderPlot(context, fitness, PlotConfig{900, 520}));
+    writeFileAtomically(outDir / "fitness.csv", plotCsv(fitness));
+    written.push_back(outDir / "fitness.png");
+    written.push_back(outDir / "fitness.csv");
+  }
   for (const WindowPlotKind& kind : kWindowPlots) {
     LinePlot plot;
     long windowSteps = 0;
@@ -279,7 +357,7 @@ std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result,
       plot.yLabel = one.yLabel;
       plot.yMin = one.yMin;
     }
-    if (plot.series.empty()) return written;
+    if (plot.series.empty()) continue;
     plot.title = std::string(kind.title) + " per " + std::to_string(windowSteps) + "-step window, mean over seeds";
     const std::string stem = "windows_" + std::string(kind.fileStem);
     writePng(outDir / (stem + ".png"), renderPlot(context, plot, PlotConfig{900, 520}));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "evolution/gnp_evolution.hpp"
 #include "render/plot.hpp"
 #include "tools/gnplab/run_scenario.hpp"
 
@@ -40,6 +41,8 @@ struct SweepRun {
   std::optional<MetricValues> transferTest;  ///< the same tests on the other backend (SweepConfig::transfer)
   long lateFromStep = 0;             ///< first step of the late span (of the first episode)
   std::vector<SpanMetrics> windows;  ///< of the first episode
+  /// An evolving scenario's generations, in order (empty for one that does not evolve).
+  std::vector<evolution::GenerationStats> generations;
   double wallTimeS = 0.0;
   double trainingWallTimeS = 0.0;  ///< evolving (if the scenario evolves) and the training episodes
   long trainingSteps = 0;          ///< world steps of the same
@@ -62,6 +65,9 @@ struct SweepGroup {
   bool hasTest = false;
   bool hasTransfer = false;
   long windowSteps = 0;
+  /// Of an evolving scenario, at its last generation: the best fitness and the mean of the
+  /// three fittest (Figures 5.12, 5.13), over the seeds.
+  MeanSd bestFitness{}, top3Fitness{};
 };
 
 struct SweepResult {
@@ -82,7 +88,8 @@ MeanSd meanSd(const std::vector<double>& values);
 /// Writes sweep.csv and sweep.json into outDir, and with transfer runs transfer.md and
 /// transfer.csv (per scenario, trained on, tested on: the test metrics). Returns the files written.
 std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, const std::filesystem::path& outDir);
-/// windows_ball_angle.png/.csv; a RenderError is left to the caller.
+/// windows_ball_angle.png/.csv and, when a scenario evolves, fitness.png/.csv (each group's
+/// top-3 fitness per generation, mean over seeds); a RenderError is left to the caller.
 std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result, const std::filesystem::path& outDir);
 
 /// Text for a Markdown table cell: a | would end the cell.
