@@ -51,8 +51,8 @@ GenerationStats GnpEvolution::runGeneration() {
   stats.bestBeforeHillClimbing = *std::max_element(m_fitness.begin(), m_fitness.end());
   if (m_config.hillClimbs(m_generation)) {
     stats.hillClimbed = true;
-    const std::vector<std::size_t> order = ranking();
-    const std::size_t n = std::min(order.size(), static_cast<std::size_t>(std::max(0, m_config.hillClimbElites)));
+    const std::vector<std::size_t> order = hillClimbTargets(ranking(), m_fitness, m_config.hillClimbElites, m_config.hillClimbDistinct);
+    const std::size_t n = order.size();
     for (std::size_t r = 0; r < n; ++r) {
       HillClimbResult climbed = hillClimb(m_evaluated[order[r]], *m_library, m_evaluator, deriveSeed(m_seed, {kHillClimbStream}),
                                           static_cast<std::uint64_t>(m_generation), r, m_config.hillClimbSkipUnused);

@@ -29,6 +29,9 @@ struct EvolutionConfig {
   /// and every `hillClimbEvery` generations after (the thesis's code: 5); 0 = never.
   int hillClimbEvery = 0;
   int hillClimbElites = 3;
+  /// [ours] climb the fittest of `hillClimbElites` different fitness values instead of the
+  /// fittest `hillClimbElites` (which are often one elite and its clones): hillClimbTargets.
+  bool hillClimbDistinct = false;
   bool hillClimbSkipUnused = true;  ///< skip candidates for connections never read (exact; see hill_climbing.hpp)
 
   int populationSize() const { return elites + mutants + crossovers; }

@@ -1,6 +1,19 @@
 #include "evolution/hill_climbing.hpp"
 
+#include <algorithm>
+
 namespace gnplab::evolution {
+
+std::vector<std::size_t> hillClimbTargets(const std::vector<std::size_t>& ranked, const std::vector<double>& fitness, int count,
+                                          bool distinctFitness) {
+  std::vector<std::size_t> out;
+  for (std::size_t i : ranked) {
+    if (out.size() >= static_cast<std::size_t>(std::max(0, count))) break;
+    if (distinctFitness && !out.empty() && fitness[out.back()] == fitness[i]) continue;  // ranked: equal values are adjacent
+    out.push_back(i);
+  }
+  return out;
+}
 
 HillClimbResult hillClimb(const gnp::Individual& start, const gnp::NodeLibrary& library, GnpEvaluator& evaluator,
                           std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index, bool skipUnused) {

@@ -10,6 +10,7 @@
 /// (where the full search, ties going later, would put it) without simulating any (a test
 /// checks both searches give the same individual and fitness).
 #include <cstdint>
+#include <vector>
 
 #include "controllers/gnp/individual.hpp"
 #include "evolution/gnp_evaluator.hpp"
@@ -22,6 +23,14 @@ struct HillClimbResult {
   long evaluations = 0;        ///< candidates simulated
   long skippedEvaluations = 0; ///< candidates not simulated: their connection was never read
 };
+
+/// Which individuals a generation climbs, given them `ranked` fittest first: the first `count`
+/// or, with `distinctFitness`, the first of each of `count` different fitness values.
+/// Evaluation is deterministic, so two individuals of exactly one fitness are almost always one
+/// behaviour (a kept elite and its clone, or a variant differing in connections never read):
+/// climbing both would reach one optimum twice.
+std::vector<std::size_t> hillClimbTargets(const std::vector<std::size_t>& ranked, const std::vector<double>& fitness, int count,
+                                          bool distinctFitness);
 
 /// Climb from `start` (evaluated first, on the seeds of (generation, index)).
 HillClimbResult hillClimb(const gnp::Individual& start, const gnp::NodeLibrary& library, GnpEvaluator& evaluator,

@@ -101,6 +101,15 @@ TEST(HillClimbing, TheSameForOneAndTwoThreads) {
   EXPECT_EQ(a.fitness, b.fitness);
 }
 
+TEST(HillClimbing, ClimbsTheFittestOrTheFittestOfDifferentFitness) {
+  const std::vector<double> fitness{5, 7, 7, 3, 7, 5, 1};
+  const std::vector<std::size_t> ranked{1, 2, 4, 0, 5, 3, 6};
+  EXPECT_EQ(hillClimbTargets(ranked, fitness, 3, false), (std::vector<std::size_t>{1, 2, 4}));
+  EXPECT_EQ(hillClimbTargets(ranked, fitness, 3, true), (std::vector<std::size_t>{1, 0, 3}));
+  EXPECT_EQ(hillClimbTargets(ranked, fitness, 10, true), (std::vector<std::size_t>{1, 0, 3, 6}));  // only four values
+  EXPECT_EQ(hillClimbTargets(ranked, fitness, 10, false).size(), 7u);
+}
+
 TEST(HillClimbing, AnEvolutionClimbsItsElitesOnTheGenerationsItSays) {
   const Scenario& s = chapterFive();
   EvolutionConfig c = s.evolution->generation;

@@ -283,6 +283,7 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
     g.hillClimbEvery = static_cast<int>(h.integer("every", 5, 0, 1'000'000));
     g.hillClimbElites = static_cast<int>(h.integer("elites", g.hillClimbElites, 1, g.populationSize()));
     g.hillClimbSkipUnused = h.flag("skip_unused", g.hillClimbSkipUnused);
+    g.hillClimbDistinct = h.flag("distinct", g.hillClimbDistinct);
     h.finish();
   }
   e.threads = static_cast<int>(n.integer("threads", e.threads, 0, 256));
