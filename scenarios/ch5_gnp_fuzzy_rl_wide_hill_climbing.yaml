@@ -73,6 +73,7 @@ evolution:
   choose: {top: 5, by: walls_pursuit_score}
 metrics:
   wall_close_cm: 15
+  in_charge_near_wall_cm: 20   # the node log: near a wall as the near_wall judgment sees it
 output:
   test_trace_images: true
   fitness_plot: top3       # Figures 5.12, 5.13

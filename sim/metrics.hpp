@@ -14,6 +14,10 @@ namespace gnplab {
 
 struct MetricsConfig {
   double wallCloseCm = 15.0;    ///< a step is "close to a wall" below this distance, cm (SPEC §5)
+  /// The node log counts a step "near a wall" below this distance, cm (nodes_by_wall.csv,
+  /// in_charge_near_walls); by default wallCloseCm. Chapter 5's scenarios give their wall
+  /// judgment's 20 cm: where the individual itself tells one wall from another.
+  double inChargeNearWallCm = 15.0;
   double speedTolerance = 0.25; ///< |speed − table speed| counted as desired, cm/step [ours]: half the table's spacing
   long windowSteps = 0;         ///< window length for per-window metrics, steps; 0 = no windows
   long lateFromStep = 0;        ///< first step of the "late" span (after learning); 0 = the second half

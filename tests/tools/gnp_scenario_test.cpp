@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <numeric>
 #include <sstream>
 
 #include "tests/support/cli_support.hpp"
@@ -106,6 +107,37 @@ TEST(GnpScenario, TheChosenIndividualPursuesFarBetterThanRandomOnes) {
   for (std::size_t i = 1; i < r.tested.size(); ++i) EXPECT_GE(r.tested.front().score, r.tested[i].score) << "ranked by the test";
 }
 
+TEST(ChapterFiveScenarios, TheNodeLogCountsNearAWallWithinItsOwnDistance) {
+  // A random individual of the chapter 5 node set on the held-out tests, the node log's
+  // distance 0, 20 (the scenario's) and more than the pitch: the steps move from "near no wall"
+  // to the walls and none are lost.
+  std::string text = test::readFile(kScenarios + "ch5_gnp_fuzzy_rl.yaml");
+  const std::string key = "  in_charge_near_wall_cm: 20";
+  ASSERT_NE(text.find(key), std::string::npos);
+  std::array<std::array<long, 1 + kWallCount>, 3> byDistance{};
+  const std::array<const char*, 3> distances{"0", "20", "1000"};
+  for (std::size_t d = 0; d < distances.size(); ++d) {
+    std::string variant = text;
+    variant.replace(variant.find(key), key.size(), std::string("  in_charge_near_wall_cm: ") + distances[d]);
+    const Scenario s = parseScenario(variant, kScenarios + "ch5.yaml");
+    gnp::GnpConfig config = *s.controller.gnp;
+    Rng rng(3);
+    config.individual = gnp::randomIndividual(*config.library, rng);
+    gnp::GnpController controller(config);
+    const RunResult r = runController(s, controller, RunRecording{.keepTraces = false, .traceFolder = {}}, false);
+    for (const auto& node : r.partStepsByWall(true)) {
+      for (std::size_t w = 0; w < node.size(); ++w) byDistance[d][w] += node[w];
+    }
+  }
+  const auto total = [](const std::array<long, 1 + kWallCount>& c) { return std::accumulate(c.begin(), c.end(), 0L); };
+  EXPECT_EQ(total(byDistance[0]), byDistance[0][0]) << "nothing is within 0 cm";
+  EXPECT_EQ(byDistance[2][0], 0) << "everything is within 1000 cm of some wall";
+  EXPECT_EQ(total(byDistance[1]), total(byDistance[0]));
+  EXPECT_EQ(total(byDistance[2]), total(byDistance[0]));
+  EXPECT_GT(total(byDistance[1]) - byDistance[1][0], 0) << "a random graph comes within 20 cm of a wall";
+  for (std::size_t w = 1; w <= kWallCount; ++w) EXPECT_LE(byDistance[1][w], byDistance[2][w]);
+}
+
 class GnpCli : public test::Cli {};
 
 TEST_F(GnpCli, AnEvolutionRunWritesItsNumbersPicturesAndIndividual) {
@@ -136,8 +168,9 @@ TEST_F(GnpCli, AnEvolutionRunWritesItsNumbersPicturesAndIndividual) {
 }
 
 TEST(ChapterFiveScenarios, TheMainJobAndTheVariantsAreTheChapterFiveScenario) {
-  // default.yaml is the eight-environment variant under another name; the variants differ from
-  // ch5_gnp_fuzzy_rl.yaml only in hill climbing or in the extra training environments. Compare
+  // default.yaml is the eight-environment variant under another name with the wide variant's
+  // hill climbing; the variants differ from ch5_gnp_fuzzy_rl.yaml only in hill climbing or in
+  // the extra training environments. Compare
   // the files' settings (comments and the differing lines aside).
   const auto settings = [](const std::string& file, std::vector<std::string> skip) {
     std::string out;
@@ -152,9 +185,16 @@ TEST(ChapterFiveScenarios, TheMainJobAndTheVariantsAreTheChapterFiveScenario) {
     return out;
   };
   const std::string ch5 = settings("ch5_gnp_fuzzy_rl.yaml", {"name:"});
-  EXPECT_EQ(settings("default.yaml", {"name:"}), settings("ch5_gnp_fuzzy_rl_eight_environments.yaml", {"name:"}));
-  EXPECT_EQ(settings("ch5_gnp_fuzzy_rl_no_hill_climbing.yaml", {"name:", "  hill_climbing:"}),
-            settings("ch5_gnp_fuzzy_rl.yaml", {"name:", "  hill_climbing:"}));
+  EXPECT_EQ(settings("default.yaml", {"name:", "  hill_climbing:"}), settings("ch5_gnp_fuzzy_rl_eight_environments.yaml", {"name:", "  hill_climbing:"}));
+  const auto hillClimbing = [&](const std::string& file) {
+    const std::string all = settings(file, {}), key = "  hill_climbing:";
+    const std::size_t at = all.find(key);
+    return all.substr(at, all.find('\n', at) - at);
+  };
+  EXPECT_EQ(hillClimbing("default.yaml"), hillClimbing("ch5_gnp_fuzzy_rl_wide_hill_climbing.yaml"));
+  for (const char* variant : {"ch5_gnp_fuzzy_rl_no_hill_climbing.yaml", "ch5_gnp_fuzzy_rl_wide_hill_climbing.yaml"}) {
+    EXPECT_EQ(settings(variant, {"name:", "  hill_climbing:"}), settings("ch5_gnp_fuzzy_rl.yaml", {"name:", "  hill_climbing:"})) << variant;
+  }
   EXPECT_EQ(settings("ch5_gnp_fuzzy_rl_eight_environments.yaml", {"name:", "    - {name: wall1b", "    - {name: wall2b", "    - {name: wall3b",
                                                                   "    - {name: wall4b"}),
             ch5);
@@ -162,6 +202,11 @@ TEST(ChapterFiveScenarios, TheMainJobAndTheVariantsAreTheChapterFiveScenario) {
   EXPECT_EQ(none.evolution->generation.hillClimbEvery, 0);
   const Scenario with = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl.yaml");
   EXPECT_EQ(with.evolution->generation.hillClimbEvery, 5);
+  EXPECT_EQ(with.evolution->generation.hillClimbElites, 3);
+  EXPECT_FALSE(with.evolution->generation.hillClimbDistinct) << "the thesis climbs its 3 elites";
+  const Scenario wide = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl_wide_hill_climbing.yaml");
+  EXPECT_EQ(wide.evolution->generation.hillClimbElites, 10);
+  EXPECT_TRUE(wide.evolution->generation.hillClimbDistinct);
   EXPECT_EQ(with.evolution->generation.populationSize(), 200);
   EXPECT_EQ(with.controller.gnp->library->size(), 1 + 2 * 2 + 2 * 6) << "a start node and two of each node type";
   ASSERT_EQ(with.task.testEnvironments.size(), 10u);

@@ -244,6 +244,7 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
     nearWalls["wall" + std::to_string(w)] = steps > 0 ? Json{{"node", library.nodeLabel(static_cast<int>(most))}, {"steps", steps}} : Json(nullptr);
   }
   j["in_charge_near_walls"] = std::move(nearWalls);
+  j["in_charge_near_wall_cm"] = scenario.metrics.inChargeNearWallCm;
   j["metrics"] = metricsJson(result.chosenRun.meanTotal(false));
   j["test_metrics"] = metricsJson(result.chosenRun.meanTotal(true));
   j["episodes"] = episodesJson(scenario, result.chosenRun);  // the chosen individual's

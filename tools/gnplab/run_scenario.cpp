@@ -132,7 +132,7 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
       metrics.add(v.after, v.state);
       if (nodes) nodes->add({v.state.step, controller.partInCharge()});
       if (const int part = controller.partInCharge(); part >= 0) {
-        const int wall = v.after.wallDistanceCm < scenario.metrics.wallCloseCm ? wallNumber(v.after.nearestWall) : 0;
+        const int wall = v.after.wallDistanceCm < scenario.metrics.inChargeNearWallCm ? wallNumber(v.after.nearestWall) : 0;
         ++out.partStepsByWall[static_cast<std::size_t>(part)][static_cast<std::size_t>(wall)];
       }
       return !(stopRequested && v.state.step % kStopCheckSteps == 0 && stopRequested());

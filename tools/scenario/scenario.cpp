@@ -209,6 +209,7 @@ constexpr long kMaxWindows = 100'000;
 MetricsConfig readMetrics(const ConfigNode& n, const TaskConfig& task, bool stepsOverridden, std::vector<std::string>& warnings) {
   MetricsConfig m;
   m.wallCloseCm = n.number("wall_close_cm", m.wallCloseCm, 0.0, kHuge);
+  m.inChargeNearWallCm = n.number("in_charge_near_wall_cm", m.wallCloseCm, 0.0, kHuge);
   m.speedTolerance = n.number("speed_tolerance", m.speedTolerance, 0.0, kHuge);
   long shortest = kMaxSteps, longest = 1;
   for (const Environment& e : task.environments) {
