@@ -1,10 +1,12 @@
 # The main job: the thesis's own contribution, chapter 5 (SPEC §6) — GNP with trained Fuzzy-RL
 # nodes and hill climbing, evolved for ball pursuit, speed control and avoiding all four walls.
-# This file is scenarios/ch5_gnp_fuzzy_rl_eight_environments.yaml under the name "default" (a
-# test keeps the two the same): the thesis's experiment (ch5_gnp_fuzzy_rl.yaml, see there for
-# each part) trained on eight environments instead of four, which generalises far better to
-# the held-out tests. 200 generations of 200 individuals, hill climbing every 5, on the
-# kinematic backend: about 15 s on 2 cores.
+# This file is scenarios/ch5_gnp_fuzzy_rl_eight_environments.yaml under the name "default",
+# with the wide hill climbing of ch5_gnp_fuzzy_rl_wide_hill_climbing.yaml (a test keeps them
+# so): the thesis's experiment (ch5_gnp_fuzzy_rl.yaml, see there for each part) trained on
+# eight environments instead of four, which generalises far better to the held-out tests, and
+# hill climbing on the fittest of 10 different fitness values every 5 generations instead of
+# the 3 elites (ours), which ends higher in every seed measured. 200 generations of 200
+# individuals on the kinematic backend: about 30 s on 2 cores.
 version: 2
 name: default
 world:
@@ -74,11 +76,12 @@ evolution:
   mutation_probability: 0.1
   crossover_probability: 0.5
   reevaluate_elites: false   # a greedy trained node makes the elites deterministic
-  hill_climbing: {every: 5, elites: 3}
+  hill_climbing: {every: 5, elites: 10, distinct: true}   # ours: see above
   fitness: {name: walls_pursuit_speed}
   choose: {top: 5, by: walls_pursuit_score}
 metrics:
   wall_close_cm: 15
+  in_charge_near_wall_cm: 20   # the node log: near a wall as the near_wall judgment sees it
 output:
   test_trace_images: true
   fitness_plot: top3       # Figures 5.12, 5.13
