@@ -56,6 +56,9 @@ cp "$W/main/individual.png" docs/main_individual.png
 for k in 1 2 3 4; do cp "$W/main/test_trace_near_wall$k.png" "docs/main_near_wall$k.png"; done
 $G run scenarios/ch5_gnp_fuzzy_rl_no_hill_climbing.yaml --out "$W/ch5_nohc" --quiet
 cp "$W/ch5_nohc/fitness.png" docs/ch5_no_hill_climbing_fitness.png
+$G sweep scenarios/ch5_gnp_fuzzy_rl.yaml scenarios/ch5_gnp_fuzzy_rl_no_hill_climbing.yaml \
+  scenarios/ch5_gnp_fuzzy_rl_wide_hill_climbing.yaml --seeds 10 --out "$W/ch5_sweep" --quiet   # 5 min
+cp "$W/ch5_sweep/fitness.png" docs/ch5_sweep_fitness.png
 $G calibrate --out "$W/calibration" --quiet
 cp "$W/calibration/calibration_sheet.png" docs/fidelity_calibration_sheet.png
 $G compare scenarios/default.yaml --out "$W/compare_main" --quiet

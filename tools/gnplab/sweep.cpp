@@ -290,15 +290,18 @@ namespace {
 
 /// Each evolving group's top-3 fitness (the mean of the three fittest, Figures 5.12, 5.13) per
 /// generation, mean over its seeds, with a bar of one standard deviation at every tenth of the
-/// run; the first hill-climbing group's generations marked. Empty when nothing evolves.
+/// run (each group's a little later than the one before, so that they do not hide each other);
+/// the first hill-climbing group's generations marked. Empty when nothing evolves.
 LinePlot sweepFitnessPlot(const SweepResult& result) {
   LinePlot plot;
   bool marked = false;
+  std::size_t drawn = 0;
   for (const SweepGroup& g : result.groups) {
     const std::vector<evolution::GenerationStats>& first = g.runs.front()->generations;
     if (first.empty()) continue;
     PlotSeries top3{.name = g.scenario + " (" + std::string(backendName(g.backend)) + ", " + std::to_string(g.runs.size()) + (g.runs.size() == 1 ? " seed)" : " seeds)")};
     const std::size_t barEvery = std::max<std::size_t>(1, first.size() / 10);
+    const std::size_t barShift = drawn++ * std::max<std::size_t>(1, barEvery / 4) % barEvery;
     for (std::size_t k = 0; k < first.size(); ++k) {
       std::vector<double> values;
       for (const SweepRun* r : g.runs) {
@@ -307,7 +310,8 @@ LinePlot sweepFitnessPlot(const SweepResult& result) {
       const MeanSd m = meanSd(values);
       top3.x.push_back(static_cast<double>(k + 1));
       top3.y.push_back(m.mean);
-      top3.yError.push_back((k + 1) % barEvery == 0 && m.n > 1 ? m.sd : std::numeric_limits<double>::quiet_NaN());
+      const bool bar = (k + 1 + barEvery - barShift) % barEvery == 0;
+      top3.yError.push_back(bar && m.n > 1 ? m.sd : std::numeric_limits<double>::quiet_NaN());
     }
     plot.series.push_back(std::move(top3));
     const bool climbs = std::any_of(first.begin(), first.end(), [](const evolution::GenerationStats& s) { return s.hillClimbed; });
@@ -318,7 +322,7 @@ LinePlot sweepFitnessPlot(const SweepResult& result) {
       }
     }
   }
-  plot.title = "top 3 fitness per generation, mean over seeds (bars: one standard deviation)";
+  plot.title = "top-3 fitness per generation, mean over seeds (bars: 1 sd)";
   plot.xLabel = "generation";
   plot.yLabel = "fitness";
   return plot;
