@@ -52,8 +52,7 @@ GenerationStats GnpEvolution::runGeneration() {
   if (m_config.hillClimbs(m_generation)) {
     stats.hillClimbed = true;
     const std::vector<std::size_t> order = hillClimbTargets(ranking(), m_fitness, m_config.hillClimbElites, m_config.hillClimbDistinct);
-    const std::size_t n = order.size();
-    for (std::size_t r = 0; r < n; ++r) {
+    for (std::size_t r = 0; r < order.size(); ++r) {
       HillClimbResult climbed = hillClimb(m_evaluated[order[r]], *m_library, m_evaluator, deriveSeed(m_seed, {kHillClimbStream}),
                                           static_cast<std::uint64_t>(m_generation), r, m_config.hillClimbSkipUnused);
       m_evaluated[order[r]] = std::move(climbed.individual);

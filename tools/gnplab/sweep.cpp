@@ -299,7 +299,8 @@ LinePlot sweepFitnessPlot(const SweepResult& result) {
   for (const SweepGroup& g : result.groups) {
     const std::vector<evolution::GenerationStats>& first = g.runs.front()->generations;
     if (first.empty()) continue;
-    PlotSeries top3{.name = g.scenario + " (" + std::string(backendName(g.backend)) + ", " + std::to_string(g.runs.size()) + (g.runs.size() == 1 ? " seed)" : " seeds)")};
+    const std::string seeds = std::to_string(g.runs.size()) + (g.runs.size() == 1 ? " seed" : " seeds");
+    PlotSeries top3{.name = g.scenario + " (" + std::string(backendName(g.backend)) + ", " + seeds + ")"};
     const std::size_t barEvery = std::max<std::size_t>(1, first.size() / 10);
     const std::size_t barShift = drawn++ * std::max<std::size_t>(1, barEvery / 4) % barEvery;
     for (std::size_t k = 0; k < first.size(); ++k) {
