@@ -21,7 +21,7 @@ struct EpisodeResult {
   SpanMetrics late;                  ///< from metrics.late_from_step on
   std::vector<SpanMetrics> windows;  ///< when metrics.window_steps > 0
   /// A controller made of parts: per part, the steps it was in charge with the robot near no
-  /// wall ([0]) or within metrics.wall_close_cm of Wall k ([k]); empty for other controllers.
+  /// wall ([0]) or within metrics.in_charge_near_wall_cm of Wall k ([k]); empty for other controllers.
   std::vector<std::array<long, 1 + kWallCount>> partStepsByWall;
 };
 
