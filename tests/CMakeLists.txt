@@ -37,6 +37,7 @@ add_executable(gnplab_tests
   tools/q_table_file_test.cpp
   tools/scenario_test.cpp
   tools/transfer_test.cpp
+  tools/yaml_limits_test.cpp
 )
 target_link_libraries(gnplab_tests PRIVATE gnplab_cli GTest::gtest_main PkgConfig::FUZZYLITE gnplab_warnings)
 target_compile_definitions(gnplab_tests PRIVATE GNPLAB_EXE="$<TARGET_FILE:gnplab>" GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <type_traits>
+#include <unordered_map>
 
 #include "sim/number_text.hpp"
 #include "tools/scenario/input_file.hpp"
@@ -133,36 +134,98 @@ void checkUniqueKeys(const YAML::Node& node, const std::string& file) {
   }
 }
 
-/// Where each document of a stream starts: the mark of its first node. Written by hand because
-/// yaml-cpp 0.7's LoadAll can loop for ever on some malformed input, pushing one null document
-/// after another until memory runs out (found by tests/fuzz; fixed upstream after 0.8,
-/// jbeder/yaml-cpp#1319): gnplab asks the parser for two documents at most.
-class DocumentStarts final : public YAML::EventHandler {
+/// One pass over the parser's events, before any node is built, that finds what walking the
+/// nodes could not survive:
+/// - where each document of the stream starts (the mark of its first node). Written by hand
+///   because yaml-cpp 0.7's LoadAll can loop for ever on some malformed input, pushing one null
+///   document after another until memory runs out (found by tests/fuzz; fixed upstream after
+///   0.8, jbeder/yaml-cpp#1319): gnplab asks the parser for two documents at most;
+/// - a cyclic alias (`x: &a [*a]`): yaml-cpp shares the node, and every walk of it recurses
+///   for ever;
+/// - a document too large to read, counting every alias as the nodes it stands for: nine levels
+///   of ten aliases ("billion laughs") are 10^9 nodes in a few hundred bytes. yaml-cpp's nodes
+///   take about 1 KB each once gnplab reads them, so the limit also bounds a run's memory.
+class DocumentScan final : public YAML::EventHandler {
  public:
+  DocumentScan(const std::string& file, std::uint64_t maxNodes) : m_file(file), m_maxNodes(maxNodes) {}
+
   std::vector<YAML::Mark> starts;
 
-  void OnDocumentStart(const YAML::Mark&) override { m_first = true; }
+  void OnDocumentStart(const YAML::Mark&) override {
+    m_first = true;
+    m_sizes.clear();  // anchors belong to their document
+    m_nodes = 0;
+  }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { node(mark); }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { node(mark); }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { node(mark); }
-  void OnMapEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string&) override { leaf(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    node(mark);
+    for (const Open& o : m_open) {
+      if (o.anchor == anchor) {
+        throw ConfigError(formatMark(m_file, mark) + ": error: this alias refers to a node that contains it (the anchor at line " +
+                          std::to_string(o.mark.line + 1) + "): a cyclic alias cannot be read");
+      }
+    }
+    const auto size = m_sizes.find(anchor);
+    add(mark, size == m_sizes.end() ? 1 : size->second);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnMapEnd() override { close(); }
 
  private:
+  struct Open {
+    YAML::anchor_t anchor;
+    YAML::Mark mark;
+    std::uint64_t nodesBefore;  ///< the document's nodes before this collection started
+  };
+
   void node(const YAML::Mark& mark) {
     if (m_first) starts.push_back(mark);
     m_first = false;
   }
+  void add(const YAML::Mark& mark, std::uint64_t nodes) {
+    m_nodes += nodes;
+    if (m_nodes > m_maxNodes) {
+      throw ConfigError(formatMark(m_file, mark) + ": error: the document has more than " + std::to_string(m_maxNodes) +
+                        " nodes here (every alias counted as the nodes it stands for); gnplab reads at most " +
+                        std::to_string(m_maxNodes));
+    }
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    node(mark);
+    add(mark, 1);
+    if (anchor != YAML::NullAnchor) m_sizes[anchor] = 1;
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    node(mark);
+    m_open.push_back({anchor, mark, m_nodes});
+    add(mark, 1);
+  }
+  void close() {
+    const Open o = m_open.back();
+    m_open.pop_back();
+    if (o.anchor != YAML::NullAnchor) m_sizes[o.anchor] = m_nodes - o.nodesBefore;
+  }
+
+  const std::string& m_file;
+  std::uint64_t m_maxNodes;
   bool m_first = false;
+  std::uint64_t m_nodes = 0;
+  std::vector<Open> m_open;
+  std::unordered_map<YAML::anchor_t, std::uint64_t> m_sizes;  ///< nodes an anchor stands for, aliases expanded
 };
 
 }  // namespace
 
 ConfigNode ConfigNode::loadString(const std::string& text, const std::string& displayName) {
-  DocumentStarts documents;
+  DocumentScan documents(displayName, kMaxYamlNodes);
   YAML::Node root;
   try {
     std::istringstream stream(text);

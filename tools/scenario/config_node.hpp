@@ -4,6 +4,7 @@
 /// Reading also resolves: a key that is absent takes the caller's default, and that default
 /// is written into the document, so `emit()` of the root after reading is the complete
 /// configuration that was used (scenario.resolved.yaml). yaml-cpp stays out of this header.
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,12 @@ class ConfigError : public std::runtime_error {
 /// UTF-8 as \xNN, and at most
 /// `maxChars` characters, then "... (N bytes)".
 std::string messageText(std::string_view text, std::size_t maxChars = 80);
+
+/// The most nodes a YAML document may have, every alias counted as the nodes it stands for [ours]:
+/// a larger one is refused where it passes the limit. It bounds the memory and time of reading
+/// any gnplab file (about 1 KB a node once read); the largest shipped file, a 200-individual
+/// checkpoint, has about 12 000.
+inline constexpr std::uint64_t kMaxYamlNodes = 250'000;
 
 class ConfigNode;
 /// The header every gnplab artefact file opens with: `format: FORMAT` and `version: VERSION`,
