@@ -114,7 +114,10 @@ TEST(Checkpoint, TheFileKeepsEveryNumberExactlyTheNonFiniteOnesIncluded) {
   c.generations.front().top[2] = std::numeric_limits<double>::quiet_NaN();
   c.state.known[7] = true;
   c.state.knownFitness[7] = evolution::kSkippedFitness;
-  c.state.population[3].q = {0.1, -1e-300, 1.0 / 3.0};
+  ASSERT_GE(c.state.population[3].q.size(), 3u);
+  c.state.population[3].q[0] = 0.1;
+  c.state.population[3].q[1] = -1e-300;
+  c.state.population[3].q[2] = 1.0 / 3.0;
   c.faults.push_back({1, 7, false, "environment 'wall1': physics fault at step 3: \"quoted\"\nsecond line"});
   const std::string text = checkpointYaml(c);
   const fs::path path = fs::temp_directory_path() / ("gnplab_checkpoint_nf_" + std::to_string(::getpid()) + ".yaml");
@@ -272,6 +275,80 @@ TEST_F(Cli, AMalformedCheckpointIsALocatedError) {
       EXPECT_EQ(what.rfind(path.string() + ":", 0), 0u) << what;
       EXPECT_NE(what.find(says), std::string::npos) << what;
     }
+  }
+}
+
+/// `text` with the value of the first `key: ` after `from` replaced by `value` (up to the next
+/// ',', '}', ']' or line end).
+std::string withFirstValue(std::string text, const std::string& key, const std::string& value, std::size_t from = 0) {
+  const std::size_t at = text.find(key + ": ", from);
+  EXPECT_NE(at, std::string::npos) << key;
+  if (at == std::string::npos) return text;
+  const std::size_t begin = at + key.size() + 2;
+  const std::size_t end = text.find_first_of(",}]\n", begin);
+  return text.replace(begin, end - begin, value);
+}
+
+/// Readable, but not a checkpoint of its own scenario, or with numbers no run writes: each is a
+/// located error (exit 2 from the command), where it was an unlocated exit 1, or accepted.
+TEST_F(Cli, ACheckpointThatDoesNotFitItsScenarioOrHoldsImpossibleNumbersIsALocatedError) {
+  std::optional<Checkpoint> evolutionCheckpoint;
+  (void)interruptedAfter(shortEvolution(4, 1), 1, evolutionCheckpoint);
+  ASSERT_TRUE(evolutionCheckpoint);
+  const std::string evo = checkpointYaml(*evolutionCheckpoint);
+  const std::size_t population = evo.find("population:");
+  const std::size_t firstIndividual = evo.find("  - {", population);
+  const std::size_t secondIndividual = evo.find("  - {", firstIndividual + 1);
+  std::string oneLess = evo;
+  oneLess.erase(firstIndividual, secondIndividual - firstIndividual);
+  std::string connection = evo;
+  const std::size_t first = connection.find("connections: [", population) + 14;
+  connection.replace(first, connection.find(',', first) - first, "9999");
+  // A training checkpoint of chapter 4 cut to 3 episodes.
+  const Scenario training = parseScenario(shortTrainingText(3, "kinematic"), "short_ch4.yaml");
+  std::optional<Checkpoint> trainingCheckpoint;
+  TrainingControl control;
+  control.checkpointSteps = 1;
+  control.writeCheckpoint = [&](const TrainingProgress& p, std::span<const EpisodeResult>, double wallTimeS) {
+    if (p.episodes.size() == 2) trainingCheckpoint = Checkpoint{training.sourcePath, training.resolvedYaml, {}, {}, {}, 0, wallTimeS, p};
+  };
+  (void)runScenario(training, kNoFiles, control);
+  ASSERT_TRUE(trainingCheckpoint);
+  const std::string tr = checkpointYaml(*trainingCheckpoint);
+  std::string moreEpisodes = withFirstValue(tr, "training_episodes_done", "4");
+  const std::size_t episodes = moreEpisodes.find("\n  - {environment:");
+  const std::string line = moreEpisodes.substr(episodes, moreEpisodes.find('\n', episodes + 1) - episodes);
+  moreEpisodes.insert(episodes, line + line);
+  std::string shortTable = tr;
+  shortTable.replace(shortTable.find("values: [") + 9, shortTable.find(", ", shortTable.find("values: [")) + 2 - shortTable.find("values: [") - 9, "");
+  const std::pair<std::string, std::string> cases[] = {
+      {connection, "population[0]: does not fit the scenario's node list: connection 0 points at node 9999"},
+      {oneLess, "population: holds 199 individuals; the scenario's population has 200"},
+      {withFirstValue(evo, "generations_done", "4"), "generations_done: expected an integer in [1, 3], got 4"},
+      {withFirstValue(evo, "world_steps", "9223372036854775807"), "world_steps: expected an integer in [0, 9007199254740992]"},
+      {withFirstValue(evo, "fitness", ".nan", population), "fitness: expected a number"},
+      {withFirstValue(evo, "fitness", ".inf", population), "fitness: expected a number"},
+      {withFirstValue(evo, "kind", "training"), "kind: a training checkpoint, but its scenario evolves"},
+      {withFirstValue(tr, "kind", "evolution"), "kind: an evolution checkpoint, but its scenario does not evolve"},
+      {moreEpisodes, "training_episodes_done: expected an integer in [0, 3], got 4"},
+      {withFirstValue(tr, "steps", "9223372036854775807", tr.find("episodes:")), "steps: expected an integer in [0, 100000000]"},
+      {withFirstValue(tr, "values", "[.nan", tr.find("learned:")), "learned.values[0]: expected a number"},
+      {shortTable, "learned: holds"},
+  };
+  for (const auto& [text, says] : cases) {
+    const fs::path out = dir / "run";
+    const fs::path path = write("run.checkpoint.yaml", text);
+    try {
+      (void)readCheckpoint(path.string());
+      ADD_FAILURE() << "accepted; expected: " << says;
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind(path.string() + ":", 0), 0u) << what;
+      EXPECT_NE(what.find(says), std::string::npos) << what;
+    }
+    const Result r = runGnplab("run --resume " + out.string() + " --quiet", 60);
+    EXPECT_EQ(r.status, 2) << says << "\n" << r.output;
+    EXPECT_EQ(r.output.rfind(path.string() + ":", 0), 0u) << r.output;
   }
 }
 
@@ -572,6 +649,20 @@ TEST_F(TrainingResume, AFileOfTheCheckpointCutShortIsRefusedByName) {
             std::string::npos)
       << r.output;
   EXPECT_TRUE(fs::exists(checkpointPathFor(out))) << "a refused resume keeps the checkpoint";
+}
+
+TEST_F(TrainingResume, ASymbolicLinkInTheCheckpointsFilesIsRefusedEvenOfTheRecordedSize) {
+  const fs::path out = dir / "linked";
+  ASSERT_EQ(waitGnplab(spawnGnplab(runArgs(out), dir / "linked.log", "GNPLAB_CRASH_TEST=checkpoint-write:2")), -SIGKILL);
+  const fs::path trace = checkpointFilesFor(out) / "trace_start7.csv";
+  const fs::path elsewhere = dir / "elsewhere.csv";
+  fs::rename(trace, elsewhere);  // a file of the recorded size, elsewhere, and a link to it
+  fs::create_symlink(elsewhere, trace);
+  const Result r = runGnplab("run --resume " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("trace_start7.csv, a file of the checkpoint, is not a regular file (a symbolic link)"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out / "trace_start7.csv"));
 }
 
 TEST_F(TrainingResume, SigtermStopsInsideAnEpisodeAndTheRunResumesWithItsPictureTraces) {

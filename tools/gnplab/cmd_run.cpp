@@ -202,10 +202,6 @@ Scenario resumedScenario(const RunOptions& o, const Checkpoint& c, const std::st
                         "or start a new run into another folder");
     }
   }
-  if (static_cast<bool>(s.evolution) == c.training.has_value()) {
-    throw ConfigError(checkpointPath + ": error: a " + (c.training ? "training" : "evolution") + " checkpoint of a scenario that " +
-                      (s.evolution ? "evolves" : "does not evolve"));
-  }
   s.sourcePath = c.scenarioSource;
   s.resolvedYaml = c.scenarioYaml;  // the outputs are those of the run that was started
   return s;

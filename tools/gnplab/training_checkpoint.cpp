@@ -74,6 +74,13 @@ void TrainingCheckpointFiles::restore(Checkpoint& c) {
   const auto kept = [&](const std::string& name) {
     const fs::path path = m_files / name;
     std::error_code ec;
+    // Only a regular file is taken back: a symbolic link of the recorded size would put a link to
+    // anything into the output folder.
+    const fs::file_status st = fs::symlink_status(path, ec);
+    if (!ec && fs::exists(st) && !fs::is_regular_file(st)) {
+      throw ConfigError(m_checkpoint.string() + ": error: " + path.string() + ", a file of the checkpoint, is not a regular file (" +
+                        (fs::is_symlink(st) ? "a symbolic link" : "a folder or special file") + "); gnplab wrote a plain file there");
+    }
     const std::uintmax_t bytes = fs::file_size(path, ec);
     if (ec || bytes != t.fileBytes.at(name)) {
       throw ConfigError(m_checkpoint.string() + ": error: " + path.string() + ", a file of the checkpoint, is " +

@@ -9,6 +9,7 @@
 
 #include "sim/number_text.hpp"
 #include "tools/scenario/config_node.hpp"
+#include "tools/scenario/scenario.hpp"
 #include "tools/scenario/version.hpp"
 
 namespace gnplab {
@@ -33,14 +34,25 @@ double readNumber(const ConfigNode& map, std::string_view key) {
   return readNumber(map.child(key));
 }
 
+/// The largest count a checkpoint holds (world steps, evaluations): 2^53, exact in a double and
+/// in every figure computed from it, and more than a million years of simulation.
+constexpr long long kMaxCount = 9'007'199'254'740'992;
+
 long readCount(const ConfigNode& map, std::string_view key) {
   map.require(key);
-  return static_cast<long>(map.integer(key, 0, 0, std::numeric_limits<long long>::max()));
+  return static_cast<long>(map.integer(key, 0, 0, kMaxCount));
+}
+
+/// A learned value or a fitness that is known: finite (a skipped individual's fitness, −∞, only
+/// where `allowSkipped`), never NaN.
+double readFinite(const ConfigNode& node, bool allowSkipped = false) {
+  if (allowSkipped && node.isScalar() && node.asText() == "-.inf") return -std::numeric_limits<double>::infinity();
+  return node.asNumber(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
 }
 
 /// A whole count in a sequence (a long written as a YAML number), at least `min`.
 long readCountItem(const ConfigNode& item, long min = 0) {
-  const double v = item.asNumber(static_cast<double>(min), 9e15);
+  const double v = item.asNumber(static_cast<double>(min), static_cast<double>(kMaxCount));
   if (v != std::floor(v)) item.failHere("expected a whole number");
   return static_cast<long>(v);
 }
@@ -121,14 +133,23 @@ std::string readFileName(const ConfigNode& node) {
   return name;
 }
 
-TrainingProgress readTraining(const ConfigNode& root) {
+TrainingProgress readTraining(const ConfigNode& root, const Scenario& scenario) {
   TrainingProgress t;
   root.require("training_episodes_done");
-  const auto done = static_cast<std::size_t>(root.integer("training_episodes_done", 0, 0, std::numeric_limits<int>::max()));
+  const auto environments = static_cast<long long>(scenario.task.environments.size());
+  const auto done = static_cast<std::size_t>(root.integer("training_episodes_done", 0, 0, environments));
   root.require("learned");
   const ConfigNode learned = root.map("learned");
-  for (const ConfigNode& v : learned.sequence("values")) t.learned.values.push_back(readNumber(v));
+  for (const ConfigNode& v : learned.sequence("values")) t.learned.values.push_back(readFinite(v));
   for (const ConfigNode& v : learned.sequence("counts")) t.learned.counts.push_back(readCountItem(v));
+  // What the scenario's controller learns has one size: a table of another would be a
+  // different controller (or a hand-edited file).
+  const LearnedState fresh = scenario.controller.make()->learnedState();
+  if (t.learned.values.size() != fresh.values.size() || t.learned.counts.size() != fresh.counts.size()) {
+    root.fail("learned", "holds " + std::to_string(t.learned.values.size()) + " values and " + std::to_string(t.learned.counts.size()) +
+                             " counts; the scenario's " + scenario.controller.type + " controller learns " +
+                             std::to_string(fresh.values.size()) + " and " + std::to_string(fresh.counts.size()));
+  }
   learned.finish();
   root.require("episodes");
   for (const ConfigNode& e : root.sequence("episodes")) {
@@ -136,7 +157,7 @@ TrainingProgress readTraining(const ConfigNode& root) {
     EpisodeResult r;
     r.environment = e.text("environment", "");
     e.require("steps");
-    r.end.steps = static_cast<long>(e.integer("steps", 0, 0, std::numeric_limits<long>::max()));
+    r.end.steps = static_cast<long>(e.integer("steps", 0, 0, kMaxSteps));
     r.end.terminated = e.flag("terminated", false);
     e.require("total");
     r.total = readSpan(e.child("total"));
@@ -150,7 +171,7 @@ TrainingProgress readTraining(const ConfigNode& root) {
       for (std::size_t k = 0; k < v.size(); ++k) counts[k] = readCountItem(v[k]);
     }
     t.pictureTraces.push_back(e.has("picture_trace") ? readFileName(e.child("picture_trace")) : std::string());
-    r.trace.stride = static_cast<long>(e.integer("trace_stride", 1, 1, std::numeric_limits<long>::max()));
+    r.trace.stride = static_cast<long>(e.integer("trace_stride", 1, 1, kMaxSteps));
     e.finish();
     t.episodes.push_back(std::move(r));
   }
@@ -273,16 +294,25 @@ Checkpoint readCheckpoint(const std::string& path) {
   root.require("scenario");
   c.scenarioSource = root.text("scenario_source", "");
   c.scenarioYaml = root.text("scenario", "");
+  // Everything below is checked against the run's own scenario, so that what does not fit it is
+  // refused here, located, rather than deep inside the resumed run.
+  const Scenario scenario = parseScenario(c.scenarioYaml, path + " (scenario)");
   const std::string kind = root.text("kind", "evolution");
+  if (kind != "evolution" && kind != "training") root.fail("kind", "expected evolution or training");
+  if ((kind == "training") == scenario.evolution.has_value()) {
+    root.fail("kind", std::string(kind == "training" ? "a training" : "an evolution") + " checkpoint, but its scenario " +
+                          (scenario.evolution ? "evolves" : "does not evolve"));
+  }
   if (kind == "training") {
     c.wallTimeS = root.number("wall_time_s", 0.0, 0.0, 1e12);
-    c.training = readTraining(root);
+    c.training = readTraining(root, scenario);
     root.finish();
     return c;
   }
-  if (kind != "evolution") root.fail("kind", "expected evolution or training");
+  const EvolutionSettings& evolution = *scenario.evolution;
+  const gnp::NodeLibrary& library = *scenario.controller.gnp->library;
   root.require("generations_done");
-  c.state.generation = static_cast<int>(root.integer("generations_done", 0, 1, std::numeric_limits<int>::max()));
+  c.state.generation = static_cast<int>(root.integer("generations_done", 0, 1, evolution.generation.generations - 1));
   c.worldSteps = readCount(root, "world_steps");
   c.wallTimeS = root.number("wall_time_s", 0.0, 0.0, 1e12);
   root.require("generations");
@@ -308,31 +338,43 @@ Checkpoint readCheckpoint(const std::string& path) {
   if (c.generations.size() != static_cast<std::size_t>(c.state.generation)) {
     root.fail("generations", "expected the figures of the " + std::to_string(c.state.generation) + " generations done");
   }
+  const auto population = static_cast<std::size_t>(evolution.generation.populationSize());
   for (const ConfigNode& f : root.sequence("faults")) {
     if (!f.isMap()) f.failHere("expected a mapping {generation, index, hill_climbing, message}");
     evolution::EvaluationFault fault;
     fault.generation = static_cast<std::uint64_t>(f.integer("generation", 0, 1, c.state.generation));
-    fault.index = static_cast<std::size_t>(readCount(f, "index"));
+    f.require("index");
+    fault.index = static_cast<std::size_t>(f.integer("index", 0, 0, kMaxCount));
     fault.hillClimbing = f.flag("hill_climbing", false);
     fault.message = f.text("message", "");
     f.finish();
     c.faults.push_back(std::move(fault));
   }
   root.require("population");
-  for (const ConfigNode& item : root.sequence("population")) {
+  const std::vector<ConfigNode> individuals = root.sequence("population");
+  if (individuals.size() != population) {
+    root.fail("population", "holds " + std::to_string(individuals.size()) + " individuals; the scenario's population has " +
+                                std::to_string(population));
+  }
+  for (const ConfigNode& item : individuals) {
     if (!item.isMap()) item.failHere("expected a mapping {known, connections, q}");
     gnp::Individual ind;
     const bool known = item.flag("known", false);
     if (known) item.require("fitness");
     c.state.known.push_back(known);
-    c.state.knownFitness.push_back(known ? readNumber(item, "fitness") : 0.0);
+    c.state.knownFitness.push_back(known ? readFinite(item.child("fitness"), true) : 0.0);
     item.require("connections");
     for (const ConfigNode& t : item.sequence("connections")) {
       const double v = t.asNumber(0, std::numeric_limits<int>::max());
       if (v != std::floor(v)) t.failHere("expected a node number");
       ind.connections.push_back(static_cast<int>(v));
     }
-    for (const ConfigNode& q : item.sequence("q")) ind.q.push_back(q.asNumber(-1e300, 1e300));
+    for (const ConfigNode& q : item.sequence("q")) ind.q.push_back(readFinite(q));
+    try {
+      gnp::checkIndividual(ind, library);
+    } catch (const std::invalid_argument& e) {
+      item.failHere(std::string("does not fit the scenario's node list: ") + e.what());
+    }
     item.finish();
     c.state.population.push_back(std::move(ind));
   }
