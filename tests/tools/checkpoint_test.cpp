@@ -184,7 +184,7 @@ TEST(Checkpoint, AResumedTrainingRunEndsAsTheUninterruptedOne) {
     control.writeCheckpoint = [&](const TrainingProgress& p, std::span<const EpisodeResult> episodes, double wallTimeS) {
       EXPECT_EQ(episodes.size(), p.episodes.size());
       checkpointed.push_back(p.episodes.size());
-      last = Checkpoint{s.sourcePath, s.resolvedYaml, {}, {}, {}, 0, wallTimeS, p};
+      last = Checkpoint{s.sourcePath, s.resolvedYaml, {}, {}, {}, 0, wallTimeS, p, s.inputs};
     };
     const RunResult first = runScenario(s, stopping, control);
     EXPECT_TRUE(first.interrupted);
@@ -310,7 +310,7 @@ TEST_F(Cli, ACheckpointThatDoesNotFitItsScenarioOrHoldsImpossibleNumbersIsALocat
   TrainingControl control;
   control.checkpointSteps = 1;
   control.writeCheckpoint = [&](const TrainingProgress& p, std::span<const EpisodeResult>, double wallTimeS) {
-    if (p.episodes.size() == 2) trainingCheckpoint = Checkpoint{training.sourcePath, training.resolvedYaml, {}, {}, {}, 0, wallTimeS, p};
+    if (p.episodes.size() == 2) trainingCheckpoint = Checkpoint{training.sourcePath, training.resolvedYaml, {}, {}, {}, 0, wallTimeS, p, training.inputs};
   };
   (void)runScenario(training, kNoFiles, control);
   ASSERT_TRUE(trainingCheckpoint);
@@ -535,6 +535,40 @@ TEST_F(Resume, WhatCannotBeResumedIsSaidClearly) {
   const Result noScenario = runGnplab("run --out " + out.string());
   EXPECT_EQ(noScenario.status, 2) << noScenario.output;
   EXPECT_TRUE(fs::exists(checkpointPathFor(out))) << "a refused resume keeps the checkpoint";
+}
+
+// A file the run read (here its trained Fuzzy-RL table) that changes between the kill and the
+// resume: the resume is refused, naming the file, rather than ending as neither run.
+TEST_F(Resume, AResumeRefusesAFileTheRunReadThatHasChangedSince) {
+  const std::string trained = kScenarios + "trained/sec3_3_fuzzy_rl_q_table.yaml";
+  const fs::path table = dir / "table.yaml";
+  fs::copy_file(trained, table);
+  std::string text = readFile(scenario);
+  const std::size_t at = text.find(fs::absolute(trained).lexically_normal().string());
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, fs::absolute(trained).lexically_normal().string().size(), table.string());
+  const fs::path own = write("own_table.yaml", text);
+  const fs::path out = dir / "o";
+  const pid_t pid = spawnGnplab({"run", own.string(), "--out", out.string(), "--checkpoint-every", "3"}, dir / "o.log");
+  ASSERT_TRUE(waitForCheckpoint(checkpointPathFor(out), 3)) << readFile(dir / "o.log");
+  ::kill(pid, SIGKILL);
+  waitGnplab(pid);
+  EXPECT_NE(readFile(checkpointPathFor(out)).find(table.string()), std::string::npos) << "the checkpoint names the table";
+  // The same size, another content: one Q value changed.
+  std::string q = readFile(table);
+  const std::size_t value = q.find_first_of("123456789", q.find("q:"));
+  q[value] = q[value] == '9' ? '8' : '9';
+  std::ofstream(table, std::ios::binary | std::ios::trunc) << q;
+  const Result r = runGnplab("run --resume " + out.string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.output.rfind(checkpointPathFor(out).string() + ":", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find(table.string() + " has changed since the run started"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(fs::exists(checkpointPathFor(out))) << "a refused resume keeps the checkpoint";
+  // Put back, it resumes.
+  fs::copy_file(trained, table, fs::copy_options::overwrite_existing);
+  const Result back = runGnplab("run --resume " + out.string() + " --quiet");
+  EXPECT_EQ(back.status, 0) << back.output;
 }
 
 }  // namespace

@@ -98,7 +98,7 @@ std::string compareMarkdown(const Scenario& scenario, const CompareResult& resul
   md += "\n";
   const auto row = [&](const std::string& episode, std::size_t k, const MetricValues& v) {
     md += "| " + episode + " | " + name(kComparedBackends[k]) + " |";
-    for (double x : v) md += " " + cell(x) + " |";
+    for (double x : v) md.append(" ").append(cell(x)).append(" |");  // (not " " + cell(x): a GCC 12 -Wrestrict false alarm)
     md += "\n";
   };
   for (std::size_t i = 0; i < result.runs[0].episodes.size(); ++i) {

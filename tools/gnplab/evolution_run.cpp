@@ -66,7 +66,7 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
     if (control.writeCheckpoint && !evolution.done() &&
         (stop || (control.checkpointEvery > 0 && g % control.checkpointEvery == 0))) {
       control.writeCheckpoint(Checkpoint{scenario.sourcePath, scenario.resolvedYaml, evolution.state(), result.generations,
-                                         allFaults(), evaluator.worldSteps(), elapsed(), std::nullopt});
+                                         allFaults(), evaluator.worldSteps(), elapsed(), std::nullopt, scenario.inputs});
     }
     if (stop && !evolution.done()) {
       result.interrupted = true;

@@ -33,7 +33,7 @@ void TrainingCheckpointFiles::write(const TrainingProgress& progress, std::span<
   std::error_code ec;
   fs::create_directories(m_files, ec);
   if (ec) throw std::runtime_error(m_files.string() + ": cannot create the folder: " + ec.message());
-  Checkpoint c{m_scenario.sourcePath, m_scenario.resolvedYaml, {}, {}, {}, 0, wallTimeS, progress};
+  Checkpoint c{m_scenario.sourcePath, m_scenario.resolvedYaml, {}, {}, {}, 0, wallTimeS, progress, m_scenario.inputs};
   for (const std::string& f : progress.files) {
     if (!m_bytes.contains(f)) {
       linkReplacing(m_staging / f, m_files / f);

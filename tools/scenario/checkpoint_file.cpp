@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -192,6 +193,37 @@ TrainingProgress readTraining(const ConfigNode& root, const Scenario& scenario) 
   return t;
 }
 
+/// The files the checkpoint says its run read; each must still be what the scenario reads now,
+/// byte for byte: a resumed run would otherwise go on with another table or individual, and end
+/// as neither the run that was started nor a new one.
+std::vector<InputFile> readInputs(const ConfigNode& root, const Scenario& scenario) {
+  std::vector<InputFile> inputs;
+  const std::vector<ConfigNode> items = root.sequence("inputs");
+  for (const ConfigNode& item : items) {
+    if (!item.isMap()) item.failHere("expected a mapping {path, bytes, digest}");
+    item.require("path");
+    item.require("bytes");
+    item.require("digest");
+    InputFile f{item.text("path", ""), static_cast<std::uintmax_t>(item.integer("bytes", 0, 0, kMaxCount)), 0};
+    const std::string digest = item.text("digest", "");
+    const auto now = std::find_if(scenario.inputs.begin(), scenario.inputs.end(), [&](const InputFile& i) { return i.path == f.path; });
+    if (now == scenario.inputs.end()) item.fail("path", "the run's scenario reads no such file");
+    if (now->bytes != f.bytes || digestText(now->digest) != digest) {
+      item.fail("path", messageText(f.path, 200) + " has changed since the run started (" + std::to_string(now->bytes) +
+                            " bytes, digest " + digestText(now->digest) + "; then " + std::to_string(f.bytes) + " bytes, digest " +
+                            messageText(digest) + "): a resumed run would read another file than the run did. Put the file back, "
+                            "or start a new run");
+    }
+    f.digest = now->digest;
+    item.finish();
+    inputs.push_back(std::move(f));
+  }
+  if (root.has("inputs") && inputs.size() != scenario.inputs.size()) {
+    root.fail("inputs", "names " + std::to_string(inputs.size()) + " files; the run's scenario reads " + std::to_string(scenario.inputs.size()));
+  }
+  return inputs;
+}
+
 void emitEvolution(YAML::Emitter& out, const Checkpoint& c) {
   out << YAML::Key << "generations_done" << YAML::Value << c.state.generation;
   out << YAML::Key << "world_steps" << YAML::Value << c.worldSteps;
@@ -277,6 +309,13 @@ std::string checkpointYaml(const Checkpoint& c, std::span<const std::string> epi
   out << YAML::Key << "gnplab" << YAML::Value << std::string(kGnplabVersion);
   out << YAML::Key << "scenario_source" << YAML::Value << c.scenarioSource;
   out << YAML::Key << "scenario" << YAML::Value << YAML::Literal << c.scenarioYaml;
+  out << YAML::Key << "inputs" << YAML::Comment("files the run read besides its scenario, as they were when it started")
+      << YAML::Value << YAML::BeginSeq;
+  for (const InputFile& f : c.inputs) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "path" << YAML::Value << YAML::DoubleQuoted << f.path << YAML::Key << "bytes"
+        << YAML::Value << f.bytes << YAML::Key << "digest" << YAML::Value << digestText(f.digest) << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
   out << YAML::Key << "kind" << YAML::Value << (c.training ? "training" : "evolution");
   if (c.training) out << YAML::Key << "wall_time_s" << YAML::Value << yamlNumber(c.wallTimeS);
   if (!c.training) emitEvolution(out, c);
@@ -297,6 +336,7 @@ Checkpoint readCheckpoint(const std::string& path) {
   // Everything below is checked against the run's own scenario, so that what does not fit it is
   // refused here, located, rather than deep inside the resumed run.
   const Scenario scenario = parseScenario(c.scenarioYaml, path + " (scenario)");
+  c.inputs = readInputs(root, scenario);
   const std::string kind = root.text("kind", "evolution");
   if (kind != "evolution" && kind != "training") root.fail("kind", "expected evolution or training");
   if ((kind == "training") == scenario.evolution.has_value()) {

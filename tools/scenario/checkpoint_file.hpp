@@ -18,6 +18,7 @@
 #include "evolution/gnp_evaluator.hpp"
 #include "evolution/gnp_evolution.hpp"
 #include "sim/episode_result.hpp"
+#include "tools/scenario/input_file.hpp"
 
 namespace gnplab {
 
@@ -47,6 +48,9 @@ struct Checkpoint {
   long worldSteps = 0;
   double wallTimeS = 0.0;  ///< evolving (or training) time before the checkpoint, s
   std::optional<TrainingProgress> training;  ///< set: a training run's checkpoint (the evolution fields above unused)
+  /// The files the run read besides its scenario, as they were when it started: a checkpoint
+  /// whose scenario now reads a file of other content is refused.
+  std::vector<InputFile> inputs;
 };
 
 /// The checkpoint as YAML text. A training checkpoint's episodes are written as `episodeLines`

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -248,13 +249,14 @@ ConfigNode ConfigNode::loadString(const std::string& text, const std::string& di
   return ConfigNode(std::make_shared<Node>(Node{root, {}, displayName + ":1:1"}), std::make_shared<const std::string>(displayName), "");
 }
 
-ConfigNode ConfigNode::loadFile(const std::string& path) {
+ConfigNode ConfigNode::loadFile(const std::string& path, InputFile* read) {
   std::string text;
   try {
     text = readInputFile(path);
   } catch (const std::runtime_error& e) {
     throw ConfigError(e.what());
   }
+  if (read) *read = InputFile{std::filesystem::absolute(path).lexically_normal().string(), text.size(), contentDigest(text)};
   return loadString(text, path);
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/enum_names.hpp"
+#include "tools/scenario/input_file.hpp"
 
 namespace gnplab {
 
@@ -43,7 +44,8 @@ void requireFileFormat(const ConfigNode& root, std::string_view format, long lon
 class ConfigNode {
  public:
   /// Parse a file; throws ConfigError if it cannot be read or is not YAML, or is not a mapping.
-  static ConfigNode loadFile(const std::string& path);
+  /// `read`, when given, is set to the file's absolute path, size and content digest.
+  static ConfigNode loadFile(const std::string& path, InputFile* read = nullptr);
   /// Parse text (tests, embedded documents) under a display name.
   static ConfigNode loadString(const std::string& text, const std::string& displayName);
 

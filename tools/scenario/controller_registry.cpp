@@ -115,7 +115,9 @@ ControllerConfig readFuzzyRl(const ConfigNode& n, const ControllerContext& ctx) 
     const std::filesystem::path file = n.text("q_table", "");
     const std::string path = (file.is_absolute() ? file : std::filesystem::path(ctx.sourcePath).parent_path() / file).string();
     try {
-      p.initialTable = readQTable(path, p);
+      InputFile read;
+      p.initialTable = readQTable(path, p, &read);
+      ctx.inputs->push_back(std::move(read));
     } catch (const ConfigError& e) {
       n.fail("q_table", std::string("cannot use the trained table: ") + e.what());
     }

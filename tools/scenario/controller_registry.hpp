@@ -12,6 +12,7 @@
 #include "controllers/controller.hpp"
 #include "controllers/gnp/gnp_controller.hpp"
 #include "sim/field.hpp"
+#include "tools/scenario/input_file.hpp"
 
 namespace gnplab {
 
@@ -23,6 +24,7 @@ struct ControllerContext {
   const ControllerRegistry& registry;  ///< reads nested controller specs
   Field field;                         ///< the pitch and robot: wheel separation, speed limit
   std::string sourcePath;              ///< the scenario file; relative paths start from its folder
+  std::vector<InputFile>* inputs;      ///< every other file a reader reads is added here (Scenario::inputs)
 };
 
 /// A controller as a scenario describes it: a recipe for fresh, identical controllers.

@@ -164,7 +164,9 @@ ControllerConfig readGnpController(const ConfigNode& n, const ControllerContext&
     const std::filesystem::path file = n.text("individual", "");
     const std::string path = (file.is_absolute() ? file : std::filesystem::path(ctx.sourcePath).parent_path() / file).string();
     try {
-      config->individual = readGnpIndividual(path, *config->library);
+      InputFile read;
+      config->individual = readGnpIndividual(path, *config->library, &read);
+      ctx.inputs->push_back(std::move(read));
     } catch (const ConfigError& e) {
       n.fail("individual", std::string("cannot use the individual: ") + e.what());
     }

@@ -51,8 +51,8 @@ std::string gnpIndividualYaml(const gnp::Individual& ind, const gnp::NodeLibrary
   return std::string(out.c_str()) + "\n";
 }
 
-gnp::Individual readGnpIndividual(const std::string& path, const gnp::NodeLibrary& library) {
-  const ConfigNode root = ConfigNode::loadFile(path);
+gnp::Individual readGnpIndividual(const std::string& path, const gnp::NodeLibrary& library, InputFile* read) {
+  const ConfigNode root = ConfigNode::loadFile(path, read);
   requireFileFormat(root, "gnplab-gnp-individual", kGnpIndividualFormatVersion, "GNP individual");
   (void)root.number("fitness", 0.0, -1e300, 1e300);
   const int subs = library.subNodes();

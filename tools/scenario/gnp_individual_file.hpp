@@ -7,6 +7,7 @@
 #include <string>
 
 #include "controllers/gnp/individual.hpp"
+#include "tools/scenario/input_file.hpp"
 
 namespace gnplab {
 
@@ -18,6 +19,6 @@ std::string gnpIndividualYaml(const gnp::Individual& individual, const gnp::Node
 
 /// Read an individual for `library`; throws ConfigError (file:line:column) when the file is
 /// not one, or was evolved with a different node list.
-gnp::Individual readGnpIndividual(const std::string& path, const gnp::NodeLibrary& library);
+gnp::Individual readGnpIndividual(const std::string& path, const gnp::NodeLibrary& library, InputFile* read = nullptr);
 
 }  // namespace gnplab

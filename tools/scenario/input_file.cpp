@@ -34,6 +34,21 @@ void checkStat(const std::string& path, const struct stat& st, std::uintmax_t ma
 
 }  // namespace
 
+std::uint64_t contentDigest(std::string_view bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64: offset basis and prime
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+std::string digestText(std::uint64_t digest) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(digest));
+  return text;
+}
+
 void checkInputFile(const std::string& path, std::uintmax_t maxBytes) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) fail(path, std::string("cannot open file: ") + std::strerror(errno));

@@ -3,10 +3,27 @@
 /// such instead of hanging or reading forever), and text inputs only up to a size limit.
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "sim/trace.hpp"
 
 namespace gnplab {
+
+/// A file a run read besides its scenario (a trained Q-table, an individual): a resumed run
+/// refuses one whose content has changed since the run started.
+struct InputFile {
+  std::string path;         ///< absolute
+  std::uintmax_t bytes = 0;
+  std::uint64_t digest = 0; ///< contentDigest of its bytes
+  bool operator==(const InputFile&) const = default;
+};
+
+/// A 64-bit digest of a file's bytes (FNV-1a). It detects a file that changed, as a size and
+/// time stamp cannot (a table retrained to the same size within a second); it is no defence
+/// against forgery, which nothing here needs, so a cryptographic hash is not worth a dependency.
+std::uint64_t contentDigest(std::string_view bytes);
+/// The digest as 16 hexadecimal digits.
+std::string digestText(std::uint64_t digest);
 
 /// The largest scenario, Q-table or individual file gnplab reads (64 MiB).
 inline constexpr std::uintmax_t kMaxTextInputBytes = 64u << 20;

@@ -42,8 +42,8 @@ std::string qTableYaml(const QTableArtefact& t) {
   return std::string(out.c_str()) + "\n";
 }
 
-std::vector<double> readQTable(const std::string& path, const FuzzyRlConfig& params) {
-  const ConfigNode root = ConfigNode::loadFile(path);
+std::vector<double> readQTable(const std::string& path, const FuzzyRlConfig& params, InputFile* read) {
+  const ConfigNode root = ConfigNode::loadFile(path, read);
   requireFileFormat(root, "gnplab-q-table", kQTableFormatVersion, "Q-table");
   root.require("algorithm");
   const std::string algorithm = root.text("algorithm", "");

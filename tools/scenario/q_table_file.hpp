@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "tools/scenario/input_file.hpp"
+
 #include "controllers/artefact.hpp"
 #include "controllers/fuzzy_rl_controller.hpp"
 
@@ -25,6 +27,6 @@ std::string qTableYaml(const QTableArtefact& table);
 /// Read a table for a controller with these parameters: the algorithm, state variable, states
 /// and actions must match. Throws ConfigError (file:line:column) on a missing file, a wrong
 /// format or version, or a mismatch.
-std::vector<double> readQTable(const std::string& path, const FuzzyRlConfig& params);
+std::vector<double> readQTable(const std::string& path, const FuzzyRlConfig& params, InputFile* read = nullptr);
 
 }  // namespace gnplab

@@ -336,7 +336,7 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
   s.seed = static_cast<std::uint64_t>(run.integer("seed", static_cast<long long>(s.seed), 0, static_cast<long long>(kMaxSeed)));
   run.finish();
   s.task = readTask(root, s.formatVersion, s.world.field, steps, overrides);
-  s.controller = registry.read(root.map("controller"), ControllerContext{registry, s.world.field, source});
+  s.controller = registry.read(root.map("controller"), ControllerContext{registry, s.world.field, source, &s.inputs});
   s.metrics = readMetrics(root.map("metrics"), s.task, overrides.steps.has_value(), s.warnings);
   s.output = readOutput(root.map("output"));
   s.render = readRender(root.map("render"));

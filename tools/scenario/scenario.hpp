@@ -79,6 +79,7 @@ struct Scenario {
   RenderConfig render;
   std::optional<EvolutionSettings> evolution;  ///< present: `gnplab run` evolves the GNP controller
   std::string resolvedYaml;  ///< the file with every default filled in (scenario.resolved.yaml)
+  std::vector<InputFile> inputs;  ///< the other files it read (trained tables, individuals), in order, with their digests
   std::vector<std::string> warnings;  ///< valid but will not do all it asks ("file:line:col: warning: ...")
 };
 
