@@ -39,7 +39,7 @@ RANDOM="$seed"  # the kill schedule is reproducible too
 mkdir -p "$out"
 
 # An output folder's files with the wall times taken out (the last column of generations.csv;
-# summary.json's wall_time_s, generations_per_second, steps_per_second and threads lines).
+# summary.json's execution lines: wall_time_s, generations_per_second, steps_per_second, threads).
 normalized() {
   local dir="$1" f
   for f in $(ls "$dir" | sort); do

@@ -354,9 +354,9 @@ TEST_F(Cli, ACheckpointThatDoesNotFitItsScenarioOrHoldsImpossibleNumbersIsALocat
 
 // --- gnplab run --resume ------------------------------------------------------------------------
 
-/// An output folder's files, each as text, with the wall times taken out: the last column of
-/// generations.csv, and summary.json's wall_time_s, generations_per_second, steps_per_second
-/// (and threads: a run may be resumed on another thread count).
+/// An output folder's files, each as text, with how the run ran taken out: the last column of
+/// generations.csv (each generation's wall time) and summary.json's `execution` (wall times,
+/// rates, threads: a run may be resumed on another thread count). Nothing else may differ.
 std::map<std::string, std::string> outputsWithoutTimes(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::directory_iterator(dir)) {
@@ -369,15 +369,7 @@ std::map<std::string, std::string> outputsWithoutTimes(const fs::path& dir) {
       text = cut;
     } else if (name == "summary.json") {
       nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
-      const std::function<void(nlohmann::ordered_json&)> strip = [&](nlohmann::ordered_json& v) {
-        if (v.is_object()) {
-          for (const char* key : {"wall_time_s", "generations_per_second", "steps_per_second", "threads"}) v.erase(key);
-          for (auto& [k, child] : v.items()) strip(child);
-        } else if (v.is_array()) {
-          for (auto& child : v) strip(child);
-        }
-      };
-      strip(j);
+      EXPECT_EQ(j.erase("execution"), 1u);
       text = j.dump(1);
     }
     files[name] = text;
@@ -535,6 +527,25 @@ TEST_F(Resume, WhatCannotBeResumedIsSaidClearly) {
   const Result noScenario = runGnplab("run --out " + out.string());
   EXPECT_EQ(noScenario.status, 2) << noScenario.output;
   EXPECT_TRUE(fs::exists(checkpointPathFor(out))) << "a refused resume keeps the checkpoint";
+}
+
+// The thread count is how a run runs, never what it computes: started on 2 threads and resumed
+// naming its scenario on 1, the run ends with the outputs of one that never named a thread count
+// (scenario.resolved.yaml included), and only summary.json's `execution` says 1 thread.
+TEST_F(Resume, TheThreadCountChangesOnlyHowTheRunRan) {
+  const fs::path out = dir / "threads";
+  const pid_t pid = spawnGnplab({"run", scenario.string(), "--out", out.string(), "--checkpoint-every", "3", "--threads", "2"},
+                                dir / "threads.log");
+  ASSERT_TRUE(waitForCheckpoint(checkpointPathFor(out), 3)) << readFile(dir / "threads.log");
+  ::kill(pid, SIGKILL);
+  waitGnplab(pid);
+  const Result r = runGnplab("run " + scenario.string() + " --resume " + out.string() + " --threads 1 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  expectSameOutputs(reference, out);
+  EXPECT_EQ(readFile(out / "scenario.resolved.yaml"), readFile(reference / "scenario.resolved.yaml"));
+  const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  EXPECT_EQ(summary["execution"]["threads"].get<int>(), 1);
+  EXPECT_FALSE(summary["evolution"].contains("threads"));
 }
 
 // A file the run read (here its trained Fuzzy-RL table) that changes between the kill and the

@@ -220,12 +220,14 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
                     {"skipped_evaluations", result.faults.size()},
                     {"skipped_listed", std::move(faults)},
                     {"population", e.generation.populationSize()},
-                    {"threads", result.threads},
-                    {"wall_time_s", result.evolutionWallTimeS},
-                    {"generations_per_second", result.evolutionWallTimeS > 0 ? e.generation.generations / result.evolutionWallTimeS : 0.0},
                     {"world_steps", result.worldSteps},
                     {"best_fitness", result.generations.back().best},
                     {"mean_fitness", result.generations.back().mean}};
+  // How it ran, apart from what it computed: the one part of the file that differs between two
+  // runs of the same scenario and seed (a resumed run: its last part's threads, all its time).
+  j["execution"] = {{"threads", result.threads},
+                    {"wall_time_s", result.evolutionWallTimeS},
+                    {"generations_per_second", result.evolutionWallTimeS > 0 ? e.generation.generations / result.evolutionWallTimeS : 0.0}};
   j["choose_by"] = enumName(kChoiceMeasureNames, e.choose);
   j["chosen"] = {{"individual", chosen.index}, {"fitness_rank", chosen.fitnessRank}, {"fitness", chosen.fitness},
                  {"score", chosen.score}, {"test_metrics", metricsJson(chosen.test)}};

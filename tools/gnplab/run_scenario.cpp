@@ -340,8 +340,10 @@ std::string summaryJson(const Scenario& scenario, const RunResult& result) {
   j["seed"] = scenario.seed;
   j["interrupted"] = result.interrupted;  // the training stopped early on SIGINT or SIGTERM
   j["steps"] = result.steps();
-  j["wall_time_s"] = result.wallTimeS;
-  j["steps_per_second"] = result.wallTimeS > 0 ? static_cast<double>(result.steps()) / result.wallTimeS : 0.0;
+  // How it ran, apart from what it computed: the one part of the file that differs between two
+  // runs of the same scenario and seed.
+  j["execution"] = {{"wall_time_s", result.wallTimeS},
+                    {"steps_per_second", result.wallTimeS > 0 ? static_cast<double>(result.steps()) / result.wallTimeS : 0.0}};
   j["metrics"] = metricsJson(result.meanTotal(false));
   j["late_metrics"] = metricsJson(result.meanLate());
   if (!scenario.task.testEnvironments.empty()) j["test_metrics"] = metricsJson(result.meanTotal(true));

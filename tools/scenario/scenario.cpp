@@ -341,13 +341,15 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
   s.output = readOutput(root.map("output"));
   s.render = readRender(root.map("render"));
   if (root.has("evolution")) {
-    if (overrides.threads) root.map("evolution").set("threads", std::to_string(*overrides.threads));
     if (!s.controller.gnp) root.map("controller").fail("type", "evolution evolves a GNP: the controller must be of type gnp");
     if (s.task.testEnvironments.empty()) {
       root.map("task").fail("test_environments", "an evolution run chooses its individual on held-out test environments: give "
                                                  "test_environments or random_test_environments");
     }
     s.evolution = readEvolution(root.map("evolution"), s);
+    // How many threads evaluate is how the run runs, not what it computes: the resolved scenario
+    // keeps the file's value, summary.json's `execution` says what was used.
+    if (overrides.threads) s.evolution->threads = *overrides.threads;
   }
   if (s.output.tracePng) {
     const TraceImageLayout layout(s.world.field, s.render.trace, static_cast<int>(shownLayers(s.task.environments.size()).size()));
