@@ -204,6 +204,7 @@ with --benchmark_out=FILE.json for JSON.)");
   cmd->callback([o, &status] {
     const std::vector<Backend> backends = o->backend == "both" ? std::vector<Backend>{Backend::Kinematic, Backend::Box2D}
                                                               : std::vector<Backend>{*parseBackend(o->backend)};
+    if (o->out) checkOutputPath(*o->out, {o->scenario});
     status = bench(o->out, o->scenario, backends, o->generations);
   });
 }

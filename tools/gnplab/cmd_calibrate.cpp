@@ -34,6 +34,7 @@ int calibrate(const CalibrateOptions& o) {
   WorldConfig world;
   TraceImageConfig image;
   std::string source = "the default world";
+  checkOutputPath(o.out, o.scenario ? std::vector<std::string>{*o.scenario} : std::vector<std::string>{});
   if (o.scenario) {
     const Scenario s = loadScenario(*o.scenario);
     world = s.world;

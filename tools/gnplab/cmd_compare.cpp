@@ -27,6 +27,7 @@ struct CompareOptions {
 };
 
 int compare(const CompareOptions& o) {
+  checkOutputPath(o.out, o.replay ? std::vector<std::string>{o.scenario, *o.replay} : std::vector<std::string>{o.scenario});
   ScenarioOverrides overrides;
   overrides.seed = o.seed;
   overrides.steps = o.steps;

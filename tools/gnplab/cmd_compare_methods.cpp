@@ -34,6 +34,7 @@ measures each on the held-out suite, and writes into DIR:
                                backend, bars of one sd
   sweep.csv, sweep.json        every run, as gnplab sweep writes them)");
   cmd->callback([o, &status] {
+    checkOutputPath(o->out, o->config.testsFrom ? std::vector<std::string>{o->methods, *o->config.testsFrom} : std::vector<std::string>{o->methods});
     const MethodsFile methods = readMethodsFile(o->methods);
     o->config.backends = !o->backend || *o->backend == "both" ? std::vector<Backend>{Backend::Kinematic, Backend::Box2D}
                                                                : std::vector<Backend>{*parseBackend(*o->backend)};

@@ -4,6 +4,7 @@
 #include "controllers/fuzzy/fll_export.hpp"
 #include "tools/gnplab/commands.hpp"
 #include "tools/scenario/atomic_file.hpp"
+#include "tools/scenario/output_folder.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace gnplab::cli {
@@ -19,18 +20,22 @@ void addExportFllCommand(CLI::App& app, int& status) {
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->footer(R"(Writes every fuzzy system of the scenario's controller as DIR/NAME.fll (steering.fll,
 speed.fll) in fuzzylite's FLL format: a Takagi-Sugeno engine with Constant outputs and the
-WeightedAverage defuzzifier, which computes the same centre of mass as gnplab.)");
+WeightedAverage defuzzifier, which computes the same centre of mass as gnplab. DIR is replaced
+as a whole, as by gnplab run: it must be new, empty, or an earlier gnplab output folder.)");
   cmd->callback([o, &status] {
+    checkOutputPath(o->out, {o->scenario});
     const Scenario scenario = loadScenario(o->scenario);
     const std::unique_ptr<Controller> controller = scenario.controller.make();
     const std::vector<const FuzzySystem*> systems = controller->fuzzySystems();
     if (systems.empty()) throw UsageError(o->scenario + ": the controller (" + scenario.controller.type + ") has no fuzzy systems");
-    std::filesystem::create_directories(o->out);
+    // DIR is replaced as a whole, as by gnplab run: new, empty or an earlier gnplab output.
+    OutputFolder folder(o->out);
+    std::vector<std::filesystem::path> written;
     for (const FuzzySystem* system : systems) {
-      const std::filesystem::path path = o->out / (fllIdentifier(system->name()) + ".fll");
-      writeFileAtomically(path, toFll(*system));
-      std::cout << path.string() << '\n';
+      written.push_back(folder.staging() / (fllIdentifier(system->name()) + ".fll"));
+      writeFileAtomically(written.back(), toFll(*system));
     }
+    for (const auto& path : folder.commit(written)) std::cout << path.string() << '\n';
     status = kExitOk;
   });
 }

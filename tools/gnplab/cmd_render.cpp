@@ -30,6 +30,9 @@ struct RenderOptions {
 int render(const RenderOptions& o) {
   if (o.labels.size() > o.traces.size()) throw UsageError("render: more --label options than traces");
   if (o.from > o.to) throw UsageError("render: --from is after --to");
+  std::vector<std::string> inputs = o.traces;
+  if (o.scenario) inputs.push_back(*o.scenario);
+  checkOutputPath(o.out, inputs);
   Field field;
   TraceImageConfig options;
   if (o.scenario) {

@@ -231,6 +231,7 @@ int run(const RunOptions& o) {
   } else if (o.out.empty()) {
     throw UsageError("--out DIR is required");
   }
+  if (!o.scenario.empty()) checkOutputPath(out, {o.scenario});
   const Scenario scenario = checkpoint ? resumedScenario(o, *checkpoint, checkpointPath, overrides)
                                        : loadScenario(o.scenario, overrides);
   if (!o.quiet) {

@@ -51,6 +51,9 @@ scenario, backend and seed.)");
       throw UsageError("sweep: --first-seed " + std::to_string(o->config.firstSeed) + " with --seeds " +
                        std::to_string(o->config.seeds) + " passes the largest seed, " + std::to_string(kMaxSeed));
     }
+    std::vector<std::string> inputs = o->config.scenarioPaths;
+    if (o->config.testsFrom) inputs.push_back(*o->config.testsFrom);
+    checkOutputPath(o->out, inputs);
     OutputFolder folder(o->out);
     const SweepResult result = runSweep(o->config);
     auto written = writeSweepOutputs(result, folder.staging());

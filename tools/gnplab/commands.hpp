@@ -28,6 +28,11 @@ void addCompareMethodsCommand(CLI::App& app, int& status);
 void addBenchCommand(CLI::App& app, int& status);
 void addExportFllCommand(CLI::App& app, int& status);
 
+/// Check an output path before anything runs: it is not empty, and it is none of the command's
+/// inputs (the same file by any name: a link, "./x", "../d/x"), which writing it would destroy.
+/// Throws UsageError naming `option`.
+void checkOutputPath(const std::filesystem::path& out, const std::vector<std::string>& inputs, const char* option = "--out");
+
 /// Draw pictures after the numbers are written: a drawing failure is reported, keeps the
 /// numbers and gives exit status 1.
 int drawPicturesAfterNumbers(const std::function<std::vector<std::filesystem::path>()>& draw,

@@ -27,6 +27,21 @@ int drawPicturesAfterNumbers(const std::function<std::vector<std::filesystem::pa
   }
 }
 
+void checkOutputPath(const std::filesystem::path& out, const std::vector<std::string>& inputs, const char* option) {
+  namespace fs = std::filesystem;
+  if (out.empty()) throw UsageError(std::string(option) + " is empty: name the file or folder to write");
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(out, ec);
+  for (const std::string& input : inputs) {
+    std::error_code ignored;
+    const bool same = fs::equivalent(out, input, ignored) || (!ec && target == fs::weakly_canonical(input, ignored));
+    if (same) {
+      throw UsageError(std::string(option) + " " + out.string() + " is one of the command's inputs (" + input +
+                       "): writing it would destroy it; give another path");
+    }
+  }
+}
+
 namespace {
 
 /// GNPLAB_CRASH_TEST=checkpoint-write:N kills the process with SIGKILL in the middle of its

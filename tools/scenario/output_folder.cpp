@@ -40,7 +40,16 @@ void checkReplaceable(const fs::path& target) {
 
 }  // namespace
 
-OutputFolder::OutputFolder(const fs::path& target) : m_target(fs::absolute(target).lexically_normal()) {
+namespace {
+
+fs::path absoluteTarget(const fs::path& target) {
+  if (target.empty()) throw OutputRefused("error: the output folder's path is empty: name the folder to write");
+  return fs::absolute(target).lexically_normal();
+}
+
+}  // namespace
+
+OutputFolder::OutputFolder(const fs::path& target) : m_target(absoluteTarget(target)) {
   if (!m_target.has_filename()) m_target = m_target.parent_path();  // "out/" names the folder "out"
   if (m_target == m_target.root_path()) throw OutputRefused(target.string() + ": error: cannot replace the root folder");
   checkReplaceable(m_target);
