@@ -152,6 +152,53 @@ TEST_F(Cli, ConcurrentRunsIntoOneFolderLeaveOneCompleteSet) {
   EXPECT_EQ(listing(dir), (std::vector<std::string>{"alone", "shared"}));
 }
 
+// A run that starts while another writes into the same folder waits for it: it never removes
+// the other's checkpoint (a training run's DIR.checkpoint.files/ especially), and both finish.
+TEST_F(Cli, ARunIntoAFolderAnotherRunIsWritingWaitsForItAndBothFinish) {
+  const fs::path out = dir / "shared";
+  const std::string ch4 = GNPLAB_SOURCE_DIR "/scenarios/ch4_fuzzy_rl_walls.yaml";
+  const pid_t training =
+      spawnGnplab({"run", ch4, "--out", out.string(), "--steps", "200", "--checkpoint-steps", "5000"}, dir / "training.log");
+  const fs::path checkpoint = dir / "shared.checkpoint.yaml";
+  for (int i = 0; i < 30000 && !fs::exists(checkpoint); ++i) ::usleep(1000);
+  ASSERT_TRUE(fs::exists(checkpoint)) << readFile(dir / "training.log");
+  const pid_t second = spawnGnplab({"run", kFuzzyRl, "--out", out.string(), "--steps", "1100"}, dir / "second.log");
+  EXPECT_EQ(waitGnplab(training), 0) << readFile(dir / "training.log");
+  EXPECT_EQ(waitGnplab(second), 0) << readFile(dir / "second.log");
+  EXPECT_NE(readFile(dir / "second.log").find("gnplab: waiting for the gnplab run (PID " + std::to_string(training) + ") writing into"),
+            std::string::npos)
+      << readFile(dir / "second.log");
+  EXPECT_EQ(seedIn(readFile(out / "scenario.resolved.yaml")), "1");
+  EXPECT_NE(readFile(out / "scenario.resolved.yaml").find("sec3_3_fuzzy_rl"), std::string::npos) << "the last to finish wins";
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"second.log", "shared", "training.log"})) << "no checkpoint, lock or staging left";
+}
+
+// What lies beside DIR under a checkpoint's names is removed by a new run only when gnplab can
+// prove it wrote it; anything else is left, named, and the run refused (with --quiet too).
+TEST_F(Cli, ANewRunRemovesOnlyACheckpointGnplabWrote) {
+  const fs::path out = dir / "o";
+  write("o.checkpoint.yaml", "my notes\n");
+  fs::create_directories(dir / "o.checkpoint.files");
+  write("o.checkpoint.files/data.csv", "mine\n");
+  const Result foreignFile = runGnplab("run " + kFuzzyRl + " --out " + out.string() + " --steps 1100 --quiet");
+  EXPECT_EQ(foreignFile.status, 2) << foreignFile.output;
+  EXPECT_NE(foreignFile.output.find("o.checkpoint.yaml: error: is not a checkpoint gnplab wrote"), std::string::npos) << foreignFile.output;
+  EXPECT_EQ(readFile(dir / "o.checkpoint.yaml"), "my notes\n");
+  fs::remove(dir / "o.checkpoint.yaml");
+  const Result foreignFolder = runGnplab("run " + kFuzzyRl + " --out " + out.string() + " --steps 1100 --quiet");
+  EXPECT_EQ(foreignFolder.status, 2) << foreignFolder.output;
+  EXPECT_NE(foreignFolder.output.find("o.checkpoint.files: error: is not a checkpoint's files folder gnplab wrote"), std::string::npos)
+      << foreignFolder.output;
+  EXPECT_EQ(readFile(dir / "o.checkpoint.files/data.csv"), "mine\n");
+  EXPECT_FALSE(fs::exists(out));
+  // gnplab's own (its format's header, its marker) are replaced.
+  write("o.checkpoint.yaml", "format: gnplab-checkpoint\nversion: 1\n");
+  write("o.checkpoint.files/.gnplab-checkpoint-files", "");
+  const Result own = runGnplab("run " + kFuzzyRl + " --out " + out.string() + " --steps 1100 --quiet");
+  EXPECT_EQ(own.status, 0) << own.output;
+  EXPECT_EQ(listing(dir), std::vector<std::string>{"o"});
+}
+
 TEST_F(Cli, WhatKilledRunsLeftIsRemovedAndLiveRunsAreLeftAlone) {
   const std::string dead = std::to_string(deadPid()), live = std::to_string(::getpid());
   for (const std::string& name : {".o.staging-" + dead, ".o.staging-" + live, ".x.png.tmp-" + dead}) {

@@ -217,6 +217,15 @@ int run(const RunOptions& o) {
   std::optional<Checkpoint> checkpoint;
   const std::filesystem::path out = o.out.empty() ? o.resume : o.out;
   const std::string checkpointPath = o.resume.empty() ? std::string() : checkpointPathFor(o.resume).string();
+  if (out.empty()) throw UsageError(o.scenario.empty() ? "name a scenario file, or --resume DIR to go on with an interrupted run" : "--out DIR is required");
+  // One run at a time into DIR, from before its checkpoint is read: a second run waits, so it
+  // never removes or resumes the first one's checkpoint while that one writes it.
+  const FolderLock lock(out, [&](long pid) {
+    if (!o.quiet) {
+      std::cerr << "gnplab: waiting for the gnplab run" << (pid > 0 ? " (PID " + std::to_string(pid) + ")" : std::string()) << " writing into "
+                << out.string() << " to finish\n";
+    }
+  });
   if (!o.resume.empty()) {
     if (!std::filesystem::exists(checkpointPath)) {
       throw ConfigError(checkpointPath + ": error: no checkpoint to resume from (a run into " + o.resume.string() +

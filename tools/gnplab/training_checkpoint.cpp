@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <string_view>
 
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/config_node.hpp"
@@ -31,7 +32,9 @@ TrainingCheckpointFiles::TrainingCheckpointFiles(const Scenario& scenario, const
 
 void TrainingCheckpointFiles::write(const TrainingProgress& progress, std::span<const EpisodeResult> episodes, double wallTimeS) {
   std::error_code ec;
-  fs::create_directories(m_files, ec);
+  if (fs::create_directories(m_files, ec)) {
+    std::ofstream(m_files / kCheckpointFilesMarker) << "gnplab: the files of the training checkpoint beside this folder\n";
+  }
   if (ec) throw std::runtime_error(m_files.string() + ": cannot create the folder: " + ec.message());
   Checkpoint c{m_scenario.sourcePath, m_scenario.resolvedYaml, {}, {}, {}, 0, wallTimeS, progress, m_scenario.inputs};
   for (const std::string& f : progress.files) {
@@ -105,10 +108,37 @@ void TrainingCheckpointFiles::restore(Checkpoint& c) {
   }
 }
 
+namespace {
+
+/// True if `path` is a regular file that opens as every checkpoint gnplab writes does.
+bool isGnplabCheckpoint(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(path, ec))) return false;
+  constexpr std::string_view kHeader = "format: gnplab-checkpoint\n";
+  std::string head(kHeader.size(), '\0');
+  std::ifstream in(path, std::ios::binary);
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  return in && head == kHeader;
+}
+
+}  // namespace
+
 void removeCheckpoint(const fs::path& target) {
+  const fs::path checkpoint = checkpointPathFor(target), files = checkpointFilesFor(target);
+  std::error_code ec;
+  const bool hasCheckpoint = fs::exists(fs::symlink_status(checkpoint, ec));
+  const bool hasFiles = fs::exists(fs::symlink_status(files, ec));
+  if (hasCheckpoint && !isGnplabCheckpoint(checkpoint)) {
+    throw OutputRefused(checkpoint.string() + ": error: is not a checkpoint gnplab wrote, so gnplab leaves it; a run into " +
+                        target.string() + " keeps its checkpoint there: move the file away, or choose another --out");
+  }
+  if (hasFiles && !(fs::is_directory(fs::symlink_status(files, ec)) && fs::is_regular_file(fs::symlink_status(files / kCheckpointFilesMarker, ec)))) {
+    throw OutputRefused(files.string() + ": error: is not a checkpoint's files folder gnplab wrote (it has no " +
+                        std::string(kCheckpointFilesMarker) + "), so gnplab leaves it; move it away, or choose another --out");
+  }
   std::error_code ignored;
-  fs::remove(checkpointPathFor(target), ignored);
-  fs::remove_all(checkpointFilesFor(target), ignored);
+  fs::remove(checkpoint, ignored);
+  fs::remove_all(files, ignored);
 }
 
 }  // namespace gnplab

@@ -32,7 +32,13 @@ class TrainingCheckpointFiles {
   std::vector<std::string> m_episodeLines;  ///< the episodes done, as the checkpoint writes them (each rendered once)
 };
 
-/// Remove a run's checkpoint and its files folder (the run is complete, or a new run replaces it).
+/// The file that marks DIR.checkpoint.files/ as gnplab's.
+inline constexpr const char* kCheckpointFilesMarker = ".gnplab-checkpoint-files";
+
+/// Remove a run's checkpoint and its files folder (the run is complete, or a new run replaces
+/// it), but only what gnplab can prove it wrote: a checkpoint file that opens with the
+/// checkpoint format's header, a files folder that holds kCheckpointFilesMarker. Anything else
+/// by those names is left as it is and named in the OutputRefused thrown (exit 2).
 void removeCheckpoint(const std::filesystem::path& target);
 
 }  // namespace gnplab

@@ -1,9 +1,13 @@
 #include "tools/scenario/output_folder.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <stdio.h>  // renameat2 (glibc 2.28+)
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 
@@ -48,6 +52,53 @@ fs::path absoluteTarget(const fs::path& target) {
 }
 
 }  // namespace
+
+FolderLock::FolderLock(const fs::path& target, const std::function<void(long)>& onWait) {
+  fs::path t = absoluteTarget(target);
+  if (!t.has_filename()) t = t.parent_path();
+  std::error_code ec;
+  fs::create_directories(t.parent_path(), ec);
+  if (ec) throw std::runtime_error(t.parent_path().string() + ": cannot create the folder: " + ec.message());
+  m_path = t.parent_path() / (hiddenName(t.filename().native()) + ".lock");
+  bool told = false;
+  for (;;) {
+    const int fd = ::open(m_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) fail(m_path, "open the lock file");
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      if (errno != EWOULDBLOCK) {
+        ::close(fd);
+        fail(m_path, "lock");
+      }
+      if (!told && onWait) {
+        char text[32] = {};
+        const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
+        onWait(n > 0 ? std::atol(text) : 0);
+      }
+      told = true;
+      if (::flock(fd, LOCK_EX) != 0) {
+        ::close(fd);
+        fail(m_path, "lock");
+      }
+    }
+    // Held; but the holder before may have removed the file after we opened it: then this lock
+    // is of a file no one else can find, and another process may hold the one at m_path.
+    struct stat held {}, named {};
+    if (::fstat(fd, &held) == 0 && ::stat(m_path.c_str(), &named) == 0 && held.st_ino == named.st_ino && held.st_dev == named.st_dev) {
+      m_fd = fd;
+      break;
+    }
+    ::close(fd);
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(m_fd, 0) != 0 || ::pwrite(m_fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    // The PID only names the holder in a waiter's message: the lock holds without it.
+  }
+}
+
+FolderLock::~FolderLock() {
+  ::unlink(m_path.c_str());  // while still held: a waiter handed this lock sees the file gone and tries again
+  ::close(m_fd);
+}
 
 OutputFolder::OutputFolder(const fs::path& target) : m_target(absoluteTarget(target)) {
   if (!m_target.has_filename()) m_target = m_target.parent_path();  // "out/" names the folder "out"

@@ -6,11 +6,33 @@
 /// the earlier outputs untouched (what a killed run leaves behind is removed by the next run);
 /// and concurrent runs into one folder each leave a complete set (the last to finish wins).
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "tools/scenario/atomic_file.hpp"
 
 namespace gnplab {
+
+/// One writer at a time for an output folder and what lies beside it (a run's checkpoint and its
+/// files folder): an exclusive flock(2) on a hidden lock file beside the target (.NAME.lock),
+/// held while the object lives. A second writer waits until the first is done, so concurrent
+/// runs into one folder each finish in turn and never remove each other's checkpoint. The lock
+/// file is removed on release; a waiter that was handed the lock of a removed file tries again,
+/// so two writers never hold two locks of one name. The kernel releases the lock of a killed
+/// process, so nothing a killed run leaves blocks the next one.
+class FolderLock {
+ public:
+  /// Blocks until the lock is held; `onWait(pid)` is called once first when another process
+  /// (pid, 0 if unknown) holds it.
+  FolderLock(const std::filesystem::path& target, const std::function<void(long pid)>& onWait = {});
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  std::filesystem::path m_path;
+  int m_fd = -1;
+};
 
 class OutputFolder {
  public:
