@@ -246,6 +246,44 @@ TEST(Checkpoint, WhatDoesNotFitTheRunIsRefused) {
   refused(late, "after generation 4 of a run of 4");
 }
 
+// An evolution's checkpoints append their generations to DIR.checkpoint.generations.csv instead
+// of rewriting them all each time (quadratic in the run's length: 2000 tiny generations took 30 s
+// instead of 0.5 s). The checkpoint itself holds no generation, reads back exactly, and ignores
+// lines appended after it (a kill between the append and its rename).
+TEST_F(Cli, EvolutionCheckpointsAppendTheirGenerationsAndReadBackExactly) {
+  std::vector<Checkpoint> written;
+  EvolutionControl control;
+  control.checkpointEvery = 2;
+  control.writeCheckpoint = [&](const Checkpoint& c) { written.push_back(c); };
+  (void)runEvolution(shortEvolution(8, 1), kNoFiles, {}, control);
+  ASSERT_EQ(written.size(), 3u);  // after generations 2, 4 and 6
+  const fs::path out = dir / "run";
+  EvolutionCheckpointWriter writer(out);
+  std::string before;
+  for (const Checkpoint& c : written) {
+    writer.write(c);
+    const std::string generations = readFile(checkpointGenerationsFor(out));
+    EXPECT_EQ(generations.rfind(before, 0), 0u) << "appended, never rewritten";
+    before = generations;
+    const std::string text = readFile(checkpointPathFor(out));
+    EXPECT_EQ(text.find("best_before_hill_climbing"), std::string::npos) << "no generation in the checkpoint itself";
+    const Checkpoint read = readCheckpoint(checkpointPathFor(out).string());
+    ASSERT_EQ(read.generations.size(), c.generations.size());
+    for (std::size_t g = 0; g < c.generations.size(); ++g) expectSameGeneration(read.generations[g], c.generations[g]);
+    EXPECT_EQ(checkpointYaml(read), checkpointYaml(c));
+  }
+  // Lines past what the checkpoint holds are ignored; a file cut short is named.
+  std::ofstream(checkpointGenerationsFor(out), std::ios::app) << "7,1,1,1,1,1,1,1,0.1,false,0,0,0\n";
+  EXPECT_EQ(readCheckpoint(checkpointPathFor(out).string()).generations.size(), 6u);
+  fs::resize_file(checkpointGenerationsFor(out), 100);
+  try {
+    (void)readCheckpoint(checkpointPathFor(out).string());
+    ADD_FAILURE() << "a generations file cut short was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.checkpoint.generations.csv: error: is 100 bytes, shorter than the"), std::string::npos) << e.what();
+  }
+}
+
 // Each malformed checkpoint is refused with the file, line and column and the key.
 TEST_F(Cli, AMalformedCheckpointIsALocatedError) {
   std::optional<Checkpoint> checkpoint;

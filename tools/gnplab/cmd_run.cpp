@@ -85,7 +85,8 @@ int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& r
   EvolutionControl control;
   control.resumeFrom = resumeFrom;
   control.checkpointEvery = o.checkpointEvery;
-  control.writeCheckpoint = [&](const Checkpoint& c) { writeFileAtomically(checkpoint, checkpointYaml(c)); };
+  EvolutionCheckpointWriter checkpoints(folder.target());
+  control.writeCheckpoint = [&](const Checkpoint& c) { checkpoints.write(c); };
   control.stopRequested = &StopSignals::requested;
   const EvolutionResult result = runEvolution(
       scenario, recording,

@@ -69,7 +69,8 @@ void TrainingCheckpointFiles::write(const TrainingProgress& progress, std::span<
   for (std::size_t i = m_episodeLines.size(); i < episodes.size(); ++i) {
     m_episodeLines.push_back(trainingEpisodeYaml(progress.episodes[i], pictures[i]));
   }
-  writeFileAtomically(m_checkpoint, checkpointYaml(c, m_episodeLines));
+  if (m_head.empty()) m_head = checkpointHeadYaml(c);
+  writeFileAtomically(m_checkpoint, checkpointYaml(c, m_episodeLines, std::nullopt, &m_head));
 }
 
 void TrainingCheckpointFiles::restore(Checkpoint& c) {
@@ -110,21 +111,23 @@ void TrainingCheckpointFiles::restore(Checkpoint& c) {
 
 namespace {
 
-/// True if `path` is a regular file that opens as every checkpoint gnplab writes does.
-bool isGnplabCheckpoint(const fs::path& path) {
+/// True if `path` is a regular file that opens with `header`.
+bool startsWith(const fs::path& path, std::string_view header) {
   std::error_code ec;
   if (!fs::is_regular_file(fs::symlink_status(path, ec))) return false;
-  constexpr std::string_view kHeader = "format: gnplab-checkpoint\n";
-  std::string head(kHeader.size(), '\0');
+  std::string head(header.size(), '\0');
   std::ifstream in(path, std::ios::binary);
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  return in && head == kHeader;
+  return in && head == header;
 }
+
+/// True if `path` opens as every checkpoint gnplab writes does.
+bool isGnplabCheckpoint(const fs::path& path) { return startsWith(path, "format: gnplab-checkpoint\n"); }
 
 }  // namespace
 
 void removeCheckpoint(const fs::path& target) {
-  const fs::path checkpoint = checkpointPathFor(target), files = checkpointFilesFor(target);
+  const fs::path checkpoint = checkpointPathFor(target), files = checkpointFilesFor(target), generations = checkpointGenerationsFor(target);
   std::error_code ec;
   const bool hasCheckpoint = fs::exists(fs::symlink_status(checkpoint, ec));
   const bool hasFiles = fs::exists(fs::symlink_status(files, ec));
@@ -136,8 +139,13 @@ void removeCheckpoint(const fs::path& target) {
     throw OutputRefused(files.string() + ": error: is not a checkpoint's files folder gnplab wrote (it has no " +
                         std::string(kCheckpointFilesMarker) + "), so gnplab leaves it; move it away, or choose another --out");
   }
+  if (fs::exists(fs::symlink_status(generations, ec)) && !startsWith(generations, kGenerationsFileHeader)) {
+    throw OutputRefused(generations.string() + ": error: is not a checkpoint's generations file gnplab wrote, so gnplab leaves it; "
+                        "move it away, or choose another --out");
+  }
   std::error_code ignored;
   fs::remove(checkpoint, ignored);
+  fs::remove(generations, ignored);
   fs::remove_all(files, ignored);
 }
 

@@ -30,6 +30,7 @@ class TrainingCheckpointFiles {
   std::filesystem::path m_checkpoint, m_files, m_staging;
   std::map<std::string, std::uintmax_t> m_bytes;  ///< the files in m_files that belong to this run, and their sizes
   std::vector<std::string> m_episodeLines;  ///< the episodes done, as the checkpoint writes them (each rendered once)
+  std::string m_head;  ///< checkpointHeadYaml, rendered once
 };
 
 /// The file that marks DIR.checkpoint.files/ as gnplab's.

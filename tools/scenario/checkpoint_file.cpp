@@ -2,14 +2,22 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <span>
 #include <type_traits>
 
 #include "sim/number_text.hpp"
+#include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/config_node.hpp"
+#include "tools/scenario/input_file.hpp"
 #include "tools/scenario/scenario.hpp"
 #include "tools/scenario/version.hpp"
 
@@ -224,10 +232,7 @@ std::vector<InputFile> readInputs(const ConfigNode& root, const Scenario& scenar
   return inputs;
 }
 
-void emitEvolution(YAML::Emitter& out, const Checkpoint& c) {
-  out << YAML::Key << "generations_done" << YAML::Value << c.state.generation;
-  out << YAML::Key << "world_steps" << YAML::Value << c.worldSteps;
-  out << YAML::Key << "wall_time_s" << YAML::Value << yamlNumber(c.wallTimeS);
+void emitGenerations(YAML::Emitter& out, const Checkpoint& c) {
   out << YAML::Key << "generations" << YAML::Value << YAML::BeginSeq;
   for (const evolution::GenerationStats& g : c.generations) {
     out << YAML::Flow << YAML::BeginMap;
@@ -245,6 +250,99 @@ void emitEvolution(YAML::Emitter& out, const Checkpoint& c) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+}
+
+/// One line of a generations file (kGenerationsFileHeader's columns): every number exactly, the
+/// non-finite ones as nan, inf, -inf.
+std::string generationLine(const evolution::GenerationStats& g) {
+  std::string line = std::to_string(g.generation);
+  for (double v : {g.best, g.mean, g.worst, g.top[0], g.top[1], g.top[2], g.bestBeforeHillClimbing, g.wallTimeS}) {
+    line += ',';
+    line += std::isnan(v) ? "nan" : std::isinf(v) ? (v < 0 ? "-inf" : "inf") : numberText(v);
+  }
+  line += g.hillClimbed ? ",true," : ",false,";
+  line += std::to_string(g.hillClimbEvaluations) + "," + std::to_string(g.hillClimbSkipped) + "," + std::to_string(g.skipped) + "\n";
+  return line;
+}
+
+/// The generations of a generations file's first `bytes`; errors name the file, line and column.
+std::vector<evolution::GenerationStats> readGenerationsFile(const std::string& path, std::uintmax_t bytes) {
+  std::string text;
+  try {
+    text = readInputFile(path, std::numeric_limits<std::uintmax_t>::max());
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+  if (text.size() < bytes) {
+    throw ConfigError(path + ": error: is " + std::to_string(text.size()) + " bytes, shorter than the " + std::to_string(bytes) +
+                      " the checkpoint holds (cut short?)");
+  }
+  text.resize(static_cast<std::size_t>(bytes));  // a kill after an append leaves lines past the checkpoint's
+  if (text.rfind(kGenerationsFileHeader, 0) != 0) throw ConfigError(path + ":1:1: error: expected the header " + std::string(kGenerationsFileHeader.substr(0, 30)) + "...");
+  std::vector<evolution::GenerationStats> out;
+  std::size_t at = kGenerationsFileHeader.size();
+  for (int line = 2; at < text.size(); ++line) {
+    const std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) throw ConfigError(path + ":" + std::to_string(line) + ":1: error: the line is cut short");
+    std::vector<std::string_view> cells;
+    for (std::size_t b = at;;) {
+      const std::size_t comma = text.find(',', b);
+      if (comma == std::string::npos || comma > end) {
+        cells.emplace_back(text.data() + b, end - b);
+        break;
+      }
+      cells.emplace_back(text.data() + b, comma - b);
+      b = comma + 1;
+    }
+    const auto fail = [&](std::size_t cell, const std::string& what) {
+      std::size_t column = 1;
+      for (std::size_t k = 0; k < cell && k < cells.size(); ++k) column += cells[k].size() + 1;
+      throw ConfigError(path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + what);
+    };
+    if (cells.size() != 13) fail(0, "expected 13 cells (" + std::string(kGenerationsFileHeader.substr(0, kGenerationsFileHeader.size() - 1)) + ")");
+    const auto integer = [&](std::size_t k) {
+      long long v = -1;
+      const auto [p, ec] = std::from_chars(cells[k].data(), cells[k].data() + cells[k].size(), v);
+      if (ec != std::errc() || p != cells[k].data() + cells[k].size() || v < 0 || v > kMaxCount) fail(k, "expected a count, got '" + messageText(cells[k]) + "'");
+      return v;
+    };
+    const auto number = [&](std::size_t k) {
+      double v = 0;
+      const auto [p, ec] = std::from_chars(cells[k].data(), cells[k].data() + cells[k].size(), v);
+      if (ec != std::errc() || p != cells[k].data() + cells[k].size()) fail(k, "expected a number, got '" + messageText(cells[k]) + "'");
+      return v;
+    };
+    evolution::GenerationStats g;
+    g.generation = static_cast<int>(integer(0));
+    if (g.generation != static_cast<int>(out.size()) + 1) fail(0, "expected generation " + std::to_string(out.size() + 1));
+    g.best = number(1);
+    g.mean = number(2);
+    g.worst = number(3);
+    g.top = {number(4), number(5), number(6)};
+    g.bestBeforeHillClimbing = number(7);
+    g.wallTimeS = number(8);
+    if (cells[9] != "true" && cells[9] != "false") fail(9, "expected true or false");
+    g.hillClimbed = cells[9] == "true";
+    g.hillClimbEvaluations = static_cast<long>(integer(10));
+    g.hillClimbSkipped = static_cast<long>(integer(11));
+    g.skipped = static_cast<long>(integer(12));
+    out.push_back(g);
+    at = end + 1;
+  }
+  return out;
+}
+
+void emitEvolution(YAML::Emitter& out, const Checkpoint& c, const std::optional<GenerationsFile>& generations) {
+  out << YAML::Key << "generations_done" << YAML::Value << c.state.generation;
+  out << YAML::Key << "world_steps" << YAML::Value << c.worldSteps;
+  out << YAML::Key << "wall_time_s" << YAML::Value << yamlNumber(c.wallTimeS);
+  if (generations) {
+    out << YAML::Key << "generations" << YAML::Comment("the first `bytes` of this file beside the checkpoint, one line per generation")
+        << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "file" << YAML::Value << YAML::DoubleQuoted << generations->name
+        << YAML::Key << "bytes" << YAML::Value << generations->bytes << YAML::EndMap;
+  } else {
+    emitGenerations(out, c);
+  }
   out << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
   for (const evolution::EvaluationFault& f : c.faults) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "generation" << YAML::Value << f.generation << YAML::Key << "index"
@@ -252,19 +350,24 @@ void emitEvolution(YAML::Emitter& out, const Checkpoint& c) {
         << YAML::Value << YAML::DoubleQuoted << f.message << YAML::EndMap;
   }
   out << YAML::EndSeq;
-  out << YAML::Key << "population" << YAML::Comment("bred from generation generations_done, to be evaluated next") << YAML::Value
-      << YAML::BeginSeq;
+}
+
+/// The population as text, like the training part (and for the same reason: YAML::Emitter
+/// checks every number it writes against its patterns, some 5 µs each, which made a checkpoint
+/// of a 10-individual population cost 2 ms).
+std::string populationYaml(const Checkpoint& c) {
+  std::string out = "population:";
+  out += c.state.population.empty() ? " []" : "";
+  out += "  # bred from generation generations_done, to be evaluated next\n";
   for (std::size_t i = 0; i < c.state.population.size(); ++i) {
     const gnp::Individual& ind = c.state.population[i];
-    out << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "known" << YAML::Value << static_cast<bool>(c.state.known[i]);
-    if (c.state.known[i]) out << YAML::Key << "fitness" << YAML::Value << yamlNumber(c.state.knownFitness[i]);
-    out << YAML::Key << "connections" << YAML::Value << YAML::Flow << ind.connections;
-    out << YAML::Key << "q" << YAML::Value << YAML::BeginSeq;
-    for (double v : ind.q) out << yamlNumber(v);
-    out << YAML::EndSeq << YAML::EndMap;
+    out += c.state.known[i] ? "  - {known: true, fitness: " + yamlNumber(c.state.knownFitness[i]) + ", connections: " : "  - {known: false, connections: ";
+    appendFlowSequence(out, ind.connections);
+    out += ", q: ";
+    appendFlowSequence(out, ind.q);
+    out += "}\n";
   }
-  out << YAML::EndSeq;
+  return out;
 }
 
 }  // namespace
@@ -295,13 +398,50 @@ std::filesystem::path checkpointFilesFor(const std::filesystem::path& outDir) {
   return p.replace_extension(".files");
 }
 
+std::filesystem::path checkpointGenerationsFor(const std::filesystem::path& outDir) {
+  std::filesystem::path p = checkpointPathFor(outDir);
+  return p.replace_extension(".generations.csv");
+}
+
+EvolutionCheckpointWriter::EvolutionCheckpointWriter(const std::filesystem::path& outDir)
+    : m_checkpoint(checkpointPathFor(outDir)), m_generations(checkpointGenerationsFor(outDir)) {}
+
+EvolutionCheckpointWriter::~EvolutionCheckpointWriter() {
+  if (m_fd >= 0) ::close(m_fd);
+}
+
+void EvolutionCheckpointWriter::write(const Checkpoint& c) {
+  const auto fail = [&](const char* what) { throw std::runtime_error(m_generations.string() + ": cannot " + what + ": " + std::strerror(errno)); };
+  if (m_fd < 0) {
+    // The first write of this process (a new run, or one resumed from an earlier checkpoint of
+    // it): every generation done, under a temporary name renamed into place, so the earlier
+    // checkpoint's file stays whole until this one replaces it.
+    std::string all(kGenerationsFileHeader);
+    for (const evolution::GenerationStats& g : c.generations) all += generationLine(g);
+    writeFileAtomically(m_generations, all);
+    m_fd = ::open(m_generations.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (m_fd < 0) fail("open");
+    m_lines = c.generations.size();
+    m_bytes = all.size();
+  } else {
+    std::string more;
+    for (std::size_t i = m_lines; i < c.generations.size(); ++i) more += generationLine(c.generations[i]);
+    if (::write(m_fd, more.data(), more.size()) != static_cast<ssize_t>(more.size())) fail("append");
+    if (::fsync(m_fd) != 0) fail("sync");
+    m_lines = c.generations.size();
+    m_bytes += more.size();
+  }
+  if (m_head.empty()) m_head = checkpointHeadYaml(c);
+  writeFileAtomically(m_checkpoint, checkpointYaml(c, {}, GenerationsFile{m_generations.filename().string(), m_bytes}, &m_head));
+}
+
 std::filesystem::path checkpointPathFor(const std::filesystem::path& outDir) {
   std::filesystem::path dir = std::filesystem::absolute(outDir).lexically_normal();
   if (!dir.has_filename()) dir = dir.parent_path();  // "out/" is the folder "out"
   return dir.parent_path() / (dir.filename().string() + ".checkpoint.yaml");
 }
 
-std::string checkpointYaml(const Checkpoint& c, std::span<const std::string> episodeLines) {
+std::string checkpointHeadYaml(const Checkpoint& c) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << "gnplab-checkpoint";
@@ -316,13 +456,26 @@ std::string checkpointYaml(const Checkpoint& c, std::span<const std::string> epi
         << YAML::Value << f.bytes << YAML::Key << "digest" << YAML::Value << digestText(f.digest) << YAML::EndMap;
   }
   out << YAML::EndSeq;
-  out << YAML::Key << "kind" << YAML::Value << (c.training ? "training" : "evolution");
-  if (c.training) out << YAML::Key << "wall_time_s" << YAML::Value << yamlNumber(c.wallTimeS);
-  if (!c.training) emitEvolution(out, c);
   out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error("cannot write the checkpoint: " + out.GetLastError());
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string checkpointYaml(const Checkpoint& c, std::span<const std::string> episodeLines, const std::optional<GenerationsFile>& generations,
+                           const std::string* head) {
+  // The head and the rest are two block mappings at the top level, written one after the other:
+  // together one mapping. A writer of many checkpoints renders the head (the resolved scenario,
+  // the longest part) once.
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "kind" << YAML::Value << (c.training ? "training" : "evolution");
+  if (c.training) out << YAML::Key << "wall_time_s" << YAML::Value << yamlNumber(c.wallTimeS);
+  if (!c.training) emitEvolution(out, c, generations);
+  out << YAML::EndMap;
+  if (!out.good()) throw std::runtime_error("cannot write the checkpoint: " + out.GetLastError());
+  const std::string rest = std::string(out.c_str()) + "\n";
   // A training checkpoint's own keys follow as text, in the same top-level block mapping.
-  return std::string(out.c_str()) + "\n" + (c.training ? trainingYaml(*c.training, episodeLines) : "");
+  return (head ? *head : checkpointHeadYaml(c)) + rest + (c.training ? trainingYaml(*c.training, episodeLines) : populationYaml(c));
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
@@ -356,7 +509,15 @@ Checkpoint readCheckpoint(const std::string& path) {
   c.worldSteps = readCount(root, "world_steps");
   c.wallTimeS = root.number("wall_time_s", 0.0, 0.0, 1e12);
   root.require("generations");
-  for (const ConfigNode& g : root.sequence("generations")) {
+  if (const ConfigNode file = root.child("generations"); file.isMap()) {
+    file.require("file");
+    file.require("bytes");
+    const std::string name = readFileName(file.child("file"));
+    const auto bytes = static_cast<std::uintmax_t>(file.integer("bytes", 0, 0, kMaxCount));
+    file.finish();
+    c.generations = readGenerationsFile((std::filesystem::path(path).parent_path() / name).string(), bytes);
+  }
+  for (const ConfigNode& g : root.child("generations").isMap() ? std::vector<ConfigNode>{} : root.sequence("generations")) {
     if (!g.isMap()) g.failHere("expected a mapping of a generation's figures");
     evolution::GenerationStats s;
     g.require("generation");

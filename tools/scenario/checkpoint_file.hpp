@@ -12,6 +12,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "controllers/controller.hpp"
@@ -53,10 +54,22 @@ struct Checkpoint {
   std::vector<InputFile> inputs;
 };
 
-/// The checkpoint as YAML text. A training checkpoint's episodes are written as `episodeLines`
+/// Where an evolution checkpoint's generations are: a file beside it, one line per generation,
+/// appended to as the run goes, of which the checkpoint holds the first `bytes`.
+struct GenerationsFile {
+  std::string name;  ///< a plain file name in the checkpoint's folder
+  std::uintmax_t bytes = 0;
+};
+
+/// The checkpoint as YAML text. An evolution's generations are listed inline, or, when
+/// `generations` is given, only named by it. A training checkpoint's episodes are written as `episodeLines`
 /// says, as far as it goes (one trainingEpisodeYaml per episode, in order), and rendered here
 /// beyond: a writer of many checkpoints renders each episode once.
-std::string checkpointYaml(const Checkpoint& checkpoint, std::span<const std::string> episodeLines = {});
+std::string checkpointYaml(const Checkpoint& checkpoint, std::span<const std::string> episodeLines = {},
+                           const std::optional<GenerationsFile>& generations = std::nullopt, const std::string* head = nullptr);
+/// The part of checkpointYaml that does not change as a run goes on (format, scenario, inputs):
+/// what a writer of many checkpoints passes back to it as `head`.
+std::string checkpointHeadYaml(const Checkpoint& checkpoint);
 /// One training episode's entry in the checkpoint (a line), with the file of its picture trace.
 std::string trainingEpisodeYaml(const EpisodeResult& episode, const std::string& pictureTrace);
 /// Read a checkpoint; throws ConfigError (file:line:column, key) when the file is not one. Its
@@ -67,5 +80,32 @@ Checkpoint readCheckpoint(const std::string& path);
 std::filesystem::path checkpointPathFor(const std::filesystem::path& outDir);
 /// Where a training run's checkpoint keeps the files of its episodes: DIR.checkpoint.files/.
 std::filesystem::path checkpointFilesFor(const std::filesystem::path& outDir);
+/// Where an evolution's checkpoint keeps its generations: DIR.checkpoint.generations.csv.
+std::filesystem::path checkpointGenerationsFor(const std::filesystem::path& outDir);
+/// The first line of every generations file gnplab writes.
+inline constexpr std::string_view kGenerationsFileHeader =
+    "generation,best,mean,worst,top1,top2,top3,best_before_hill_climbing,wall_time_s,hill_climbed,hill_climb_evaluations,"
+    "hill_climb_skipped,skipped\n";
+
+/// Writes an evolution's checkpoints into DIR.checkpoint.yaml with their generations appended
+/// to DIR.checkpoint.generations.csv, so a checkpoint costs the same at generation 20 000 as at
+/// generation 5 (rewriting every generation done made a run's checkpoints quadratic in its
+/// length). Each write appends the new generations, fsyncs them, then replaces the checkpoint
+/// atomically: a kill at any moment leaves the last checkpoint whole, naming a prefix of the file.
+class EvolutionCheckpointWriter {
+ public:
+  explicit EvolutionCheckpointWriter(const std::filesystem::path& outDir);
+  ~EvolutionCheckpointWriter();
+  EvolutionCheckpointWriter(const EvolutionCheckpointWriter&) = delete;
+  EvolutionCheckpointWriter& operator=(const EvolutionCheckpointWriter&) = delete;
+  void write(const Checkpoint& checkpoint);
+
+ private:
+  std::filesystem::path m_checkpoint, m_generations;
+  int m_fd = -1;             ///< the generations file, open for appending after the first write
+  std::size_t m_lines = 0;   ///< generations in it
+  std::uintmax_t m_bytes = 0;
+  std::string m_head;        ///< checkpointHeadYaml, rendered once
+};
 
 }  // namespace gnplab
