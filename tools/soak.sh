@@ -66,7 +66,7 @@ for backend in "${backends[@]}"; do
         -e "s|q_table: trained/|q_table: $ROOT/scenarios/trained/|" scenarios/default.yaml > "$scenario"
   fi
   reference="$out/reference_$backend" run="$out/killed_$backend"
-  rm -rf "$reference" "$run" "$run.checkpoint.yaml" "$run.checkpoint.files"
+  rm -rf "$reference" "$run" "$run.checkpoint.yaml" "$run.checkpoint.generations.csv" "$run.checkpoint.files"
   t0=$(date +%s%N)
   "$GNPLAB" run "$scenario" --out "$reference" "${every[0]}" 0 --quiet
   ms=$((($(date +%s%N) - t0) / 1000000))
