@@ -748,6 +748,34 @@ TEST_F(TrainingResume, ASymbolicLinkInTheCheckpointsFilesIsRefusedEvenOfTheRecor
   EXPECT_FALSE(fs::exists(out / "trace_start7.csv"));
 }
 
+// A stop that lands in the held-out tests (here of chapter 4 cut to 2 training episodes of 500
+// steps, its 8 tests 50 000 steps long) ends the run within its test, with 128 + the signal:
+// nothing is written into DIR, a checkpoint of every training episode is, and the resume runs
+// only the tests, ending as the run uninterrupted. (It was deferred to the end: exit 0, and
+// summary.json said not interrupted.)
+TEST_F(Cli, AStopDuringTheHeldOutTestsEndsTheRunAndTheResumeRunsOnlyTheTests) {
+  std::string text = shortTrainingText(2, "kinematic", "false");
+  for (std::size_t at; (at = text.find("steps: 500}")) != std::string::npos;) text.replace(at, 11, "steps: 50000}");
+  const fs::path scenario = write("long_tests.yaml", text);
+  const fs::path reference = dir / "reference";
+  ASSERT_EQ(runGnplab("run " + scenario.string() + " --out " + reference.string() + " --quiet", 600).status, 0);
+  const fs::path out = dir / "o";
+  const pid_t pid = spawnGnplab({"run", scenario.string(), "--out", out.string()}, dir / "o.log");
+  // The 1000 training steps take a few milliseconds, the tests' 400 000 steps about 0.9 s (ten
+  // times that under the sanitizers): 0.2 s in, the run is in its tests.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(waitGnplab(pid), 128 + SIGTERM) << readFile(dir / "o.log");
+  EXPECT_NE(readFile(dir / "o.log").find("interrupted by SIGTERM during the held-out test"), std::string::npos) << readFile(dir / "o.log");
+  EXPECT_FALSE(fs::exists(out)) << "an unfinished run writes no outputs";
+  const Checkpoint left = readCheckpoint(checkpointPathFor(out).string());
+  ASSERT_TRUE(left.training);
+  EXPECT_EQ(left.training->episodes.size(), 2u);
+  const Result r = runGnplab("run --resume " + out.string() + " --quiet", 600);
+  ASSERT_EQ(r.status, 0) << r.output;
+  expectSameOutputs(reference, out);
+}
+
 TEST_F(TrainingResume, SigtermStopsInsideAnEpisodeAndTheRunResumesWithItsPictureTraces) {
   const fs::path out = dir / "stopped";
   const pid_t pid = spawnGnplab(runArgs(out, "false"), dir / "stopped.log");

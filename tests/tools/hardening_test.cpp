@@ -2,6 +2,7 @@
 // outputs that must survive failed, concurrent and killed runs, and learning that diverges.
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -197,6 +198,34 @@ TEST_F(Cli, ANewRunRemovesOnlyACheckpointGnplabWrote) {
   const Result own = runGnplab("run " + kFuzzyRl + " --out " + out.string() + " --steps 1100 --quiet");
   EXPECT_EQ(own.status, 0) << own.output;
   EXPECT_EQ(listing(dir), std::vector<std::string>{"o"});
+}
+
+// sweep, compare, calibrate and compare-methods stop on SIGINT as run does: exit 130, nothing
+// written, no staging folder left behind (SIGINT killed them and left .DIR.staging-PID).
+TEST_F(Cli, EveryCommandWithAnOutputFolderStopsCleanlyOnSigint) {
+  const std::string ch4 = GNPLAB_SOURCE_DIR "/scenarios/ch4_fuzzy_rl_walls.yaml";
+  const std::vector<std::vector<std::string>> commands = {
+      {"sweep", ch4, "--seeds", "4"},
+      {"compare", ch4},
+      {"calibrate"},
+      {"compare-methods", GNPLAB_SOURCE_DIR "/scenarios/suites/thesis_methods.yaml", "--seeds", "1"}};
+  for (std::vector<std::string> args : commands) {
+    SCOPED_TRACE(args[0]);
+    const fs::path out = dir / "out";
+    args.insert(args.end(), {"--out", out.string()});
+    const pid_t pid = spawnGnplab(args, dir / "log.txt");
+    bool staging = false;
+    for (int i = 0; i < 20000 && !staging; ++i) {
+      for (const auto& e : fs::directory_iterator(dir)) staging |= e.path().filename().string().rfind(".out.staging-", 0) == 0;
+      if (!staging) ::usleep(500);
+    }
+    ASSERT_TRUE(staging) << readFile(dir / "log.txt");
+    ::kill(pid, SIGINT);
+    EXPECT_EQ(waitGnplab(pid), 130) << readFile(dir / "log.txt");
+    EXPECT_NE(readFile(dir / "log.txt").find("gnplab: interrupted by SIGINT"), std::string::npos) << readFile(dir / "log.txt");
+    EXPECT_EQ(listing(dir), std::vector<std::string>{"log.txt"});
+    fs::remove(dir / "log.txt");
+  }
 }
 
 TEST_F(Cli, WhatKilledRunsLeftIsRemovedAndLiveRunsAreLeftAlone) {

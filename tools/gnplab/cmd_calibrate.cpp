@@ -9,6 +9,7 @@
 #include "sim/calibration.hpp"
 #include "sim/csv.hpp"
 #include "tools/gnplab/commands.hpp"
+#include "tools/gnplab/stop_signals.hpp"
 #include "tools/gnplab/pictures.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/output_folder.hpp"
@@ -41,7 +42,8 @@ int calibrate(const CalibrateOptions& o) {
     image = s.render.trace;
     source = "the world of " + *o.scenario;
   }
-  OutputFolder folder(o.out);
+  StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
+  OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
   const std::vector<CalibrationCase> cases = calibrationCases(world.field);
   const std::vector<Box2DVariant> variants = box2dVariants();
   std::vector<CalibrationOutcome> outcomes;
@@ -128,6 +130,7 @@ int calibrate(const CalibrateOptions& o) {
         return pictures;
       },
       o.out, written);
+  StopSignals::throwIfRequested();  // never commit what a stop cut short
   written = folder.commit(written);
   if (!o.quiet) {
     for (std::size_t i = 0; i < cases.size(); ++i) {

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "tools/gnplab/commands.hpp"
+#include "tools/gnplab/stop_signals.hpp"
 #include "tools/gnplab/compare.hpp"
 #include "tools/scenario/input_file.hpp"
 #include "tools/scenario/output_folder.hpp"
@@ -39,7 +40,8 @@ int compare(const CompareOptions& o) {
   if (!o.quiet) {
     for (const std::string& w : scenario.warnings) std::cerr << w << '\n';
   }
-  OutputFolder folder(o.out);
+  StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
+  OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
   CompareResult result;
   if (recording) {
     const std::string name = std::filesystem::path(*o.replay).stem().string();
@@ -59,6 +61,7 @@ int compare(const CompareOptions& o) {
   }
   auto written = writeCompareOutputs(scenario, result, o.config, folder.staging());
   const int status = drawPicturesAfterNumbers([&] { return writeComparePictures(scenario, result, folder.staging()); }, o.out, written);
+  StopSignals::throwIfRequested();  // never commit what a stop cut short
   written = folder.commit(written);
   if (!o.quiet) {
     std::cerr << "gnplab: " << result.basis << ":\n";

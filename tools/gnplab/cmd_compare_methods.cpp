@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "tools/gnplab/commands.hpp"
+#include "tools/gnplab/stop_signals.hpp"
 #include "tools/gnplab/methods.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/output_folder.hpp"
@@ -38,8 +39,10 @@ measures each on the held-out suite, and writes into DIR:
     const MethodsFile methods = readMethodsFile(o->methods);
     o->config.backends = !o->backend || *o->backend == "both" ? std::vector<Backend>{Backend::Kinematic, Backend::Box2D}
                                                                : std::vector<Backend>{*parseBackend(*o->backend)};
-    const SweepConfig config = methodsSweep(methods, o->config);
-    OutputFolder folder(o->out);
+    SweepConfig config = methodsSweep(methods, o->config);
+    StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
+    OutputFolder folder(o->out);  // refuses a folder it may not replace before anything runs
+    config.stopRequested = &StopSignals::requested;
     const SweepResult result = runSweep(config);
     auto written = writeSweepOutputs(result, folder.staging());
     const GroupTable table = methodsTable(methods, result);
@@ -48,6 +51,7 @@ measures each on the held-out suite, and writes into DIR:
     written.push_back(folder.staging() / "methods.md");
     written.push_back(folder.staging() / "methods.csv");
     status = drawPicturesAfterNumbers([&] { return writeMethodsPictures(methods, result, folder.staging()); }, o->out, written);
+    StopSignals::throwIfRequested();  // never commit what a stop cut short
     written = folder.commit(written);
     if (!o->config.quiet) {
       std::cout << table.markdown();

@@ -116,6 +116,7 @@ int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& r
   written.push_back(folder.staging() / "generations.csv");
   const int status = drawPicturesAfterNumbers([&] { return writeEvolutionPictures(scenario, result, folder.staging()); },
                                               folder.target(), written);
+  if (!result.interrupted && StopSignals::requested()) throw RunStopped("while the pictures were drawn");
   written = folder.commit(written);
   if (result.interrupted) {
     std::fprintf(stderr, "gnplab: interrupted by %s after generation %zu of %d: %s holds what was done; go on with: gnplab run "
@@ -161,6 +162,7 @@ int train(const Scenario& scenario, OutputFolder& folder, const RunRecording& re
   auto written = writeRunOutputs(scenario, result, folder.staging());
   const int status =
       drawPicturesAfterNumbers([&] { return writeRunPictures(scenario, result, folder.staging()); }, folder.target(), written);
+  if (!result.interrupted && StopSignals::requested()) throw RunStopped("while the pictures were drawn");
   written = folder.commit(written);
   if (result.interrupted) {
     std::fprintf(stderr, "gnplab: interrupted by %s after %ld training step(s) in %zu episode(s): %s holds them and the tests "
@@ -247,8 +249,8 @@ int run(const RunOptions& o) {
   if (!o.quiet) {
     for (const std::string& w : scenario.warnings) std::cerr << w << '\n';
   }
+  StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
   OutputFolder folder(out);  // refuses a folder it may not replace before anything runs
-  StopSignals stopSignals;   // from here on SIGINT and SIGTERM stop cleanly
   RunRecording recording;
   recording.keepTraces = scenario.output.tracePng;
   recording.onlyDrawnTraces = true;
@@ -261,8 +263,18 @@ int run(const RunOptions& o) {
     }
     removeCheckpoint(folder.target());
   }
-  if (scenario.evolution) return evolve(scenario, folder, recording, o, checkpoint ? &*checkpoint : nullptr);
-  return train(scenario, folder, recording, o, checkpoint ? &*checkpoint : nullptr);
+  try {
+    if (scenario.evolution) return evolve(scenario, folder, recording, o, checkpoint ? &*checkpoint : nullptr);
+    return train(scenario, folder, recording, o, checkpoint ? &*checkpoint : nullptr);
+  } catch (const RunStopped& e) {
+    // Stopped while finishing: nothing is committed, so DIR keeps the earlier outputs.
+    const bool resumable = std::filesystem::exists(checkpointPathFor(folder.target()));
+    std::fprintf(stderr, "gnplab: interrupted by %s %s: %s was left as it was; %s\n", StopSignals::signalName(StopSignals::signal()),
+                 e.what(), folder.target().c_str(),
+                 resumable ? ("go on with: gnplab run --resume " + folder.target().string() + " (it runs what was stopped again)").c_str()
+                           : "the run had finished its work but not its outputs: run it again for them");
+    return interruptedStatus();
+  }
 }
 
 }  // namespace

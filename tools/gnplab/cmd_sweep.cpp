@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "tools/gnplab/commands.hpp"
+#include "tools/gnplab/stop_signals.hpp"
 #include "tools/gnplab/sweep.hpp"
 #include "tools/scenario/output_folder.hpp"
 
@@ -54,10 +55,13 @@ scenario, backend and seed.)");
     std::vector<std::string> inputs = o->config.scenarioPaths;
     if (o->config.testsFrom) inputs.push_back(*o->config.testsFrom);
     checkOutputPath(o->out, inputs);
-    OutputFolder folder(o->out);
+    StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
+    OutputFolder folder(o->out);  // refuses a folder it may not replace before anything runs
+    o->config.stopRequested = &StopSignals::requested;
     const SweepResult result = runSweep(o->config);
     auto written = writeSweepOutputs(result, folder.staging());
     status = drawPicturesAfterNumbers([&] { return writeSweepPictures(result, folder.staging()); }, o->out, written);
+    StopSignals::throwIfRequested();  // never commit what a stop cut short
     written = folder.commit(written);
     if (!o->config.quiet) {
       std::cout << sweepTable(result);

@@ -82,7 +82,10 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
   const std::vector<std::size_t> order = evolution.ranking();
   const std::size_t top = std::min(order.size(), static_cast<std::size_t>(settings.top));
   result.tested.resize(top);
-  const RunRecording measureOnly{.keepTraces = false, .traceFolder = {}};
+  // A stop asked for while the fittest of a finished evolution are re-tested ends the run
+  // (RunStopped); after an interrupted evolution the re-tests are part of what it hands out.
+  RunRecording measureOnly{.keepTraces = false, .traceFolder = {}};
+  if (!result.interrupted) measureOnly.stopRequested = control.stopRequested;
   for (std::size_t r = 0; r < top; ++r) {
     TestedIndividual& t = result.tested[r];
     t.fitnessRank = static_cast<int>(r + 1);
@@ -104,7 +107,8 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
                    [](const TestedIndividual& a, const TestedIndividual& b) { return a.score > b.score; });
   gnp::GnpController chosen = controllerFor(scenario, result.tested.front().individual);
   RunRecording chosenRecording = recording;
-  chosenRecording.stopRequested = {};  // the chosen individual's run is part of what was done
+  if (result.interrupted) chosenRecording.stopRequested = {};  // the chosen individual's run is part of what was done
+  else if (control.stopRequested) chosenRecording.stopRequested = control.stopRequested;
   result.chosenRun = runController(scenario, chosen, chosenRecording, true);
   return result;
 }

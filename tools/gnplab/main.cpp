@@ -8,6 +8,8 @@
 
 #include "render/render_error.hpp"
 #include "tools/gnplab/commands.hpp"
+#include "tools/gnplab/run_scenario.hpp"
+#include "tools/gnplab/stop_signals.hpp"
 #include "tools/scenario/config_node.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/version.hpp"
@@ -97,6 +99,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);  // prints help, the version or the error
     return code == 0 ? kExitOk : kExitUsage;
+  } catch (const gnplab::RunStopped& e) {
+    // A command stopped by SIGINT or SIGTERM (gnplab run reports its own): its staging folder is
+    // gone with it, and the output folder is as it was.
+    std::cerr << "gnplab: interrupted by " << StopSignals::signalName(StopSignals::signal()) << " " << e.what()
+              << ": nothing was written (the output folder is as it was)\n";
+    return 128 + StopSignals::signal();
   } catch (const UsageError& e) {
     std::cerr << "gnplab: error: " << e.what() << '\n';
     return kExitUsage;

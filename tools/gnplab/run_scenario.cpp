@@ -202,6 +202,7 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
     const std::size_t i = index;  // the training episode's place among the environments
     return recording.keepTraces && (test || !recording.onlyDrawnTraces || std::find(drawn.begin(), drawn.end(), i) != drawn.end());
   };
+  std::size_t trainingEpisodes = 0, trainingFiles = 0;  // the training episodes and their trace files, once done
   const auto runAll = [&](std::span<const Environment> environments, bool test) {
     for (const Environment& env : environments) {
       const std::size_t filesAtStart = result.traceFiles.size();
@@ -228,8 +229,15 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
       const std::unique_ptr<Controller> copy = test ? controller.clone() : nullptr;
       if (copy) copy->setTesting(true);
       const bool keepTrace = keepsTrace(test);
+      // A training run stopped early still runs its tests (they measure what it learned); a run
+      // stopped in its tests ends at once.
+      const bool stoppable = !test || !result.interrupted;
       result.episodes.push_back(runEpisodeOf(*world, test ? *copy : controller, env, scenario, test, deriveSeed(scenario.seed, {index++}),
-                                             files, keepTrace, test ? std::function<bool()>{} : recording.stopRequested));
+                                             files, keepTrace, stoppable ? recording.stopRequested : std::function<bool()>{}));
+      if (test && result.episodes.back().end.stopped) {
+        if (checkpoints) writeCheckpoint(trainingEpisodes, controller.learnedState(), trainingFiles);
+        throw RunStopped("during the held-out test " + env.name);
+      }
       if (result.episodes.back().end.stopped) {  // a training episode cut short: the tests still run
         result.interrupted = true;
         if (checkpoints) writeCheckpoint(result.episodes.size() - 1, std::move(learnedAtStart), filesAtStart);
@@ -244,6 +252,8 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
   };
   if (training) runAll(std::span(scenario.task.environments).subspan(std::min(done, scenario.task.environments.size())), false);
   result.trainingWallTimeS = elapsed();
+  trainingEpisodes = result.episodes.size();
+  trainingFiles = result.traceFiles.size();
   runAll(scenario.task.testEnvironments, true);
   result.wallTimeS = elapsed();
   result.artefacts = controller.artefacts();

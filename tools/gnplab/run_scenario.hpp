@@ -1,4 +1,5 @@
 #pragma once
+#include <stdexcept>
 /// `gnplab run`: one scenario — its environments in order, then its held-out test
 /// environments — and the numbers and files it leaves.
 #include <filesystem>
@@ -14,6 +15,13 @@
 #include "tools/scenario/scenario.hpp"
 
 namespace gnplab {
+
+/// A stop asked for while a run was finishing what it had done (its held-out tests, its
+/// pictures): the run ends at once, without its outputs. A training run has written a
+/// checkpoint of all its training episodes first, so a resume runs only the tests again.
+struct RunStopped : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct RunResult {
   std::vector<EpisodeResult> episodes;  ///< the environments in order, then the test environments
@@ -48,7 +56,8 @@ struct RunRecording {
   std::filesystem::path traceFolder;   ///< stream every step of each episode as CSV into this folder
   /// Asked before each training episode and every 256 steps of one; true ends the training
   /// there (the episode cut short is kept as far as it ran; RunResult::interrupted) and the
-  /// run goes on with its tests.
+  /// run goes on with its tests. Asked in the tests too, when the training ran to its end: true
+  /// there ends the run (RunStopped).
   std::function<bool()> stopRequested{};
 };
 

@@ -1,5 +1,7 @@
 #include "tools/gnplab/stop_signals.hpp"
 
+#include "tools/gnplab/run_scenario.hpp"
+
 #include <csignal>
 
 #include <signal.h>
@@ -32,6 +34,10 @@ StopSignals::~StopSignals() {
 bool StopSignals::requested() { return g_signal != 0; }
 
 int StopSignals::signal() { return g_signal; }
+
+void StopSignals::throwIfRequested() {
+  if (requested()) throw RunStopped("before the outputs were complete");
+}
 
 const char* StopSignals::signalName(int signal) {
   return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal";

@@ -18,6 +18,8 @@ class StopSignals {
   static int signal();
   /// "SIGINT", "SIGTERM".
   static const char* signalName(int signal);
+  /// Throws RunStopped if a stop was asked for: a command calls it before it commits its outputs.
+  static void throwIfRequested();
 };
 
 }  // namespace gnplab::cli

@@ -108,6 +108,7 @@ SweepResult runSweep(const SweepConfig& options) {
   evolution::parallelBatch(
       jobs.size(), result.threads,
       [&](std::size_t i, int) {
+        if (options.stopRequested && options.stopRequested()) return;  // the sweep is stopped: its outputs are not written
         const Job& job = jobs[i];
         Scenario s = scenarios[job.scenario];
         s.world.backend = job.backend;
@@ -117,8 +118,13 @@ SweepResult runSweep(const SweepConfig& options) {
         const std::optional<Backend> other = transfer ? std::optional(otherBackend(job.backend)) : std::nullopt;
         SweepRun& out = result.runs[i];
         const auto onGeneration = [&out](const evolution::GenerationStats& g) { out.generations.push_back(g); };
-        const TransferredRun run =
-            runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}}, onGeneration, suite ? &*suite : nullptr);
+        TransferredRun run;
+        try {
+          run = runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}, .stopRequested = options.stopRequested},
+                               onGeneration, suite ? &*suite : nullptr);
+        } catch (const RunStopped&) {
+          return;  // stopped in its tests: the sweep ends below
+        }
         const RunResult& r = run.source;
         if (transfer) out.transferTest = run.transferred.meanTotal(true);
         out.scenarioIndex = job.scenario;
@@ -145,6 +151,9 @@ SweepResult runSweep(const SweepConfig& options) {
                std::to_string(job.seed) + ")";
       });
   if (progress) std::fprintf(stderr, "\n");
+  if (options.stopRequested && options.stopRequested()) {
+    throw RunStopped("after " + std::to_string(done.load()) + " of " + std::to_string(n) + " sweep runs");
+  }
   result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   for (const SweepRun& run : result.runs) {

@@ -3,6 +3,7 @@
 /// parallel (OpenMP) with results that do not depend on the thread count, summarised as
 /// mean and spread of every metric of kSpanMetrics.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct SweepConfig {
   /// Measure every scenario on this scenario file's held-out test environments instead of its
   /// own (one suite for every method); evolutions still choose on their own.
   std::optional<std::string> testsFrom;
+  /// Asked before each run and inside its training episodes: true ends the sweep (runSweep
+  /// throws RunStopped once the runs under way have ended; an evolution ends its run first).
+  std::function<bool()> stopRequested;
 };
 
 /// One run of the sweep.
