@@ -44,3 +44,5 @@ add_executable(gnplab
   gnplab/stop_signals.cpp
 )
 target_link_libraries(gnplab PRIVATE gnplab_cli CLI11::CLI11 gnplab_warnings)
+# Where commands with a shipped default scenario (bench) find it when no installed copy is beside the executable.
+target_compile_definitions(gnplab PRIVATE GNPLAB_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -72,3 +72,20 @@ TEST_F(Cli, ExportFllFollowsTheOutputFolderRulesOfRun) {
   EXPECT_EQ(readFile(out / "steering.fll"), first);
   EXPECT_FALSE(fs::exists(out / "stale.txt"));
 }
+
+// bench's default scenario is the shipped one, found from the executable wherever bench is
+// started (it was relative to the current folder, so bench failed outside the repository). Shown
+// without running the benchmark: from another folder, an --out that is the shipped scenario is
+// refused as one of bench's inputs, by its absolute path.
+TEST_F(Cli, BenchFindsItsShippedDefaultScenarioFromAnyFolder) {
+  const std::string shipped = fs::weakly_canonical(kScenarios + "ch5_gnp_fuzzy_rl.yaml").string();
+  const std::string command = "cd " + dir.string() + " && " + GNPLAB_EXE + " bench --out " + shipped + " 2>&1";
+  std::FILE* p = popen(command.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string output;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, p)) > 0;) output.append(buffer, n);
+  const int status = pclose(p);
+  EXPECT_EQ(WEXITSTATUS(status), 2) << output;
+  EXPECT_NE(output.find("is one of the command's inputs (" + shipped + ")"), std::string::npos) << output;
+}

@@ -179,14 +179,14 @@ int bench(const std::optional<std::filesystem::path>& out, const std::string& sc
 void addBenchCommand(CLI::App& app, int& status) {
   struct Options {
     std::optional<std::filesystem::path> out;
-    std::string scenario = "scenarios/ch5_gnp_fuzzy_rl.yaml";
+    std::string scenario;  ///< "": the shipped ch5_gnp_fuzzy_rl.yaml
     std::string backend = "both";
     int generations = 100;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("bench", "speed figures: the inner loop against a hand-written one, parallel evaluation, the thesis workload");
   cmd->add_option("--out", o->out, "also write the figures as JSON (compare two runs)");
-  cmd->add_option("--scenario", o->scenario, "the evolution measured (default scenarios/ch5_gnp_fuzzy_rl.yaml)");
+  cmd->add_option("--scenario", o->scenario, "the evolution measured (default: the shipped scenarios/ch5_gnp_fuzzy_rl.yaml, found from the executable)");
   cmd->add_option("--backend", o->backend, "backends (default both)")->check(CLI::IsMember({"kinematic", "box2d", "both"}));
   cmd->add_option("--generations", o->generations, "generations of the workload (default 100, as the thesis's 30 minutes)")
       ->check(CLI::Range(1, 100'000));
@@ -204,6 +204,7 @@ with --benchmark_out=FILE.json for JSON.)");
   cmd->callback([o, &status] {
     const std::vector<Backend> backends = o->backend == "both" ? std::vector<Backend>{Backend::Kinematic, Backend::Box2D}
                                                               : std::vector<Backend>{*parseBackend(o->backend)};
+    if (o->scenario.empty()) o->scenario = shippedScenario("ch5_gnp_fuzzy_rl.yaml");  // from anywhere, not only the repository
     if (o->out) checkOutputPath(*o->out, {o->scenario});
     status = bench(o->out, o->scenario, backends, o->generations);
   });

@@ -33,6 +33,12 @@ void addExportFllCommand(CLI::App& app, int& status);
 /// Throws UsageError naming `option`.
 void checkOutputPath(const std::filesystem::path& out, const std::vector<std::string>& inputs, const char* option = "--out");
 
+/// A scenario gnplab ships (`name` relative to its scenarios/ folder), found from the executable
+/// wherever the command is started: beside an installed executable (PREFIX/share/gnplab/), the
+/// build tree's source folder, or ../scenarios from the executable. Throws UsageError naming
+/// where it looked.
+std::string shippedScenario(const std::string& name);
+
 /// Draw pictures after the numbers are written: a drawing failure is reported, keeps the
 /// numbers and gives exit status 1.
 int drawPicturesAfterNumbers(const std::function<std::vector<std::filesystem::path>()>& draw,

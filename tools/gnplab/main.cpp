@@ -44,6 +44,25 @@ void checkOutputPath(const std::filesystem::path& out, const std::vector<std::st
   }
 }
 
+std::string shippedScenario(const std::string& name) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  std::vector<fs::path> folders;
+  if (!ec) {
+    folders.push_back(exe.parent_path().parent_path() / "share" / "gnplab" / "scenarios");
+    folders.push_back(exe.parent_path().parent_path() / "scenarios");
+  }
+  folders.emplace_back(GNPLAB_SCENARIOS_DIR);  // the source tree this executable was built from
+  std::string looked;
+  for (const fs::path& folder : folders) {
+    const fs::path candidate = folder / name;
+    if (fs::is_regular_file(candidate, ec)) return candidate.lexically_normal().string();
+    looked += (looked.empty() ? "" : ", ") + folder.lexically_normal().string();
+  }
+  throw UsageError("cannot find the shipped scenario " + name + " (looked in " + looked + "); name one with --scenario");
+}
+
 namespace {
 
 /// GNPLAB_CRASH_TEST=checkpoint-write:N kills the process with SIGKILL in the middle of its
