@@ -4,6 +4,7 @@ add_library(gnplab_sim
   calibration.cpp
   environment.cpp
   kinematic_world.cpp
+  message_text.cpp
   metrics.cpp
   physics_guard.cpp
   sensors.cpp

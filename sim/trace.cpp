@@ -1,5 +1,6 @@
 #include "sim/trace.hpp"
 
+#include "sim/message_text.hpp"
 #include "sim/number_text.hpp"
 
 #include <algorithm>
@@ -39,42 +40,45 @@ std::string traceToCsv(const Trace& trace) {
 }
 
 Trace parseTraceCsv(std::istream& in, std::string_view sourceName) {
-  const auto fail = [&](long line, const std::string& what) {
-    throw std::runtime_error(std::string(sourceName) + ":" + std::to_string(line) + ": error: " + what);
+  const auto fail = [&](long line, std::size_t column, const std::string& what) {
+    throw std::runtime_error(std::string(sourceName) + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + what);
   };
   Trace trace;
   std::string line;
   long lineNo = 0;
-  if (!std::getline(in, line)) fail(1, "empty file, expected the trace header '" + std::string(kTraceCsvHeader) + "'");
+  if (!std::getline(in, line)) fail(1, 1, "empty file, expected the trace header '" + std::string(kTraceCsvHeader) + "'");
   ++lineNo;
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != kTraceCsvHeader) fail(lineNo, "expected the trace header '" + std::string(kTraceCsvHeader) + "'");
+  if (line != kTraceCsvHeader) fail(lineNo, 1, "expected the trace header '" + std::string(kTraceCsvHeader) + "'");
   while (std::getline(in, line)) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     double values[9];
+    std::size_t columns[9] = {};  // where each cell starts, 1-based
     const char* p = line.data();
     const char* end = line.data() + line.size();
     for (int col = 0; col < 9; ++col) {
+      columns[col] = static_cast<std::size_t>(p - line.data()) + 1;
       const char* fieldEnd = p;
       while (fieldEnd < end && *fieldEnd != ',') ++fieldEnd;
       const auto res = std::from_chars(p, fieldEnd, values[col]);
       if (res.ec != std::errc{} || res.ptr != fieldEnd) {
-        fail(lineNo, "column '" + std::string(kColumns[col]) + "': expected a number, got '" + std::string(p, std::min<std::size_t>(static_cast<std::size_t>(fieldEnd - p), 40)) + "'");
+        fail(lineNo, columns[col], "column '" + std::string(kColumns[col]) + "': expected a number, got '" +
+                                       messageText(std::string_view(p, static_cast<std::size_t>(fieldEnd - p)), 40) + "'");
       }
-      if (col < 8 && fieldEnd == end) fail(lineNo, "expected 9 columns, found " + std::to_string(col + 1));
+      if (col < 8 && fieldEnd == end) fail(lineNo, line.size() + 1, "expected 9 columns, found " + std::to_string(col + 1));
       p = fieldEnd + 1;
     }
-    if (p <= end) fail(lineNo, "expected 9 columns, found more");
+    if (p <= end) fail(lineNo, static_cast<std::size_t>(p - line.data()), "expected 9 columns, found more");
     // A step is a whole number; every value is finite and within the bounds of any pitch
     // gnplab simulates, so that what is drawn is what the file says.
     if (!(values[0] >= 0 && values[0] <= kMaxTraceStep && values[0] == std::floor(values[0]))) {
-      fail(lineNo, "column 'step': expected a whole number in [0, 1e12], got '" + line.substr(0, std::min<std::size_t>(line.find(','), 40)) + "'");
+      fail(lineNo, 1, "column 'step': expected a whole number in [0, 1e12], got '" + messageText(line.substr(0, line.find(',')), 40) + "'");
     }
     for (int col = 1; col < 9; ++col) {
       if (!(std::abs(values[col]) <= kMaxTraceValue)) {
-        fail(lineNo, "column '" + std::string(kColumns[col]) + "': expected a finite number within ±1e6");
+        fail(lineNo, columns[col], "column '" + std::string(kColumns[col]) + "': expected a finite number within ±1e6");
       }
     }
     trace.rows.push_back({static_cast<long>(values[0]), values[1], values[2], values[3], values[4], values[5], values[6],

@@ -35,19 +35,21 @@ TEST(TraceCsv, BadInputNamesTheLineAndColumn) {
     return std::string();
   };
   const std::string header = std::string(kTraceCsvHeader) + "\n";
-  EXPECT_EQ(error(""), "t.csv:1: error: empty file, expected the trace header '" + std::string(kTraceCsvHeader) + "'");
-  EXPECT_NE(error("a,b\n").find("t.csv:1: error: expected the trace header"), std::string::npos);
-  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8\n1,1,x,3,4,5,6,7,8\n"), "t.csv:3: error: column 'robot_y': expected a number, got 'x'");
-  EXPECT_EQ(error(header + "0,1,2\n"), "t.csv:2: error: expected 9 columns, found 3");
-  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8,9\n"), "t.csv:2: error: expected 9 columns, found more");
+  EXPECT_EQ(error(""), "t.csv:1:1: error: empty file, expected the trace header '" + std::string(kTraceCsvHeader) + "'");
+  EXPECT_NE(error("a,b\n").find("t.csv:1:1: error: expected the trace header"), std::string::npos);
+  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8\n1,1,x,3,4,5,6,7,8\n"), "t.csv:3:5: error: column 'robot_y': expected a number, got 'x'");
+  EXPECT_EQ(error(header + "0,1,2\n"), "t.csv:2:6: error: expected 9 columns, found 3");
+  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8,9\n"), "t.csv:2:18: error: expected 9 columns, found more");
   // What cannot be drawn as written is refused: non-finite or absurd values, a step that is no
   // whole number (the issue-9 cases that once drew a picture with points silently missing).
-  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8\n1,nan,2,3,4,5,6,7,8\n"), "t.csv:3: error: column 'robot_x': expected a finite number within ±1e6");
-  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,inf\n"), "t.csv:2: error: column 'ball_y': expected a finite number within ±1e6");
-  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,1e300,8\n"), "t.csv:2: error: column 'ball_x': expected a finite number within ±1e6");
-  EXPECT_EQ(error(header + "nan,1,2,3,4,5,6,7,8\n"), "t.csv:2: error: column 'step': expected a whole number in [0, 1e12], got 'nan'");
-  EXPECT_EQ(error(header + "2.5,1,2,3,4,5,6,7,8\n"), "t.csv:2: error: column 'step': expected a whole number in [0, 1e12], got '2.5'");
-  EXPECT_EQ(error(header + "-1,1,2,3,4,5,6,7,8\n"), "t.csv:2: error: column 'step': expected a whole number in [0, 1e12], got '-1'");
+  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,8\n1,nan,2,3,4,5,6,7,8\n"), "t.csv:3:3: error: column 'robot_x': expected a finite number within ±1e6");
+  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,7,inf\n"), "t.csv:2:17: error: column 'ball_y': expected a finite number within ±1e6");
+  EXPECT_EQ(error(header + "0,1,2,3,4,5,6,1e300,8\n"), "t.csv:2:15: error: column 'ball_x': expected a finite number within ±1e6");
+  // A cell is echoed escaped, never raw: no ESC reaches a terminal, no invalid UTF-8 a message.
+  EXPECT_EQ(error(header + "0,1,\x1b[2J\xff,3,4,5,6,7,8\n"), "t.csv:2:5: error: column 'robot_y': expected a number, got '\\x1b[2J\\xff'");
+  EXPECT_EQ(error(header + "nan,1,2,3,4,5,6,7,8\n"), "t.csv:2:1: error: column 'step': expected a whole number in [0, 1e12], got 'nan'");
+  EXPECT_EQ(error(header + "2.5,1,2,3,4,5,6,7,8\n"), "t.csv:2:1: error: column 'step': expected a whole number in [0, 1e12], got '2.5'");
+  EXPECT_EQ(error(header + "-1,1,2,3,4,5,6,7,8\n"), "t.csv:2:1: error: column 'step': expected a whole number in [0, 1e12], got '-1'");
 }
 
 TEST(Csv, FieldsThatNeedItAreQuoted) {

@@ -196,7 +196,7 @@ TEST_F(Cli, RenderRedrawsSavedTracesIntoOneImage) {
   const fs::path badCsv = write("bad.csv", "step,x\n");
   const Result bad = runGnplab("render " + badCsv.string() + " --out " + (dir / "x.png").string());
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.output.find("bad.csv:1: error: expected the trace header"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("bad.csv:1:1: error: expected the trace header"), std::string::npos) << bad.output;
 }
 
 TEST_F(Cli, ExportFllWritesFilesFuzzyliteLoads) {

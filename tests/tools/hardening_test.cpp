@@ -228,6 +228,23 @@ TEST_F(Cli, EveryCommandWithAnOutputFolderStopsCleanlyOnSigint) {
   }
 }
 
+// A methods label or key is shown in methods.md, methods.csv and the charts: one with a control
+// character or a line break (which broke methods.md and put ESC into methods.csv) is a located
+// error, as a scenario name is (tests/corpus/malformed/name_with_control_bytes.yaml).
+TEST_F(Cli, AMethodsLabelWithControlCharactersIsALocatedError) {
+  const std::string scenario = GNPLAB_SOURCE_DIR "/scenarios/fig3_6_fuzzy_pursuit.yaml";
+  for (const std::string& entry : {"{key: a, label: \"two\\nlines\", scenario: " + scenario + "}",
+                                   "{key: \"a\\e[31m\", scenario: " + scenario + "}"}) {
+    const fs::path methods = write("m.yaml", "format: gnplab-methods\nversion: 1\nmethods:\n  - " + entry + "\n");
+    const Result r = runGnplab("compare-methods " + methods.string() + " --seeds 1 --out " + (dir / "out").string());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(startsLocated(r.output, methods.string())) << r.output;
+    EXPECT_NE(r.output.find("holds a control character or invalid UTF-8"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find('\x1b'), std::string::npos) << "echoed escaped";
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
+}
+
 TEST_F(Cli, WhatKilledRunsLeftIsRemovedAndLiveRunsAreLeftAlone) {
   const std::string dead = std::to_string(deadPid()), live = std::to_string(::getpid());
   for (const std::string& name : {".o.staging-" + dead, ".o.staging-" + live, ".x.png.tmp-" + dead}) {

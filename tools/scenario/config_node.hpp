@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/enum_names.hpp"
+#include "sim/message_text.hpp"
 #include "tools/scenario/input_file.hpp"
 
 namespace gnplab {
@@ -22,11 +23,6 @@ class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-/// Text from a file made safe to echo in a message: control bytes and bytes that are not valid
-/// UTF-8 as \xNN, and at most
-/// `maxChars` characters, then "... (N bytes)".
-std::string messageText(std::string_view text, std::size_t maxChars = 80);
 
 /// The most nodes a YAML document may have, every alias counted as the nodes it stands for [ours]:
 /// a larger one is refused where it passes the limit. It bounds the memory and time of reading
@@ -68,6 +64,9 @@ class ConfigNode {
   bool flag(std::string_view key, bool fallback) const;
   /// A string.
   std::string text(std::string_view key, const std::string& fallback) const;
+  /// A string shown to people (a name in progress lines, tables, pictures): printable UTF-8, no
+  /// control byte (ESC would reach a terminal) and no line break.
+  std::string label(std::string_view key, const std::string& fallback) const;
   /// One of an enumeration's names (its `{enum, name}` table).
   template <class E, std::size_t N>
   E choice(std::string_view key, E fallback, const std::array<EnumName<E>, N>& table) const {

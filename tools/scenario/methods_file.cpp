@@ -22,8 +22,8 @@ MethodsFile readMethodsFile(const std::string& path) {
     item.require("key");
     item.require("scenario");
     MethodEntry m;
-    m.key = item.text("key", "");
-    m.label = item.text("label", m.key);
+    m.key = item.label("key", "");
+    m.label = item.label("label", m.key);
     m.scenario = resolve(item.text("scenario", ""));
     for (const MethodEntry& other : out.methods) {
       if (other.key == m.key) item.fail("key", "two methods have the key '" + m.key + "'");

@@ -329,7 +329,7 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
   if (overrides.steps) run.set("steps", std::to_string(*overrides.steps));
   if (overrides.backend) root.map("world").set("backend", std::string(backendName(*overrides.backend)));
 
-  s.name = root.text("name", std::filesystem::path(source).stem().string());
+  s.name = root.label("name", messageText(std::filesystem::path(source).stem().string(), 200));
   s.description = root.text("description", "");
   s.world = readWorld(root.map("world"), root.map("field"));
   const long steps = run.integer("steps", 1000, 1, kMaxSteps);
