@@ -10,10 +10,25 @@
 
 namespace gnplab {
 
+namespace {
+
+std::string g_graphvizMessages;  ///< what Graphviz said during the current drawing (under the mutex)
+
+int keepGraphvizMessage(char* message) {
+  if (g_graphvizMessages.size() < 2000) g_graphvizMessages += message;
+  return 0;
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> renderDotPng(std::string_view dot) {
   // Graphviz keeps global state (its error buffer, the cgraph discipline): one drawing at a time.
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
+  // Its messages ("graph is too large for cairo-renderer bitmaps") would reach stderr even under
+  // --quiet: they are kept, and reported only with a failure.
+  g_graphvizMessages.clear();
+  agseterrf(&keepGraphvizMessage);
   const std::unique_ptr<GVC_t, int (*)(GVC_t*)> gvc(gvContext(), &gvFreeContext);
   if (!gvc) throw RenderError("Graphviz: cannot create a context");
   const std::string text(dot);
@@ -27,7 +42,10 @@ std::vector<std::uint8_t> renderDotPng(std::string_view dot) {
   if (rendered == 0 && data != nullptr) png.assign(data, data + length);
   gvFreeRenderData(data);
   gvFreeLayout(gvc.get(), graph.get());
-  if (png.empty()) throw RenderError("Graphviz: cannot render PNG (is the gd or cairo plugin installed?)");
+  if (png.empty()) {
+    throw RenderError("Graphviz: cannot render PNG (is the gd or cairo plugin installed?)" +
+                      (g_graphvizMessages.empty() ? std::string() : ": " + g_graphvizMessages));
+  }
   return png;
 }
 

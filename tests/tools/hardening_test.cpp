@@ -245,6 +245,33 @@ TEST_F(Cli, AMethodsLabelWithControlCharactersIsALocatedError) {
   }
 }
 
+// A graph picture is drawn only up to kMaxDrawnEdges connections: Graphviz's layout cannot be
+// stopped, and a judgment of 1000 thresholds kept a run drawing individual.png for more than 10
+// minutes. validate warns, the run writes individual.dot only, and Graphviz prints nothing.
+TEST_F(Cli, AGraphTooLargeToLayOutInBoundedTimeIsNotDrawnAndValidateWarns) {
+  std::string text = readFile(GNPLAB_SOURCE_DIR "/scenarios/sec3_4_gnp.yaml");
+  std::string thresholds;
+  for (int i = 0; i < 300; ++i) thresholds += (i ? ", " : "") + std::to_string(-150 + i);
+  const std::string from = "thresholds: [-10, 10]";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "thresholds: [" + thresholds + "]");
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"generations: 200", "generations: 2"},
+                                   {"random_test_environments: {count: 10, seed: 7, steps: 2000}",
+                                    "random_test_environments: {count: 1, seed: 7, steps: 50}"}}) {
+    ASSERT_NE(text.find(key), std::string::npos) << key;
+    text.replace(text.find(key), key.size(), value);
+  }
+  const fs::path scenario = write("wide.yaml", text);
+  const Result validate = runGnplab("validate " + scenario.string());
+  EXPECT_EQ(validate.status, 0) << validate.output;
+  EXPECT_NE(validate.output.find("so individual.png is not drawn"), std::string::npos) << validate.output;
+  const Result run = runGnplab("run " + scenario.string() + " --out " + (dir / "o").string() + " --quiet", 60);
+  EXPECT_EQ(run.status, 0) << run.output;
+  EXPECT_EQ(run.output, "") << "nothing printed under --quiet, Graphviz included";
+  EXPECT_TRUE(fs::exists(dir / "o" / "individual.dot"));
+  EXPECT_FALSE(fs::exists(dir / "o" / "individual.png"));
+}
+
 TEST_F(Cli, WhatKilledRunsLeftIsRemovedAndLiveRunsAreLeftAlone) {
   const std::string dead = std::to_string(deadPid()), live = std::to_string(::getpid());
   for (const std::string& name : {".o.staging-" + dead, ".o.staging-" + live, ".x.png.tmp-" + dead}) {

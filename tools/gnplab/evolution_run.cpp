@@ -298,11 +298,13 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
   }
   writePng(outDir / "fitness.png", renderPlot(context, plot, scenario.render.plot));
   writeFileAtomically(outDir / "fitness.csv", plotCsv(plot));
+  for (const char* name : {"fitness.png", "fitness.csv"}) written.push_back(outDir / name);
   const gnp::NodeLibrary& library = *scenario.controller.gnp->library;
+  if (library.connectionCount() > kMaxDrawnEdges) return written;  // too large to lay out in bounded time (validate warns)
   const std::vector<std::uint8_t> graph =
       renderDotPng(gnp::toDot(result.tested.front().individual, library, individualTitle(scenario, result.tested.front())));
   writeFileAtomically(outDir / "individual.png", std::string_view(reinterpret_cast<const char*>(graph.data()), graph.size()));
-  for (const char* name : {"fitness.png", "fitness.csv", "individual.png"}) written.push_back(outDir / name);
+  written.push_back(outDir / "individual.png");
   return written;
 }
 

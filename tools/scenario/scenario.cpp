@@ -1,5 +1,7 @@
 #include "tools/scenario/scenario.hpp"
 
+#include "render/graph_image.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <limits>
@@ -347,6 +349,12 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
                                                  "test_environments or random_test_environments");
     }
     s.evolution = readEvolution(root.map("evolution"), s);
+    if (const int edges = s.controller.gnp->library->connectionCount(); edges > kMaxDrawnEdges) {
+      s.warnings.push_back(root.map("controller").location("judgments") + ": warning: controller: the node list has " + std::to_string(edges) +
+                           " connections, more than the " + std::to_string(kMaxDrawnEdges) +
+                           " a graph picture is drawn with (Graphviz's layout time grows fast with them), so individual.png is not "
+                           "drawn; individual.dot is written");
+    }
     // How many threads evaluate is how the run runs, not what it computes: the resolved scenario
     // keeps the file's value, summary.json's `execution` says what was used.
     if (overrides.threads) s.evolution->threads = *overrides.threads;
