@@ -40,10 +40,15 @@ std::string traceToCsv(const Trace& trace) {
 }
 
 Trace parseTraceCsv(std::istream& in, std::string_view sourceName) {
+  Trace trace;
+  forEachTraceCsvRow(in, sourceName, [&](const TraceRow& r) { trace.rows.push_back(r); });
+  return trace;
+}
+
+void forEachTraceCsvRow(std::istream& in, std::string_view sourceName, const std::function<void(const TraceRow&)>& row) {
   const auto fail = [&](long line, std::size_t column, const std::string& what) {
     throw std::runtime_error(std::string(sourceName) + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + what);
   };
-  Trace trace;
   std::string line;
   long lineNo = 0;
   if (!std::getline(in, line)) fail(1, 1, "empty file, expected the trace header '" + std::string(kTraceCsvHeader) + "'");
@@ -81,10 +86,8 @@ Trace parseTraceCsv(std::istream& in, std::string_view sourceName) {
         fail(lineNo, columns[col], "column '" + std::string(kColumns[col]) + "': expected a finite number within ±1e6");
       }
     }
-    trace.rows.push_back({static_cast<long>(values[0]), values[1], values[2], values[3], values[4], values[5], values[6],
-                          values[7], values[8]});
+    row({static_cast<long>(values[0]), values[1], values[2], values[3], values[4], values[5], values[6], values[7], values[8]});
   }
-  return trace;
 }
 
 }  // namespace gnplab

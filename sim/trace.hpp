@@ -1,6 +1,7 @@
 #pragma once
 /// A recorded episode: one row per step, written as trace.csv and drawn as trace.png.
 #include <algorithm>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <string_view>
@@ -80,5 +81,7 @@ void appendTraceCsvRow(std::string& out, const TraceRow& row);
 
 /// Parse trace CSV; throws std::runtime_error naming source:line and the column on bad input.
 Trace parseTraceCsv(std::istream& in, std::string_view sourceName);
+/// The same, row by row, keeping nothing: each valid row is handed to `row` in order.
+void forEachTraceCsvRow(std::istream& in, std::string_view sourceName, const std::function<void(const TraceRow&)>& row);
 
 }  // namespace gnplab

@@ -33,6 +33,7 @@ add_executable(gnplab_tests
   tools/fuzzy_config_test.cpp
   tools/gnp_scenario_test.cpp
   tools/golden_test.cpp
+  tools/input_file_test.cpp
   tools/output_paths_test.cpp
   tools/hardening_test.cpp
   tools/q_table_file_test.cpp

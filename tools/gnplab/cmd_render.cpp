@@ -47,8 +47,8 @@ int render(const RenderOptions& o) {
   std::vector<Trace> loaded;
   loaded.reserve(o.traces.size());
   for (const std::string& path : o.traces) {
-    loaded.push_back(readTraceFile(path));
-    std::erase_if(loaded.back().rows, [&](const TraceRow& r) { return r.step < o.from || r.step > o.to; });
+    // In bounded memory whatever the trace's length: every k-th step, as a run draws a long episode.
+    loaded.push_back(readTracePicture(path, o.from, o.to, TraceRecorder::kDefaultMaxRows));
     if (loaded.back().rows.empty()) throw UsageError(path + ": no steps between --from and --to");
   }
   std::vector<TraceLayer> layers;

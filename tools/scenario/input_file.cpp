@@ -1,6 +1,7 @@
 #include "tools/scenario/input_file.hpp"
 #include "tools/scenario/config_node.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 
@@ -73,6 +74,33 @@ std::string readInputFile(const std::string& path, std::uintmax_t maxBytes) {
   }
   if (std::ferror(f.get())) fail(path, std::string("cannot read file: ") + std::strerror(errno));
   return text;
+}
+
+Trace readTracePicture(const std::string& path, long from, long to, long maxRows) {
+  try {
+    checkInputFile(path, std::numeric_limits<std::uintmax_t>::max());
+    const auto inRange = [&](const TraceRow& r) { return r.step >= from && r.step <= to; };
+    long count = 0;
+    {
+      std::ifstream in(path);
+      if (!in) throw std::runtime_error(path + ": error: cannot open file");
+      forEachTraceCsvRow(in, path, [&](const TraceRow& r) { count += inRange(r) ? 1 : 0; });
+    }
+    Trace trace;
+    trace.stride = std::max(1L, (std::max(count - 1, 0L) + maxRows) / maxRows);  // as TraceRecorder for count − 1 steps
+    trace.rows.reserve(static_cast<std::size_t>(count / trace.stride + 2));
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": error: cannot open file");
+    long index = 0;
+    forEachTraceCsvRow(in, path, [&](const TraceRow& r) {
+      if (!inRange(r)) return;
+      if (index % trace.stride == 0 || index == count - 1) trace.rows.push_back(r);
+      ++index;
+    });
+    return trace;
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
 }
 
 Trace readTraceFile(const std::string& path) {

@@ -37,5 +37,9 @@ std::string readInputFile(const std::string& path, std::uintmax_t maxBytes = kMa
 /// A trace CSV file (any size: a trace grows with its episode); throws ConfigError located at
 /// the file, line and column (or the file, when it cannot be read).
 Trace readTraceFile(const std::string& path);
+/// A trace file's steps from `from` to `to` for a picture, in bounded memory whatever its length:
+/// every k-th of them and the last, at most about `maxRows` (k as a run draws an episode of as
+/// many steps; Trace::stride says k). The file is read twice: to count, then to keep.
+Trace readTracePicture(const std::string& path, long from, long to, long maxRows);
 
 }  // namespace gnplab
