@@ -3,6 +3,7 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
+#include <cstdio>
 #include <string>
 
 #include "render/render_error.hpp"
@@ -59,6 +60,15 @@ const char* OffscreenContext::rendererName() {
   std::lock_guard lock(m_mutex);
   bind(1, 1);
   return reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+}
+
+std::string imageCost(int width, int height) {
+  const double pixels = static_cast<double>(width) * static_cast<double>(height);
+  if (pixels <= 50e6) return "";
+  char text[160];
+  std::snprintf(text, sizeof text, "is %d x %d px: drawing it takes about %.1f GB of memory and %.0f s", width, height, pixels * 12.5e-9,
+                pixels * 75e-9);
+  return text;
 }
 
 }  // namespace gnplab

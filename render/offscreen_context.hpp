@@ -6,11 +6,17 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "render/image.hpp"
 
 namespace gnplab {
+
+/// "is W x H px: drawing it takes about G GB of memory and S s" for an image large enough that
+/// its cost deserves a warning (more than 50 million pixels; measured: about 12.5 bytes and 75 ns
+/// a pixel, 16384 x 13400 px 2.7 GB and 16 s), else "".
+std::string imageCost(int width, int height);
 
 class OffscreenContext {
  public:

@@ -89,3 +89,25 @@ TEST_F(Cli, BenchFindsItsShippedDefaultScenarioFromAnyFolder) {
   EXPECT_EQ(WEXITSTATUS(status), 2) << output;
   EXPECT_NE(output.find("is one of the command's inputs (" + shipped + ")"), std::string::npos) << output;
 }
+
+// validate names the trace image's size as the run draws it (its caption line included: it said
+// 16502 x 13530 where the run said 16502 x 13554), and warns of the cost of a very large one.
+TEST_F(Cli, ValidateNamesTheTraceImageSizeTheRunDrawsAndWarnsOfALargeOnesCost) {
+  const auto size = [](const std::string& text) {
+    const std::size_t px = text.find(" px");
+    const std::size_t start = text.rfind("be ", px);
+    return px == std::string::npos || start == std::string::npos ? std::string() : text.substr(start + 3, px - start - 3);
+  };
+  const fs::path beyond = write("beyond.yaml", "version: 2\nrender: {px_per_cm: 75}\n");
+  const Result validate = runGnplab("validate " + beyond.string());
+  const Result run = runGnplab("run " + beyond.string() + " --out " + (dir / "o").string() + " --steps 10 --quiet");
+  EXPECT_EQ(run.status, 1) << run.output;
+  ASSERT_FALSE(size(validate.output).empty()) << validate.output;
+  EXPECT_NE(run.output.find(size(validate.output) + " px"), std::string::npos) << validate.output << "\n" << run.output;
+  const fs::path large = write("large.yaml", "version: 2\nrender: {px_per_cm: 40}\n");
+  const Result costly = runGnplab("validate " + large.string());
+  EXPECT_EQ(costly.status, 0) << costly.output;
+  EXPECT_NE(costly.output.find("warning: render: trace.png is 8966 x 7378 px: drawing it takes about 0.8 GB of memory and 5 s"),
+            std::string::npos)
+      << costly.output;
+}

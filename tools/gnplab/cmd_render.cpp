@@ -58,6 +58,10 @@ int render(const RenderOptions& o) {
                                                                             : p.stem().string();
     layers.push_back({&loaded[i], i < o.labels.size() ? o.labels[i] : fallback});
   }
+  const TraceImageLayout layout(field, options, static_cast<int>(layers.size()));
+  if (const std::string cost = imageCost(layout.width(), layout.height()); !cost.empty()) {
+    std::cerr << "gnplab: warning: " << o.out.string() << " " << cost << '\n';
+  }
   OffscreenContext context;
   writePng(o.out, renderTraceImage(context, field, layers, options));
   std::cout << o.out.string() << '\n';

@@ -8,11 +8,6 @@
 
 namespace gnplab {
 
-std::string traceCaption(const Scenario& scenario, long steps) {
-  return scenario.name + " | " + std::string(backendName(scenario.world.backend)) + " | " + scenario.controller.type +
-         " | seed " + std::to_string(scenario.seed) + " | " + std::to_string(steps) + " steps";
-}
-
 LinePlot windowMetricPlot(const std::vector<SpanMetrics>& windows, long windowSteps, const std::string& seriesName,
                           const WindowPlotKind& kind) {
   LinePlot plot;

@@ -11,7 +11,6 @@
 namespace gnplab {
 
 /// "default | kinematic | chase | seed 1 | 600 steps".
-std::string traceCaption(const Scenario& scenario, long steps);
 
 /// A per-window plot of a run: its metric, file stem and labels.
 struct WindowPlotKind {

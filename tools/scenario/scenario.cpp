@@ -360,7 +360,15 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
     if (overrides.threads) s.evolution->threads = *overrides.threads;
   }
   if (s.output.tracePng) {
-    const TraceImageLayout layout(s.world.field, s.render.trace, static_cast<int>(shownLayers(s.task.environments.size()).size()));
+    // The image as the run draws it, its caption included (it can take a line of its own).
+    TraceImageConfig image = s.render.trace;
+    const std::size_t layers = shownLayers(s.task.environments.size()).size();
+    image.caption = traceCaption(s, totalSteps(s.task));
+    if (layers < s.task.environments.size()) image.caption += " | " + std::to_string(layers) + " of " + std::to_string(s.task.environments.size()) + " episodes drawn";
+    const TraceImageLayout layout(s.world.field, image, static_cast<int>(layers));
+    if (const std::string cost = imageCost(layout.width(), layout.height()); !cost.empty() && std::max(layout.width(), layout.height()) <= OffscreenContext::kMaxSide) {
+      s.warnings.push_back(root.map("render").location("px_per_cm") + ": warning: render: trace.png " + cost);
+    }
     if (std::max(layout.width(), layout.height()) > OffscreenContext::kMaxSide) {
       s.warnings.push_back(root.map("render").location("px_per_cm") + ": warning: render.px_per_cm: the trace image would be " +
                            std::to_string(layout.width()) + " x " + std::to_string(layout.height()) +
@@ -383,6 +391,11 @@ Scenario loadScenario(const std::string& path, const ScenarioOverrides& override
 Scenario parseScenario(const std::string& text, const std::string& displayName, const ScenarioOverrides& overrides,
                        const ControllerRegistry& registry) {
   return readScenario(ConfigNode::loadString(text, displayName), displayName, overrides, registry);
+}
+
+std::string traceCaption(const Scenario& scenario, long steps) {
+  return scenario.name + " | " + std::string(backendName(scenario.world.backend)) + " | " + scenario.controller.type + " | seed " +
+         std::to_string(scenario.seed) + " | " + std::to_string(steps) + " steps";
 }
 
 long totalSteps(const TaskConfig& task) {

@@ -104,6 +104,9 @@ Scenario loadScenario(const std::string& path, const ScenarioOverrides& override
 Scenario parseScenario(const std::string& text, const std::string& displayName, const ScenarioOverrides& overrides = {},
                        const ControllerRegistry& registry = builtinControllers());
 
+/// The caption of a trace picture of `steps` steps: "name | backend | controller | seed S | N steps".
+std::string traceCaption(const Scenario& scenario, long steps);
+
 /// The total number of steps of the task's environments.
 long totalSteps(const TaskConfig& task);
 
