@@ -44,11 +44,12 @@ std::string aliasBomb() {
 }  // namespace
 
 TEST(YamlLimits, ACyclicAliasIsALocatedErrorAnywhere) {
-  for (const auto& [text, where] : std::vector<std::pair<std::string, std::string>>{
+  for (const auto& [yaml, where] : std::vector<std::pair<std::string, std::string>>{
            {"x: &a [*a]\n", "f.yaml:1:8: error: "},
            {"version: 2\ncontroller: &c\n  type: chase\n  inner: *c\n", "f.yaml:4:10: error: "},
            {"version: 2\ntask:\n  environments: &e\n    - {name: a}\n    - [*e]\n", "f.yaml:5:8: error: "},
            {"a: {b: {c: &deep [1, {d: *deep}]}}\n", "f.yaml:1:26: error: "}}) {
+    const std::string text = yaml;  // (clang 14 cannot capture a structured binding)
     const std::string e = errorOf([&] { ConfigNode::loadString(text, "f.yaml"); });
     EXPECT_EQ(e.rfind(where, 0), 0u) << text << "\n" << e;
     EXPECT_NE(e.find("cyclic alias"), std::string::npos) << e;

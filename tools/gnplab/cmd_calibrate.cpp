@@ -49,8 +49,10 @@ int calibrate(const CalibrateOptions& o) {
   std::vector<CalibrationOutcome> outcomes;
   std::vector<std::vector<double>> sensitivity(cases.size());  // [case][variant]: Box2D's value
   for (std::size_t i = 0; i < cases.size(); ++i) {
+    StopSignals::throwIfRequested();
     outcomes.push_back(runCalibrationCase(cases[i], world));
     for (const Box2DVariant& v : variants) {
+      StopSignals::throwIfRequested();
       WorldConfig changed = world;
       v.apply(changed.box2d);
       sensitivity[i].push_back(runCalibrationCase(cases[i], changed).box2dValue);

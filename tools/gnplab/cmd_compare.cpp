@@ -42,18 +42,20 @@ int compare(const CompareOptions& o) {
   }
   StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
   OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
+  CompareConfig config = o.config;
+  config.stopRequested = &StopSignals::requested;
   CompareResult result;
   if (recording) {
     const std::string name = std::filesystem::path(*o.replay).stem().string();
     try {
-      result = compareReplay(scenario, *recording, name, o.config);
+      result = compareReplay(scenario, *recording, name, config);
     } catch (const std::invalid_argument& e) {
       throw UsageError(*o.replay + ": " + e.what());
     }
   } else {
     const bool terminal = !o.quiet && ::isatty(2);
     const int generations = scenario.evolution ? scenario.evolution->generation.generations : 0;
-    result = compareController(scenario, o.config, [&](const evolution::GenerationStats& g) {
+    result = compareController(scenario, config, [&](const evolution::GenerationStats& g) {
       if (terminal) std::fprintf(stderr, "\rgnplab compare: evolving on %s, generation %d/%d", std::string(backendName(scenario.world.backend)).c_str(),
                                  g.generation, generations);
     });

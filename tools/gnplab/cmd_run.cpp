@@ -119,12 +119,18 @@ int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& r
   if (!result.interrupted && StopSignals::requested()) throw RunStopped("while the pictures were drawn");
   written = folder.commit(written);
   if (result.interrupted) {
+    if (result.generations.size() == static_cast<std::size_t>(generations)) {  // asked during the last generation
+      removeCheckpoint(folder.target(), true);
+      std::fprintf(stderr, "gnplab: interrupted by %s in the last generation: %s holds the complete run\n",
+                   StopSignals::signalName(StopSignals::signal()), folder.target().c_str());
+      return interruptedStatus();
+    }
     std::fprintf(stderr, "gnplab: interrupted by %s after generation %zu of %d: %s holds what was done; go on with: gnplab run "
                  "--resume %s\n", StopSignals::signalName(StopSignals::signal()), result.generations.size(), generations,
                  folder.target().c_str(), folder.target().c_str());
     return interruptedStatus();
   }
-  removeCheckpoint(folder.target());  // the run is complete: nothing to resume
+  removeCheckpoint(folder.target(), true);  // the run is complete: nothing to resume
   if (!quiet) {
     const TestedIndividual& c = result.tested.front();
     std::fprintf(stderr, "gnplab: %d generations in %.2f s (%.1f gen/s, %ld world steps, %d threads); chosen: individual %zu "
@@ -171,7 +177,7 @@ int train(const Scenario& scenario, OutputFolder& folder, const RunRecording& re
                  folder.target().c_str());
     return interruptedStatus();
   }
-  removeCheckpoint(folder.target());  // the run is complete: nothing to resume
+  removeCheckpoint(folder.target(), true);  // the run is complete: nothing to resume
   if (!o.quiet) {
     const MetricValues m = result.meanTotal(false);
     std::fprintf(stderr, "gnplab: %ld steps in %.3f s (%.0f steps/s):", result.steps(), result.wallTimeS,
@@ -205,6 +211,9 @@ Scenario resumedScenario(const RunOptions& o, const Checkpoint& c, const std::st
                         "or start a new run into another folder");
     }
   }
+  if (s.inputs != c.inputs) {  // changed between reading the checkpoint and here
+    throw ConfigError(checkpointPath + ": error: a file the run read changed while the resume started; try again");
+  }
   s.sourcePath = c.scenarioSource;
   s.resolvedYaml = c.scenarioYaml;  // the outputs are those of the run that was started
   return s;
@@ -221,15 +230,20 @@ int run(const RunOptions& o) {
   const std::filesystem::path out = o.out.empty() ? o.resume : o.out;
   const std::string checkpointPath = o.resume.empty() ? std::string() : checkpointPathFor(o.resume).string();
   if (out.empty()) throw UsageError(o.scenario.empty() ? "name a scenario file, or --resume DIR to go on with an interrupted run" : "--out DIR is required");
-  // One run at a time into DIR, from before its checkpoint is read: a second run waits, so it
-  // never removes or resumes the first one's checkpoint while that one writes it.
-  const FolderLock lock(out, [&](long pid) {
-    if (!o.quiet) {
-      std::cerr << "gnplab: waiting for the gnplab run" << (pid > 0 ? " (PID " + std::to_string(pid) + ")" : std::string()) << " writing into "
-                << out.string() << " to finish\n";
-    }
-  });
+  // One run at a time into DIR: a second run waits, so it never removes or resumes the first
+  // one's checkpoint while that one writes it. A resume takes DIR before it reads the checkpoint;
+  // a new run once its scenario has been read (nothing is written for a scenario refused).
+  std::optional<FolderLock> lock;
+  const auto takeFolder = [&] {
+    lock.emplace(out, [&](long pid) {
+      if (!o.quiet) {
+        std::cerr << "gnplab: waiting for the gnplab run" << (pid > 0 ? " (PID " + std::to_string(pid) + ")" : std::string())
+                  << " writing into " << out.string() << " to finish\n";
+      }
+    });
+  };
   if (!o.resume.empty()) {
+    takeFolder();
     if (!std::filesystem::exists(checkpointPath)) {
       throw ConfigError(checkpointPath + ": error: no checkpoint to resume from (a run into " + o.resume.string() +
                         " that was interrupted leaves one; a completed run removes it)");
@@ -246,6 +260,7 @@ int run(const RunOptions& o) {
   if (!o.scenario.empty()) checkOutputPath(out, {o.scenario});
   const Scenario scenario = checkpoint ? resumedScenario(o, *checkpoint, checkpointPath, overrides)
                                        : loadScenario(o.scenario, overrides);
+  if (!lock) takeFolder();
   if (!o.quiet) {
     for (const std::string& w : scenario.warnings) std::cerr << w << '\n';
   }

@@ -111,22 +111,25 @@ std::string compareMarkdown(const Scenario& scenario, const CompareResult& resul
 }  // namespace
 
 CompareResult compareController(const Scenario& scenario, const CompareConfig& config, const GenerationCallback& onGeneration) {
+  RunRecording recording = kKeepTraces;
+  recording.stopRequested = config.stopRequested;
+  recording.stopEndsRun = true;
   CompareResult result;
   result.source = scenario.world.backend;
   const Backend other = otherBackend(result.source);
   const std::string what = scenario.evolution ? "individual evolved on " + name(result.source) + " and chosen as `gnplab run` chooses"
                                               : scenario.controller.type + " controller";
   if (!scenario.task.testEnvironments.empty()) {
-    TransferredRun run = runAndTransfer(scenario, other, kKeepTraces, onGeneration);
+    TransferredRun run = runAndTransfer(scenario, other, recording, onGeneration);
     keepTests(run.source);
     result.runs[slot(result.source)] = std::move(run.source);
     result.runs[slot(other)] = std::move(run.transferred);
     result.basis = "The " + what + ", after the scenario's environments on " + name(result.source) + ", unchanged, on the held-out tests";
   } else {
-    const ScenarioController initial = scenarioController(scenario, onGeneration);
+    const ScenarioController initial = scenarioController(scenario, onGeneration, config.stopRequested);
     for (Backend b : kComparedBackends) {
       const std::unique_ptr<Controller> controller = initial.controller->clone();
-      result.runs[slot(b)] = runController(onBackend(scenario, b), *controller, kKeepTraces, true);
+      result.runs[slot(b)] = runController(onBackend(scenario, b), *controller, recording, true);
     }
     result.basis = "The scenario's environments from the same " + what + " on each backend (a learner learns on each)";
   }

@@ -3,6 +3,7 @@
 /// controller (closed loop) or the same recorded wheel commands (open loop) — and how far
 /// they are apart, step by step and in their behaviour metrics.
 #include <array>
+#include <functional>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -19,6 +20,8 @@ inline constexpr std::array<Backend, 2> kComparedBackends{Backend::Kinematic, Ba
 
 struct CompareConfig {
   double apartCm = 5.0;  ///< robots further apart than this have diverged (firstStepRobotApart) [ours]
+  /// Asked between generations and every 256 steps: true ends the comparison (RunStopped).
+  std::function<bool()> stopRequested;
 };
 
 struct CompareResult {

@@ -73,6 +73,9 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
       break;
     }
   }
+  // A stop asked during the last generation is one asked during the evolution: the run ends as
+  // an interrupted one does, with its re-tests and outputs (it has done every generation).
+  if (!result.interrupted && control.stopRequested && control.stopRequested()) result.interrupted = true;
   result.evolutionWallTimeS = elapsed();
   result.worldSteps = evaluator.worldSteps();
   result.faults = allFaults();
@@ -107,22 +110,28 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
                    [](const TestedIndividual& a, const TestedIndividual& b) { return a.score > b.score; });
   gnp::GnpController chosen = controllerFor(scenario, result.tested.front().individual);
   RunRecording chosenRecording = recording;
-  if (result.interrupted) chosenRecording.stopRequested = {};  // the chosen individual's run is part of what was done
-  else if (control.stopRequested) chosenRecording.stopRequested = control.stopRequested;
+  // The chosen individual's run is part of what was done after an interrupted evolution; after a
+  // finished one, a stop anywhere in it ends the run.
+  chosenRecording.stopRequested = result.interrupted ? std::function<bool()>{} : control.stopRequested;
+  chosenRecording.stopEndsRun = true;
   result.chosenRun = runController(scenario, chosen, chosenRecording, true);
   return result;
 }
 
-ScenarioController scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration) {
+ScenarioController scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration,
+                                      const std::function<bool()>& stopRequested) {
   if (!scenario.evolution) return {scenario.controller.make()};
-  const EvolutionResult evolved = runEvolution(scenario, RunRecording{.keepTraces = false, .traceFolder = {}}, onGeneration);
+  EvolutionControl control;
+  control.stopRequested = stopRequested;
+  const EvolutionResult evolved = runEvolution(scenario, RunRecording{.keepTraces = false, .traceFolder = {}}, onGeneration, control);
+  if (evolved.interrupted) throw RunStopped("during an evolution");
   return {std::make_unique<gnp::GnpController>(controllerFor(scenario, evolved.tested.front().individual)), evolved.evolutionWallTimeS,
           evolved.worldSteps};
 }
 
 TransferredRun runAndTransfer(const Scenario& scenario, std::optional<Backend> other, const RunRecording& recording,
                               const GenerationCallback& onGeneration, const std::vector<Environment>* measuredOn) {
-  const ScenarioController made = scenarioController(scenario, onGeneration);
+  const ScenarioController made = scenarioController(scenario, onGeneration, recording.stopEndsRun ? recording.stopRequested : std::function<bool()>{});
   Controller& controller = *made.controller;
   Scenario measured = scenario;
   if (measuredOn) measured.task.testEnvironments = *measuredOn;

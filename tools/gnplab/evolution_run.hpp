@@ -64,7 +64,9 @@ struct ScenarioController {
   double evolutionWallTimeS = 0.0;  ///< what the evolution cost (0: none)
   long evolutionSteps = 0;
 };
-ScenarioController scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration = {});
+/// `stopRequested`: asked between generations of an evolution; true ends it (RunStopped).
+ScenarioController scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration = {},
+                                      const std::function<bool()>& stopRequested = {});
 
 /// A scenario's run and the same controller's held-out tests on another backend.
 struct TransferredRun {

@@ -183,7 +183,9 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
   // A checkpoint of the first `episodes` training episodes, the controller as it was after them
   // and the first `files` trace files (theirs).
   const bool checkpoints = training && control.writeCheckpoint;
+  std::size_t checkpointed = done;  // the training episodes the last checkpoint holds
   const auto writeCheckpoint = [&](std::size_t episodes, LearnedState learned, std::size_t files) {
+    checkpointed = episodes;
     TrainingProgress p;
     p.learned = std::move(learned);
     for (std::size_t i = 0; i < episodes; ++i) {
@@ -202,7 +204,6 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
     const std::size_t i = index;  // the training episode's place among the environments
     return recording.keepTraces && (test || !recording.onlyDrawnTraces || std::find(drawn.begin(), drawn.end(), i) != drawn.end());
   };
-  std::size_t trainingEpisodes = 0, trainingFiles = 0;  // the training episodes and their trace files, once done
   const auto runAll = [&](std::span<const Environment> environments, bool test) {
     for (const Environment& env : environments) {
       const std::size_t filesAtStart = result.traceFiles.size();
@@ -234,9 +235,8 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
       const bool stoppable = !test || !result.interrupted;
       result.episodes.push_back(runEpisodeOf(*world, test ? *copy : controller, env, scenario, test, deriveSeed(scenario.seed, {index++}),
                                              files, keepTrace, stoppable ? recording.stopRequested : std::function<bool()>{}));
-      if (test && result.episodes.back().end.stopped) {
-        if (checkpoints) writeCheckpoint(trainingEpisodes, controller.learnedState(), trainingFiles);
-        throw RunStopped("during the held-out test " + env.name);
+      if (result.episodes.back().end.stopped && (test || recording.stopEndsRun)) {
+        throw RunStopped(test ? "during the held-out test " + env.name : "during the episode " + env.name);
       }
       if (result.episodes.back().end.stopped) {  // a training episode cut short: the tests still run
         result.interrupted = true;
@@ -252,8 +252,11 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
   };
   if (training) runAll(std::span(scenario.task.environments).subspan(std::min(done, scenario.task.environments.size())), false);
   result.trainingWallTimeS = elapsed();
-  trainingEpisodes = result.episodes.size();
-  trainingFiles = result.traceFiles.size();
+  // Training done: a checkpoint of all of it, unless the last one holds it already, so that a stop
+  // in the tests, the outputs or the pictures loses none of it (its resume runs the tests only).
+  if (checkpoints && !result.interrupted && checkpointed < result.episodes.size()) {
+    writeCheckpoint(result.episodes.size(), controller.learnedState(), result.traceFiles.size());
+  }
   runAll(scenario.task.testEnvironments, true);
   result.wallTimeS = elapsed();
   result.artefacts = controller.artefacts();

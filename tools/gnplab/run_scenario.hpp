@@ -59,6 +59,9 @@ struct RunRecording {
   /// run goes on with its tests. Asked in the tests too, when the training ran to its end: true
   /// there ends the run (RunStopped).
   std::function<bool()> stopRequested{};
+  /// A stop in a training episode ends the run too (RunStopped), instead of going on with the
+  /// tests: for a run that is itself the end of a longer one (an evolution's chosen individual).
+  bool stopEndsRun = false;
 };
 
 /// The file name of an episode's streamed trace: trace.csv for a run of one episode, else

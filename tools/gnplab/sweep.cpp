@@ -120,7 +120,7 @@ SweepResult runSweep(const SweepConfig& options) {
         const auto onGeneration = [&out](const evolution::GenerationStats& g) { out.generations.push_back(g); };
         TransferredRun run;
         try {
-          run = runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}, .stopRequested = options.stopRequested},
+          run = runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}, .stopRequested = options.stopRequested, .stopEndsRun = true},
                                onGeneration, suite ? &*suite : nullptr);
         } catch (const RunStopped&) {
           return;  // stopped in its tests: the sweep ends below

@@ -28,8 +28,8 @@ struct SweepConfig {
   /// Measure every scenario on this scenario file's held-out test environments instead of its
   /// own (one suite for every method); evolutions still choose on their own.
   std::optional<std::string> testsFrom;
-  /// Asked before each run and inside its training episodes: true ends the sweep (runSweep
-  /// throws RunStopped once the runs under way have ended; an evolution ends its run first).
+  /// Asked before each run, between generations and every 256 steps: true ends the sweep
+  /// (runSweep throws RunStopped once the runs under way have stopped).
   std::function<bool()> stopRequested;
 };
 

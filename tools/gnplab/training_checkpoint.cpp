@@ -32,10 +32,11 @@ TrainingCheckpointFiles::TrainingCheckpointFiles(const Scenario& scenario, const
 
 void TrainingCheckpointFiles::write(const TrainingProgress& progress, std::span<const EpisodeResult> episodes, double wallTimeS) {
   std::error_code ec;
-  if (fs::create_directories(m_files, ec)) {
-    std::ofstream(m_files / kCheckpointFilesMarker) << "gnplab: the files of the training checkpoint beside this folder\n";
-  }
+  fs::create_directories(m_files, ec);
   if (ec) throw std::runtime_error(m_files.string() + ": cannot create the folder: " + ec.message());
+  if (!fs::exists(m_files / kCheckpointFilesMarker, ec)) {  // also into a folder a kill or an older gnplab left without it
+    writeFileAtomically(m_files / kCheckpointFilesMarker, "gnplab: the files of the training checkpoint beside this folder\n");
+  }
   Checkpoint c{m_scenario.sourcePath, m_scenario.resolvedYaml, {}, {}, {}, 0, wallTimeS, progress, m_scenario.inputs};
   for (const std::string& f : progress.files) {
     if (!m_bytes.contains(f)) {
@@ -75,6 +76,14 @@ void TrainingCheckpointFiles::write(const TrainingProgress& progress, std::span<
 
 void TrainingCheckpointFiles::restore(Checkpoint& c) {
   TrainingProgress& t = *c.training;
+  if (!t.files.empty() || !t.fileBytes.empty()) {
+    std::error_code ignored;
+    const fs::file_status folder = fs::symlink_status(m_files, ignored);
+    if (!fs::is_directory(folder)) {
+      throw ConfigError(m_checkpoint.string() + ": error: " + m_files.string() + ", the checkpoint's files folder, is " +
+                        (fs::is_symlink(folder) ? "a symbolic link" : "missing or not a folder"));
+    }
+  }
   const auto kept = [&](const std::string& name) {
     const fs::path path = m_files / name;
     std::error_code ec;
@@ -126,9 +135,15 @@ bool isGnplabCheckpoint(const fs::path& path) { return startsWith(path, "format:
 
 }  // namespace
 
-void removeCheckpoint(const fs::path& target) {
+void removeCheckpoint(const fs::path& target, bool ownRun) {
   const fs::path checkpoint = checkpointPathFor(target), files = checkpointFilesFor(target), generations = checkpointGenerationsFor(target);
   std::error_code ec;
+  if (ownRun) {  // this run's own checkpoint, written under its lock
+    fs::remove(checkpoint, ec);
+    fs::remove(generations, ec);
+    fs::remove_all(files, ec);
+    return;
+  }
   const bool hasCheckpoint = fs::exists(fs::symlink_status(checkpoint, ec));
   const bool hasFiles = fs::exists(fs::symlink_status(files, ec));
   if (hasCheckpoint && !isGnplabCheckpoint(checkpoint)) {

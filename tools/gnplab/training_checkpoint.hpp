@@ -39,7 +39,8 @@ inline constexpr const char* kCheckpointFilesMarker = ".gnplab-checkpoint-files"
 /// Remove a run's checkpoint and its files folder (the run is complete, or a new run replaces
 /// it), but only what gnplab can prove it wrote: a checkpoint file that opens with the
 /// checkpoint format's header, a files folder that holds kCheckpointFilesMarker. Anything else
-/// by those names is left as it is and named in the OutputRefused thrown (exit 2).
-void removeCheckpoint(const std::filesystem::path& target);
+/// by those names is left as it is and named in the OutputRefused thrown (exit 2). `ownRun`: the
+/// checkpoint of the run that ends now, removed without that proof.
+void removeCheckpoint(const std::filesystem::path& target, bool ownRun = false);
 
 }  // namespace gnplab

@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <fstream>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -216,6 +217,9 @@ std::vector<InputFile> readInputs(const ConfigNode& root, const Scenario& scenar
     const std::string digest = item.text("digest", "");
     const auto now = std::find_if(scenario.inputs.begin(), scenario.inputs.end(), [&](const InputFile& i) { return i.path == f.path; });
     if (now == scenario.inputs.end()) item.fail("path", "the run's scenario reads no such file");
+    for (const InputFile& earlier : inputs) {
+      if (earlier.path == f.path) item.fail("path", "names a file named before");
+    }
     if (now->bytes != f.bytes || digestText(now->digest) != digest) {
       item.fail("path", messageText(f.path, 200) + " has changed since the run started (" + std::to_string(now->bytes) +
                             " bytes, digest " + digestText(now->digest) + "; then " + std::to_string(f.bytes) + " bytes, digest " +
@@ -267,17 +271,20 @@ std::string generationLine(const evolution::GenerationStats& g) {
 
 /// The generations of a generations file's first `bytes`; errors name the file, line and column.
 std::vector<evolution::GenerationStats> readGenerationsFile(const std::string& path, std::uintmax_t bytes) {
-  std::string text;
+  // Only the first `bytes` are read: whatever follows (lines a kill left, or anything) costs nothing.
   try {
-    text = readInputFile(path, std::numeric_limits<std::uintmax_t>::max());
+    checkInputFile(path, std::numeric_limits<std::uintmax_t>::max());
   } catch (const std::runtime_error& e) {
     throw ConfigError(e.what());
   }
+  std::ifstream in(path, std::ios::binary);
+  std::string text(static_cast<std::size_t>(bytes), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(bytes));
+  text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() < bytes) {
     throw ConfigError(path + ": error: is " + std::to_string(text.size()) + " bytes, shorter than the " + std::to_string(bytes) +
                       " the checkpoint holds (cut short?)");
   }
-  text.resize(static_cast<std::size_t>(bytes));  // a kill after an append leaves lines past the checkpoint's
   if (text.rfind(kGenerationsFileHeader, 0) != 0) throw ConfigError(path + ":1:1: error: expected the header " + std::string(kGenerationsFileHeader.substr(0, 30)) + "...");
   std::vector<evolution::GenerationStats> out;
   std::size_t at = kGenerationsFileHeader.size();
@@ -313,8 +320,9 @@ std::vector<evolution::GenerationStats> readGenerationsFile(const std::string& p
       return v;
     };
     evolution::GenerationStats g;
-    g.generation = static_cast<int>(integer(0));
-    if (g.generation != static_cast<int>(out.size()) + 1) fail(0, "expected generation " + std::to_string(out.size() + 1));
+    const long long generation = integer(0);
+    if (generation != static_cast<long long>(out.size()) + 1) fail(0, "expected generation " + std::to_string(out.size() + 1));
+    g.generation = static_cast<int>(generation);
     g.best = number(1);
     g.mean = number(2);
     g.worst = number(3);

@@ -72,7 +72,12 @@ FolderLock::FolderLock(const fs::path& target, const std::function<void(long)>& 
       if (!told && onWait) {
         char text[32] = {};
         const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
-        onWait(n > 0 ? std::atol(text) : 0);
+        try {
+          onWait(n > 0 ? std::atol(text) : 0);
+        } catch (...) {
+          ::close(fd);
+          throw;
+        }
       }
       told = true;
       if (::flock(fd, LOCK_EX) != 0) {
