@@ -105,6 +105,18 @@ TEST(Checkpoint, AResumedEvolutionEndsAsTheUninterruptedOne) {
   EXPECT_EQ(first.tested.front().fitness, first.generations.back().top[static_cast<std::size_t>(first.tested.front().fitnessRank - 1)]);
 }
 
+// A stop asked during the last generation is one asked during the evolution: the run ends as an
+// interrupted one, every generation done, re-tested and chosen (not thrown away by a stop that the
+// re-tests would otherwise see).
+TEST(Checkpoint, AStopInTheLastGenerationEndsTheEvolutionWithItsOutputs) {
+  std::optional<Checkpoint> checkpoint;
+  const EvolutionResult r = interruptedAfter(shortEvolution(4, 1), 4, checkpoint);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.generations.size(), 4u);
+  EXPECT_FALSE(r.tested.empty());
+  EXPECT_FALSE(checkpoint) << "no checkpoint after the last generation";
+}
+
 TEST(Checkpoint, TheFileKeepsEveryNumberExactlyTheNonFiniteOnesIncluded) {
   std::optional<Checkpoint> checkpoint;
   (void)interruptedAfter(shortEvolution(4, 2), 1, checkpoint);
