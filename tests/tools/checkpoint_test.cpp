@@ -296,6 +296,18 @@ TEST_F(Cli, EvolutionCheckpointsAppendTheirGenerationsAndReadBackExactly) {
   }
 }
 
+/// readCheckpoint refuses the file with an error located in it that says `says`.
+void expectRefusedAt(const fs::path& path, const std::string& says) {
+  try {
+    (void)readCheckpoint(path.string());
+    ADD_FAILURE() << "accepted; expected: " << says;
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(path.string() + ":", 0), 0u) << what;
+    EXPECT_NE(what.find(says), std::string::npos) << what;
+  }
+}
+
 // Each malformed checkpoint is refused with the file, line and column and the key.
 TEST_F(Cli, AMalformedCheckpointIsALocatedError) {
   std::optional<Checkpoint> checkpoint;
@@ -317,14 +329,7 @@ TEST_F(Cli, AMalformedCheckpointIsALocatedError) {
   };
   for (const auto& [text, says] : cases) {
     const fs::path path = write("c.checkpoint.yaml", text);
-    try {
-      (void)readCheckpoint(path.string());
-      ADD_FAILURE() << "accepted; expected: " << says;
-    } catch (const ConfigError& e) {
-      const std::string what = e.what();
-      EXPECT_EQ(what.rfind(path.string() + ":", 0), 0u) << what;
-      EXPECT_NE(what.find(says), std::string::npos) << what;
-    }
+    expectRefusedAt(path, says);
   }
 }
 
@@ -388,14 +393,7 @@ TEST_F(Cli, ACheckpointThatDoesNotFitItsScenarioOrHoldsImpossibleNumbersIsALocat
   for (const auto& [text, says] : cases) {
     const fs::path out = dir / "run";
     const fs::path path = write("run.checkpoint.yaml", text);
-    try {
-      (void)readCheckpoint(path.string());
-      ADD_FAILURE() << "accepted; expected: " << says;
-    } catch (const ConfigError& e) {
-      const std::string what = e.what();
-      EXPECT_EQ(what.rfind(path.string() + ":", 0), 0u) << what;
-      EXPECT_NE(what.find(says), std::string::npos) << what;
-    }
+    expectRefusedAt(path, says);
     const Result r = runGnplab("run --resume " + out.string() + " --quiet", 60);
     EXPECT_EQ(r.status, 2) << says << "\n" << r.output;
     EXPECT_EQ(r.output.rfind(path.string() + ":", 0), 0u) << r.output;
