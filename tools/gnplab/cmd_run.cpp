@@ -2,6 +2,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -211,8 +212,10 @@ Scenario resumedScenario(const RunOptions& o, const Checkpoint& c, const std::st
                         "or start a new run into another folder");
     }
   }
-  if (s.inputs != c.inputs) {  // changed between reading the checkpoint and here
-    throw ConfigError(checkpointPath + ": error: a file the run read changed while the resume started; try again");
+  for (const InputFile& f : c.inputs) {  // read again here: changed since the checkpoint was checked?
+    if (std::find(s.inputs.begin(), s.inputs.end(), f) == s.inputs.end()) {
+      throw ConfigError(checkpointPath + ": error: " + f.path + ", read by the run, changed while the resume started; try again");
+    }
   }
   s.sourcePath = c.scenarioSource;
   s.resolvedYaml = c.scenarioYaml;  // the outputs are those of the run that was started
