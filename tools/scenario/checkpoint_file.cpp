@@ -516,16 +516,22 @@ Checkpoint readCheckpoint(const std::string& path) {
   c.state.generation = static_cast<int>(root.integer("generations_done", 0, 1, evolution.generation.generations - 1));
   c.worldSteps = readCount(root, "world_steps");
   c.wallTimeS = root.number("wall_time_s", 0.0, 0.0, 1e12);
+  // The generations: in the file beside the checkpoint that `generations` names (as gnplab
+  // writes them), or listed inline (checkpoints before that file, and checkpointYaml without one).
   root.require("generations");
-  if (const ConfigNode file = root.child("generations"); file.isMap()) {
-    file.require("file");
-    file.require("bytes");
-    const std::string name = readFileName(file.child("file"));
-    const auto bytes = static_cast<std::uintmax_t>(file.integer("bytes", 0, 0, kMaxCount));
-    file.finish();
+  const ConfigNode generations = root.child("generations");
+  std::vector<ConfigNode> listed;
+  if (generations.isMap()) {
+    generations.require("file");
+    generations.require("bytes");
+    const std::string name = readFileName(generations.child("file"));
+    const auto bytes = static_cast<std::uintmax_t>(generations.integer("bytes", 0, 0, kMaxCount));
+    generations.finish();
     c.generations = readGenerationsFile((std::filesystem::path(path).parent_path() / name).string(), bytes);
+  } else {
+    listed = root.sequence("generations");
   }
-  for (const ConfigNode& g : root.child("generations").isMap() ? std::vector<ConfigNode>{} : root.sequence("generations")) {
+  for (const ConfigNode& g : listed) {
     if (!g.isMap()) g.failHere("expected a mapping of a generation's figures");
     evolution::GenerationStats s;
     g.require("generation");
