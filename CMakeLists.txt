@@ -46,7 +46,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GnplabDependencies)
 
-# One library per layer of DESIGN.md; includes are written from the repository root
+# One library per layer (README, Layout); includes are written from the repository root
 # ("sim/world.hpp"), so the folder of every concept is visible at its use.
 add_subdirectory(sim)
 add_subdirectory(controllers)

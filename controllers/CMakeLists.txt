@@ -1,4 +1,4 @@
-# controllers: everything that turns an Observation into a WheelCommand (DESIGN.md).
+# controllers: everything that turns an Observation into a WheelCommand.
 add_library(gnplab_controllers
   chase_controller.cpp
   fuzzy/fll_export.cpp

@@ -36,7 +36,7 @@ class Controller {
   /// The command for this step.
   virtual WheelCommand act(const Observation& observation) = 0;
   /// Held-out testing from now on (true) or training (false): a controller whose policy differs
-  /// between the two (a trained Fuzzy-RL node: greedy while evolving, ε-greedy in tests, SPEC §6)
+  /// between the two (a trained Fuzzy-RL node: greedy while evolving, ε-greedy in tests, thesis chapter 5)
   /// switches; the default ignores it.
   virtual void setTesting(bool /*testing*/) {}
   /// Online learning from the step just taken; the default learns nothing.

@@ -1,5 +1,5 @@
 #pragma once
-/// A controller made of fuzzy systems (Algorithm 1, SPEC §2.1): a steering system gives the
+/// A controller made of fuzzy systems (Algorithm 1, thesis §3.2): a steering system gives the
 /// heading change per step, a speed system (or a constant) the forward speed. Each system's
 /// inputs are observation quantities named by their variables ("ball_angle_deg", ...).
 #include <optional>

@@ -1,6 +1,6 @@
 #pragma once
-/// Learning ball pursuit with a fuzzified input (SPEC §3.2, §3.3), over one input variable or
-/// several (SPEC §5: the states are the combinations of one term of each, FuzzyStateSpace):
+/// Learning ball pursuit with a fuzzified input (thesis §3.3.1), over one input variable or
+/// several (thesis chapter 4: the states are the combinations of one term of each, FuzzyStateSpace):
 ///  - Algorithm 2a, RL with fuzzified input: the state is the fuzzy set of largest degree;
 ///    its ε-greedy action is applied as is.
 ///  - Algorithm 2b, Fuzzy-RL: every set with a non-zero degree proposes an action — the main
@@ -31,7 +31,7 @@ struct FuzzyRlConfig {
   FuzzyRlMode mode = FuzzyRlMode::FuzzyRl;
   std::vector<FuzzyStateInput> state;  ///< the fuzzified inputs; the combinations of their terms are the states
   FuzzyAnd stateAnd = FuzzyAnd::Minimum;  ///< a combination's firing degree: the AND of its terms' degrees
-  std::vector<double> actionsDeg{0, 1, -1, 5, -5, 25, -25}; ///< heading changes, degrees/step (SPEC §1.2)
+  std::vector<double> actionsDeg{0, 1, -1, 5, -5, 25, -25}; ///< heading changes, degrees/step (thesis §3.1)
   double speed = 0.6;                                       ///< constant forward speed, cm/step (§3.3.3)
   TdConfig td;
   PolicyConfig policy;                                      ///< ε-greedy with ε = 0.1 by default

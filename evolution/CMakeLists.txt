@@ -1,4 +1,4 @@
-# evolution: the search (DESIGN.md), in pagmo2's split: the problem (task + fitness), the
+# evolution: the search, in pagmo2's split: the problem (task + fitness), the
 # algorithm (the GNP generation and its operators), the population, the batch evaluator.
 add_library(gnplab_evolution
   gnp_evaluator.cpp

@@ -1,5 +1,5 @@
 #pragma once
-/// Fitness functions: named pieces a scenario chooses (DESIGN.md), apart from the task reward
+/// Fitness functions: named pieces a scenario chooses, apart from the task reward
 /// that a learner sees. An accumulator is fed every step of an episode and gives the
 /// episode's fitness; an individual's fitness is the sum over its training environments.
 #include <cmath>
@@ -12,8 +12,8 @@
 namespace gnplab::evolution {
 
 enum class FitnessKind {
-  BallPursuitSpeed,  ///< SPEC §4.1 (§3.4): correct speed, ending closer, reaching sooner
-  WallsPursuitSpeed, ///< SPEC §6 (Pseudo code 13): pursuit away from walls, speed by distance, no wall contact
+  BallPursuitSpeed,  ///< thesis §3.4: correct speed, ending closer, reaching sooner
+  WallsPursuitSpeed, ///< thesis chapter 5 (Pseudo code 13): pursuit away from walls, speed by distance, no wall contact
 };
 inline constexpr std::array<EnumName<FitnessKind>, 2> kFitnessNames{
     {{FitnessKind::BallPursuitSpeed, "ball_pursuit_speed"}, {FitnessKind::WallsPursuitSpeed, "walls_pursuit_speed"}}};
@@ -41,7 +41,7 @@ struct FitnessConfig {
   double reachDistanceCm = kReachDistanceCm; ///< reached: the ball centre within this distance
 };
 
-/// SPEC §6, Pseudo code 13, per step in which a processing node acted (in the execution-time
+/// thesis chapter 5, Pseudo code 13, per step in which a processing node acted (in the execution-time
 /// model a node in charge acts on each of its steps; a step that passed because a judgment
 /// cycle hit max_judgments scores nothing): `before` and `after` are the observations around it.
 ///  1. within 20 cm of the nearest wall and heading away from it (|angle| ≥ 90°): 20 + ball

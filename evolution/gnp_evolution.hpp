@@ -1,5 +1,5 @@
 #pragma once
-/// The GNP generation (SPEC §4): the elites are kept, the rest of the next population are
+/// The GNP generation (thesis §2.3, §3.4): the elites are kept, the rest of the next population are
 /// mutants of tournament winners and crossover children of pairs of them. Breeding draws from
 /// (run seed, generation) only, in a fixed order, so a run is reproducible whatever the
 /// thread count of its evaluator.
@@ -23,9 +23,9 @@ struct EvolutionConfig {
   /// sub-node values; false resets them to 0 in every mutant and child (elites keep theirs).
   bool inheritValues = true;
   /// Elites are evaluated again each generation (GNP-RL's values change as they learn); false
-  /// keeps their fitness (SPEC §6: a greedy trained node makes them deterministic).
+  /// keeps their fitness (thesis chapter 5: a greedy trained node makes them deterministic).
   bool reevaluateElites = true;
-  /// Hill climbing (SPEC §6, Pseudo code 14) on the fittest `hillClimbElites` at generation 1
+  /// Hill climbing (thesis chapter 5, Pseudo code 14) on the fittest `hillClimbElites` at generation 1
   /// and every `hillClimbEvery` generations after (the thesis's code: 5); 0 = never.
   int hillClimbEvery = 0;
   int hillClimbElites = 3;

@@ -1,5 +1,5 @@
 #pragma once
-/// The genetic operators of GNP (SPEC §4, Mabu 2007) and tournament selection.
+/// The genetic operators of GNP (thesis §2.3, §3.4, Mabu 2007) and tournament selection.
 #include <span>
 
 #include "controllers/gnp/individual.hpp"

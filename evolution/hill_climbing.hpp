@@ -1,5 +1,5 @@
 #pragma once
-/// Hill climbing on an individual's connections (SPEC §6, Pseudo code 14): for each node, for
+/// Hill climbing on an individual's connections (thesis chapter 5, Pseudo code 14): for each node, for
 /// each of its connections in turn, try every node but the start node as its end, evaluate,
 /// and keep the best (ties go to the later candidate, as the code's ≥ does). The candidates of
 /// one connection are evaluated in parallel on the same episode seeds, so the result does not

@@ -1,4 +1,4 @@
-# render: OSMesa off-screen pictures of traces and plots, PNG via libpng (DESIGN.md).
+# render: OSMesa off-screen pictures of traces and plots, PNG via libpng.
 # It reads a Trace or a series; it never touches a world.
 add_library(gnplab_render
   canvas.cpp

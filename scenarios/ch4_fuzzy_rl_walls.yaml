@@ -1,4 +1,4 @@
-# Thesis chapter 4 (SPEC §5), the unrestricted run of §4.4: multi-behaviour Fuzzy-RL, ball
+# Thesis chapter 4, the unrestricted run of §4.4: multi-behaviour Fuzzy-RL, ball
 # pursuit with wall avoidance, the ball anywhere on the pitch. The controller, reward and tests
 # are those of ch4_fuzzy_rl_walls_band.yaml (see there); only where the ball goes differs: each
 # time the robot reaches it, it is put at rest at a random place, so a million steps are a

@@ -1,4 +1,4 @@
-# Thesis chapter 4 (SPEC §5), the restricted run of §4.4: multi-behaviour Fuzzy-RL, ball
+# Thesis chapter 4, the restricted run of §4.4: multi-behaviour Fuzzy-RL, ball
 # pursuit with wall avoidance, learned where the two conflict. The ball lives in a band along
 # the four walls (Figure 4.7): when it leaves the band it is put back at a random place in it.
 # Three inputs fuzzified together: distance from the nearest wall (3 sets), angle from the

@@ -1,4 +1,4 @@
-# Thesis chapter 5 (SPEC §6): GNP with trained Fuzzy-RL nodes and hill climbing, the thesis's
+# Thesis chapter 5: GNP with trained Fuzzy-RL nodes and hill climbing, the thesis's
 # own contribution. The individual has one start node and two nodes of each type:
 #  - judgments (execution time 0): the angle from the ball (five regions, ours) and the wall
 #    judgment (which wall the robot is within 20 cm of, or none; the threshold ours);

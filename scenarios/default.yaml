@@ -1,4 +1,4 @@
-# The main job: the thesis's own contribution, chapter 5 (SPEC §6) — GNP with trained Fuzzy-RL
+# The main job: the thesis's own contribution, chapter 5 — GNP with trained Fuzzy-RL
 # nodes and hill climbing, evolved for ball pursuit, speed control and avoiding all four walls.
 # This file is scenarios/ch5_gnp_fuzzy_rl_eight_environments.yaml under the name "default",
 # with the wide hill climbing of ch5_gnp_fuzzy_rl_wide_hill_climbing.yaml (a test keeps them

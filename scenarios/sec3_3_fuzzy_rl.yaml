@@ -1,4 +1,4 @@
-# Thesis §3.3.3 (SPEC §3.3, §3.4): Algorithm 2b, Fuzzy-RL, learning ball pursuit.
+# Thesis §3.3.3 (and §3.3.1): Algorithm 2b, Fuzzy-RL, learning ball pursuit.
 # Every angle set with a non-zero degree proposes an action: the main (largest-degree) set
 # by ε-greedy, the others greedily; the turn is the centre of mass of the proposals. Only
 # the main state-action pair learns (SARSA(λ), ε = 0.1, λ = 0.5, α = 0.1, γ = 0.7).

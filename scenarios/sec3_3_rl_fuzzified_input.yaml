@@ -1,4 +1,4 @@
-# Thesis §3.3.3 (SPEC §3.2, §3.4): Algorithm 2a, RL with fuzzified input, learning ball pursuit.
+# Thesis §3.3.3 (and §3.3.1): Algorithm 2a, RL with fuzzified input, learning ball pursuit.
 # The state is the angle set of largest degree; its ε-greedy action is applied as is
 # (SARSA(λ), ε = 0.1, λ = 0.5, α = 0.1, γ = 0.7).
 version: 1

@@ -1,4 +1,4 @@
-# Thesis §3.4 with plain GNP (SPEC §4): the sec3_4_gnp_rl experiment without sub-nodes, so
+# Thesis §3.4 with plain GNP (thesis §2.3, §3.4): the sec3_4_gnp_rl experiment without sub-nodes, so
 # nothing is learned within a generation: evolution alone wires the graph.
 # Judgment nodes test the angle from and the distance to the ball; processing nodes turn left
 # or right and set a high or a low speed (their values are lost: ours, below). Every node has

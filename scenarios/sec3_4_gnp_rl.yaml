@@ -1,4 +1,4 @@
-# Thesis §3.4 (SPEC §4, §4.1): GNP-RL learns ball pursuit with speed control.
+# Thesis §3.4 (and §2.3, §2.4): GNP-RL learns ball pursuit with speed control.
 # Judgment nodes test the angle from and the distance to the ball; processing nodes turn left
 # or right and set a high or a low speed (their values are lost: ours, below). Every node has
 # two sub-nodes (its function and the next of its kind) and SARSA picks one at each visit,

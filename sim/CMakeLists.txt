@@ -1,4 +1,4 @@
-# sim: the world and nothing above it (DESIGN.md). The only layer that includes Box2D.
+# sim: the world and nothing above it. The only layer that includes Box2D.
 add_library(gnplab_sim
   box2d_world.cpp
   calibration.cpp

@@ -1,5 +1,5 @@
 #pragma once
-/// Angle helpers. Conventions (SPEC §1): headings are degrees counter-clockwise from +x,
+/// Angle helpers. Conventions (thesis §3.1): headings are degrees counter-clockwise from +x,
 /// kept in [0, 360); relative angles are degrees in (-180, 180].
 #include <cmath>
 
@@ -30,7 +30,7 @@ inline double wrapDeg360(double deg) {
   return a;
 }
 
-/// Signed angle of a target seen from a heading, both in degrees, SPEC §1.1:
+/// Signed angle of a target seen from a heading, both in degrees, thesis §3.1:
 /// heading − bearing in (-180, 180]; negative = target to the LEFT, positive = to the RIGHT.
 inline double relativeAngleDeg(double headingDeg, double bearingDeg) {
   return normalizeDeg180(headingDeg - bearingDeg);

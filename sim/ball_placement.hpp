@@ -17,7 +17,7 @@ namespace gnplab {
 enum class BallPlacementKind {
   None,         ///< the ball goes where the physics takes it
   WhenReached,  ///< when the robot reaches it, the ball is put at rest at a random place
-  WallBand,     ///< SPEC §5's restricted run: the ball lives in a band along the walls; leaving it, it is put back at a random place in it
+  WallBand,     ///< thesis chapter 4's restricted run: the ball lives in a band along the walls; leaving it, it is put back at a random place in it
 };
 inline constexpr std::array<EnumName<BallPlacementKind>, 3> kBallPlacementNames{
     {{BallPlacementKind::None, "none"}, {BallPlacementKind::WhenReached, "when_reached"}, {BallPlacementKind::WallBand, "wall_band"}}};

@@ -107,7 +107,7 @@ std::vector<CalibrationCase> calibrationCases(const Field& field) {
     c.tolerance = 12.0;  // Box2D's drive force limit: a few steps, not an instant; relative to 1 step
     cases.push_back(c);
   }
-  {  // Pressed flat against Wall 1, driving on and turning hard (SPEC §3's fastest turn): the
+  {  // Pressed flat against Wall 1, driving on and turning hard (thesis §2.2, §3.3's fastest turn): the
      // kinematic square turns freely; Box2D's corners catch on the wall and slow the turn.
     CalibrationCase c;
     c.name = "turn_at_wall";

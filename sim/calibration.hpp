@@ -20,7 +20,7 @@ struct CalibrationCase {
   long steps = 0;
   std::function<WheelCommand(long step)> command;  ///< the command of step k (1-based)
   std::function<double(const Trace&)> measure;     ///< the quantity from the episode's trace
-  double expected = 0.0;  ///< what the ideal model of SPEC §1 gives
+  double expected = 0.0;  ///< what the ideal model of thesis §3.1 gives
   /// How far Box2D may be from the kinematic model at the default parameters, relative to
   /// the kinematic value (the calibration test checks it).
   double tolerance = 0.0;

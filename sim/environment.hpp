@@ -1,6 +1,6 @@
 #pragma once
 /// Environments: the start states a task runs its episodes from, each with its own length
-/// (SPEC §6: four environments of 200 steps, fitness summed).
+/// (thesis chapter 5: four environments of 200 steps, fitness summed).
 #include <cstdint>
 #include <string>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-/// The FIRA micro-robot soccer pitch and its named walls (SPEC §1).
+/// The FIRA micro-robot soccer pitch and its named walls (thesis §3.1).
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -32,7 +32,7 @@ struct Field {
   /// flickering as it turns, collides once, not at every flicker.
   double collisionRearmCm = 1.0;
 
-  /// Half the robot side: the collision margin of SPEC §1 (3.75 cm).
+  /// Half the robot side: the collision margin of thesis §3.1 (3.75 cm).
   double robotHalfCm() const { return 0.5 * robotSizeCm; }
   /// Ball radius, cm.
   double ballRadiusCm() const { return 0.5 * ballDiameterCm; }

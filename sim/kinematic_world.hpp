@@ -1,5 +1,5 @@
 #pragma once
-/// The thesis's kinematic model (SPEC §1.3) with geometric contacts: cheap, deterministic,
+/// The thesis's kinematic model (the thesis's simulator, Appendix A) with geometric contacts: cheap, deterministic,
 /// allocation-free per step.
 ///
 /// Contact model (README "The kinematic contact model"):
@@ -28,7 +28,7 @@ enum class KinematicMotion {
 inline constexpr std::array<EnumName<KinematicMotion>, 2> kKinematicMotionNames{
     {{KinematicMotion::Euler, "euler"}, {KinematicMotion::Arc, "arc"}}};
 
-/// Parameters of the kinematic backend; the ball numbers are [ours] (SPEC §1.3).
+/// Parameters of the kinematic backend; the ball numbers are [ours] (the thesis's simulator, Appendix A).
 struct KinematicConfig {
   KinematicMotion motion = KinematicMotion::Euler;
   double ballDamping = 0.05;      ///< fraction of the ball's speed lost per step (rolling friction)

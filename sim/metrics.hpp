@@ -1,5 +1,5 @@
 #pragma once
-/// The metrics of SPEC §8, over a whole episode and per window of steps.
+/// The metrics (the README's metrics table), over a whole episode and per window of steps.
 #include <array>
 #include <cmath>
 #include <limits>
@@ -13,7 +13,7 @@
 namespace gnplab {
 
 struct MetricsConfig {
-  double wallCloseCm = 15.0;    ///< a step is "close to a wall" below this distance, cm (SPEC §5)
+  double wallCloseCm = 15.0;    ///< a step is "close to a wall" below this distance, cm (thesis chapter 4)
   /// The node log counts a step "near a wall" below this distance, cm (nodes_by_wall.csv,
   /// in_charge_near_walls); by default wallCloseCm. Chapter 5's scenarios give their wall
   /// judgment's 20 cm: where the individual itself tells one wall from another.

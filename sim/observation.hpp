@@ -1,5 +1,5 @@
 #pragma once
-/// What controllers see (SPEC §1.1).
+/// What controllers see (thesis §3.1).
 ///
 /// SIGN CONVENTION of every relative angle below (thesis §4.3.1): degrees in (-180, 180],
 /// computed as heading − bearing, so

@@ -11,9 +11,9 @@ namespace gnplab {
 
 enum class RewardKind {
   None,        ///< no reward: controllers do not learn
-  BallPursuit, ///< SPEC §3.1 (Pseudo code 7, Appendix A)
-  GnpBallPursuit, ///< SPEC §4.1 (Pseudo code 8): GNP-RL's reward in §3.4
-  WallAvoidancePursuit, ///< SPEC §5 (Pseudo code 9): ball pursuit away from walls, turning away near one
+  BallPursuit, ///< thesis Pseudo code 7 (Pseudo code 7, Appendix A)
+  GnpBallPursuit, ///< thesis §2.4, §3.4 (Pseudo code 8): GNP-RL's reward in §3.4
+  WallAvoidancePursuit, ///< thesis chapter 4 (Pseudo code 9): ball pursuit away from walls, turning away near one
 };
 
 inline constexpr std::array<EnumName<RewardKind>, 4> kRewardNames{{{RewardKind::None, "none"},
@@ -21,13 +21,13 @@ inline constexpr std::array<EnumName<RewardKind>, 4> kRewardNames{{{RewardKind::
                                                                    {RewardKind::GnpBallPursuit, "gnp_ball_pursuit"},
                                                                    {RewardKind::WallAvoidancePursuit, "wall_avoidance_pursuit"}}};
 
-/// Pseudo code 9's "near a wall": closer than this to the nearest wall, cm (SPEC §5).
+/// Pseudo code 9's "near a wall": closer than this to the nearest wall, cm (thesis chapter 4).
 inline constexpr double kWallNearCm = 15.0;
 
 /// The bonus of Pseudo code 8 for reaching the ball [ours: its size, a few good steps' worth].
 inline constexpr double kReachBonus = 50.0;
 
-/// SPEC §3.1: with the old and new angle from ball (degrees), if both are negative and the
+/// thesis Pseudo code 7: with the old and new angle from ball (degrees), if both are negative and the
 /// new is larger, or both positive and the new smaller, r = 30·(1 − new/old); otherwise 10
 /// if |new| < 1°, else 0.
 constexpr double ballPursuitReward(double oldAngleDeg, double newAngleDeg) {
@@ -37,7 +37,7 @@ constexpr double ballPursuitReward(double oldAngleDeg, double newAngleDeg) {
   return (newAngleDeg < 1.0 && newAngleDeg > -1.0) ? 10.0 : 0.0;
 }
 
-/// SPEC §4.1 (Pseudo code 8): r = 30·(1 − |new|/|old|) when |angle from ball| shrinks, plus
+/// thesis §2.4, §3.4 (Pseudo code 8): r = 30·(1 − |new|/|old|) when |angle from ball| shrinks, plus
 /// kReachBonus when the ball is reached (centre within kReachDistanceCm).
 constexpr double gnpBallPursuitReward(const Observation& before, const Observation& after) {
   const double oldAbs = before.ballAngleDeg < 0 ? -before.ballAngleDeg : before.ballAngleDeg;
@@ -46,7 +46,7 @@ constexpr double gnpBallPursuitReward(const Observation& before, const Observati
   return turn + (after.ballDistanceCm <= kReachDistanceCm ? kReachBonus : 0.0);
 }
 
-/// SPEC §5 (Pseudo code 9), branching on the state the step started from: far from the nearest
+/// thesis chapter 4 (Pseudo code 9), branching on the state the step started from: far from the nearest
 /// wall (≥ kWallNearCm) or heading away from it (|angle from wall| ≥ 90°), the ball-pursuit
 /// reward of §3.1; near it and heading towards it, r = 30·(1 − |old|/|new|) when the |angle
 /// from that wall| grew but stays below 90°, 10 when it reached 90° or more (turned away), else 0.

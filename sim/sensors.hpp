@@ -1,5 +1,5 @@
 #pragma once
-/// Sensors: a pure function of the world state (SPEC §1.1).
+/// Sensors: a pure function of the world state (thesis §3.1).
 #include "sim/field.hpp"
 #include "sim/observation.hpp"
 #include "sim/world_state.hpp"

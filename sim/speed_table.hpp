@@ -1,5 +1,5 @@
 #pragma once
-/// The speed-control table of SPEC §6 (thesis §5.3.2), shared by the speed-control node,
+/// The speed-control table of thesis §5.3.2, shared by the speed-control node,
 /// the fitness function and the desired-speed metric.
 
 namespace gnplab {

@@ -1,5 +1,5 @@
 #pragma once
-/// Task termination rules: named pieces a scenario selects (SPEC §4.1: an individual's run
+/// Task termination rules: named pieces a scenario selects (thesis §2.4, §3.4: an individual's run
 /// ends when the robot reaches the ball or is too far from it). An episode that ends by a
 /// rule is `terminated` (no bootstrap); one that ends by its step count is `truncated`.
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 /// What every controller finally produces, and its exact conversion to and from
-/// (turn per step, speed), SPEC §1.2.
+/// (turn per step, speed), thesis §3.1.
 #include <cmath>
 
 #include "sim/angles.hpp"

@@ -24,7 +24,7 @@ struct WorldState {
   RobotState robot;
   BallState ball;
   long step = 0;             ///< steps taken since reset
-  long wallCollisions = 0;   ///< robot-wall collisions since reset (a counted event, SPEC §1; see recordWallContact)
+  long wallCollisions = 0;   ///< robot-wall collisions since reset (a counted event, thesis §3.1; see recordWallContact)
   bool touchingWall = false; ///< the robot is in contact with a wall now
   bool collisionArmed = true; ///< the next contact is a new collision (the robot has been clear of the walls since the last)
 };
@@ -40,7 +40,7 @@ inline void recordWallContact(WorldState& s, bool touching, double clearanceCm, 
   s.touchingWall = touching;
 }
 
-/// Where an episode starts (SPEC §3.4, Appendix B give such states).
+/// Where an episode starts (thesis §3.3.3, Appendix B give such states).
 struct StartState {
   Eigen::Vector2d robotPosition{110.0, 90.0};  ///< cm
   double robotHeadingDeg = 90.0;               ///< degrees

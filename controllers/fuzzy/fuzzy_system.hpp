@@ -1,7 +1,7 @@
 #pragma once
 /// A fuzzy inference system with singleton outputs (zero-order Takagi–Sugeno):
 /// fuzzification → rule firing (AND by minimum or product, times the rule weight) →
-/// centre of mass of the singletons, output = Σ mᵢ·xᵢ / Σ mᵢ (SPEC §2, Eq. 3).
+/// centre of mass of the singletons, output = Σ mᵢ·xᵢ / Σ mᵢ (thesis §2.1, §3.2, Eq. 3).
 /// Evaluation allocates nothing.
 #include <array>
 #include <initializer_list>

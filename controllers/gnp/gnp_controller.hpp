@@ -1,7 +1,7 @@
 #pragma once
-/// Runs one GNP individual as a controller (SPEC §4): the current node carries over from step
+/// Runs one GNP individual as a controller (thesis §2.3, §3.4): the current node carries over from step
 /// to step; judgment nodes branch on the observation, processing nodes set the step's drive.
-/// With S > 1 sub-nodes, GNP-RL (Mabu 2007, SPEC §4.1): at every visit SARSA picks the sub-node
+/// With S > 1 sub-nodes, GNP-RL (Mabu 2007, thesis §2.4, §3.4): at every visit SARSA picks the sub-node
 /// (state = node, action = sub-node, ε-greedy) and learns from the task reward gathered since
 /// the previous visit. A fuzzy judgment draws its branch with probability ∝ membership degree.
 #include <memory>
@@ -17,7 +17,7 @@ namespace gnplab::gnp {
 struct GnpLearningConfig {
   double alpha = 0.1;    ///< [ours] Mabu 2007's order of magnitude
   double gamma = 0.9;    ///< [ours]
-  double epsilon = 0.1;  ///< ε-greedy over the sub-nodes, in training and testing (SPEC §4.1)
+  double epsilon = 0.1;  ///< ε-greedy over the sub-nodes, in training and testing (thesis §2.4, §3.4)
   bool learn = true;     ///< update Q from rewards (with S > 1)
 };
 
@@ -40,7 +40,7 @@ class GnpController final : public Controller {
   void learn(const Transition& transition) override;
   std::unique_ptr<Controller> clone() const override { return std::make_unique<GnpController>(*this); }
   std::string_view name() const override { return "gnp"; }
-  /// GNP-RL learns its individual's Q values (SPEC §4.1); the embedded controllers learn nothing.
+  /// GNP-RL learns its individual's Q values (thesis §2.4, §3.4); the embedded controllers learn nothing.
   LearnedState learnedState() const override { return {m_individual.q, {}}; }
   void restoreLearnedState(const LearnedState& state) override;
   int partCount() const override { return m_library->size(); }

@@ -1,9 +1,9 @@
 #pragma once
-/// Genetic Network Programming (SPEC §4): the node list that every individual of a run shares.
+/// Genetic Network Programming (thesis §2.3, §3.4): the node list that every individual of a run shares.
 /// Node 0 is the start node; then the judgment and processing nodes. Same ID, same function:
 /// evolution changes only the connections (and, with GNP-RL, the learned sub-node values).
 ///
-/// With GNP-RL (SPEC §4.1) every node holds S sub-nodes: the node's own function and the next
+/// With GNP-RL (thesis §2.4, §3.4) every node holds S sub-nodes: the node's own function and the next
 /// S − 1 functions of its kind in the library's function list [ours]; a learner picks the
 /// sub-node each time the node is visited. S = 1 is plain GNP.
 #include <functional>
@@ -31,7 +31,7 @@ struct JudgmentFunction {
   std::vector<double> thresholds;          ///< crisp regions
   std::optional<LinguisticVariable> fuzzy; ///< fuzzy regions (then thresholds is empty)
   std::vector<std::string> branchNames;    ///< one per branch: "< -10", "NL", ...
-  /// The wall judgment of SPEC §6 (then neither regions above): which wall the robot is within
+  /// The wall judgment of thesis chapter 5 (then neither regions above): which wall the robot is within
   /// this distance of, cm: branch 0 none, branch k Wall k (the nearest of them).
   std::optional<double> nearWallCm;
 
@@ -46,9 +46,9 @@ struct JudgmentFunction {
 enum class ActionKind {
   Turn,        ///< change the heading by turnDeg this step
   SetSpeed,    ///< drive at `speed` from now on
-  SpeedTable,  ///< drive at the speed table's speed for the ball distance (SPEC §6)
+  SpeedTable,  ///< drive at the speed table's speed for the ball distance (thesis chapter 5)
   Controller,  ///< whatever the embedded controller commands (any controller of the registry)
-  AvoidWall,   ///< SPEC §6: turn to the heading away from `wall` that the angle from it calls for
+  AvoidWall,   ///< thesis chapter 5: turn to the heading away from `wall` that the angle from it calls for
 };
 
 struct ProcessingFunction {
@@ -65,7 +65,7 @@ struct ProcessingFunction {
   double maxTurnDeg = 25.0;    ///< AvoidWall: the largest heading change per step, degrees [ours: the largest RL action]
 };
 
-/// SPEC §6's avoidance heading for a wall: of the two headings 45° either side of straight away
+/// thesis chapter 5's avoidance heading for a wall: of the two headings 45° either side of straight away
 /// from it (Wall 1: 225° and 315°), the one on the side the robot is heading to — 315° for a
 /// robot heading up and to the right (the wall on its left, angle from wall < 0).
 constexpr double avoidanceHeadingDeg(Wall wall, double angleFromWallDeg) {
@@ -79,7 +79,7 @@ struct NodeGene {
   std::vector<int> functions;  ///< per sub-node: an index into judgments or processing
 };
 
-/// The two time models of SPEC §4.
+/// The two time models of thesis §2.3, §3.4.
 enum class TimeModel {
   Budget,         ///< original GNP: node costs against a budget per step (§3.4.2)
   ExecutionTime,  ///< §5.1: judgments take no time, a processing node is in charge for its steps
@@ -89,7 +89,7 @@ inline constexpr std::array<EnumName<TimeModel>, 2> kTimeModelNames{
 
 /// What a step does when a judgment-only cycle hits max_judgments (ExecutionTime) [ours].
 enum class JudgmentCycle {
-  RepeatCommand,  ///< the step passes with the previous command (SPEC §4)
+  RepeatCommand,  ///< the step passes with the previous command (thesis §2.3, §3.4)
   StraightOn,     ///< the same speed without its turn: a cycle cannot spin the robot in place for ever
 };
 inline constexpr std::array<EnumName<JudgmentCycle>, 2> kJudgmentCycleNames{

@@ -1,5 +1,5 @@
 #pragma once
-/// The states of a Fuzzy-RL (SPEC §3.2, §5): every combination of one term of each input
+/// The states of a Fuzzy-RL (thesis §3.3.1, chapter 4): every combination of one term of each input
 /// variable, numbered in mixed radix with the first input most significant — with the
 /// chapter 4 inputs (wall distance 3, wall angle 5, ball angle 7 terms) state = d·35 + w·7 + b,
 /// as Table 4.1. A combination fires with the AND (min or product) of its terms' degrees;

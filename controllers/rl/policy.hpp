@@ -18,7 +18,7 @@ inline constexpr std::array<EnumName<PolicyKind>, 3> kPolicyNames{
 
 struct PolicyConfig {
   PolicyKind kind = PolicyKind::EpsilonGreedy;
-  double epsilon = 0.1;      ///< exploration rate (SPEC §3: 0.1)
+  double epsilon = 0.1;      ///< exploration rate (thesis §2.2, §3.3: 0.1)
   double temperature = 1.0;  ///< τ of softmax
 };
 

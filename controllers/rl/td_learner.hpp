@@ -1,5 +1,5 @@
 #pragma once
-/// Tabular temporal-difference control over a Q-table (SPEC §3): SARSA, SARSA(λ), one-step
+/// Tabular temporal-difference control over a Q-table (thesis §2.2, §3.3): SARSA, SARSA(λ), one-step
 /// Q-learning and Watkins's Q(λ), with accumulating or replacing sparse traces.
 ///
 /// The caller drives it with (s, a, r, s′, a′): a′ is the action its policy chose in s′
@@ -29,7 +29,7 @@ constexpr std::string_view tdAlgorithmName(TdAlgorithm algorithm) { return enumN
 
 struct TdConfig {
   TdAlgorithm algorithm = TdAlgorithm::SarsaLambda;
-  double alpha = 0.1;   ///< learning rate (SPEC §3)
+  double alpha = 0.1;   ///< learning rate (thesis §2.2, §3.3)
   double gamma = 0.7;   ///< discount
   double lambda = 0.5;  ///< trace decay (λ algorithms only)
   TraceKind traces = TraceKind::Accumulating;

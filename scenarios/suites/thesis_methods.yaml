@@ -1,4 +1,4 @@
-# Every algorithm of the thesis, measured side by side by gnplab compare-methods (SPEC §7's
+# Every algorithm of the thesis, measured side by side by gnplab compare-methods (thesis Table 6.1's
 # table, with numbers): each method's own scenario trains (or evolves) it, and the held-out
 # suite measures it. Keys name the chart's columns, labels the table's rows.
 format: gnplab-methods

@@ -21,7 +21,7 @@ TEST(ChaseController, TurnsTowardsTheBall) {
 
 TEST(ChaseController, ReachesAStillBallFromTheThesisStart) {
   KinematicWorld world(Field{}, KinematicConfig{});
-  StartState start;  // SPEC §3.4: (110, 90) facing Wall 1, ball at (25, 90) on the left
+  StartState start;  // thesis §3.3.3: (110, 90) facing Wall 1, ball at (25, 90) on the left
   world.reset(start);
   ChaseController chase(ChaseConfig{});
   long reached = -1;

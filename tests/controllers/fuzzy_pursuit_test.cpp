@@ -1,4 +1,4 @@
-// Behaviour test of Algorithm 1 (SPEC §2.1) on the shipped Figure 3.6 scenario: short,
+// Behaviour test of Algorithm 1 (thesis §3.2) on the shipped Figure 3.6 scenario: short,
 // seeded runs on both backends from several starts.
 #include <gtest/gtest.h>
 

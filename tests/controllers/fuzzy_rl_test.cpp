@@ -1,4 +1,4 @@
-// Algorithms 2a and 2b (SPEC §3.2–3.4): unit checks of how they act, and a short seeded
+// Algorithms 2a and 2b (thesis §3.3.1–3.4): unit checks of how they act, and a short seeded
 // behaviour test that Fuzzy-RL learns ball pursuit.
 #include "controllers/fuzzy_rl_controller.hpp"
 
@@ -237,7 +237,7 @@ double meanOver(const std::vector<SpanMetrics>& windows, std::size_t from, std::
 }  // namespace
 
 TEST(FuzzyRlWalls, LearningLowersTheCloseToWallCountAndTheAngleFromBall) {
-  // The unrestricted run (SPEC §5, Figures 4.6 and 4.8): the first 20 episodes of 500 steps
+  // The unrestricted run (thesis chapter 4, Figures 4.6 and 4.8): the first 20 episodes of 500 steps
   // against the last 20 of 300, over three seeds.
   const std::size_t close = metricIndex("wall_close_steps");
   double closeFirst = 0, closeLast = 0, angleFirst = 0, angleLast = 0;

@@ -1,4 +1,4 @@
-// Chapter 5 (SPEC §6): the fitness of Pseudo code 13, hill climbing (Pseudo code 14) and the
+// Chapter 5 (thesis chapter 5): the fitness of Pseudo code 13, hill climbing (Pseudo code 14) and the
 // evolution around them, on the shipped ch5 scenario's node set.
 #include "evolution/hill_climbing.hpp"
 

@@ -1,4 +1,4 @@
-// The contact model tells the truth (issue 8): checked independently of the worlds' own
+// The contact model tells the truth: checked independently of the worlds' own
 // geometry, every step, over many seeded random runs and the known hard cases, on both
 // backends: the ball never overlaps the robot square by more than 0.05 cm, and neither body
 // leaves the pitch. Plus: a blocked robot reports the distance it travelled, a saturated motor

@@ -1,4 +1,4 @@
-// "The inner loop is sacred" (DESIGN.md): an evaluation step — sense, act, step the world,
+// "The inner loop allocates nothing": an evaluation step — sense, act, step the world,
 // reward, learn, record — allocates nothing. Global operator new is replaced in this test
 // binary to count the allocations made on this thread while counting is switched on.
 // (Box2D takes its memory through its own pooled allocator, not operator new, so this

@@ -17,7 +17,7 @@ WorldState stateAt(double x, double y, double heading, double bx, double by) {
 }  // namespace
 
 TEST(Sensors, ThesisStartBallOnTheLeftIsMinus90) {
-  // SPEC §3.4: robot at the centre facing Wall 1, ball at (25, 90).
+  // thesis §3.3.3: robot at the centre facing Wall 1, ball at (25, 90).
   const Observation o = observe(stateAt(110, 90, 90, 25, 90), Field{});
   EXPECT_DOUBLE_EQ(o.ballAngleDeg, -90.0);
   EXPECT_DOUBLE_EQ(o.ballDistanceCm, 85.0);

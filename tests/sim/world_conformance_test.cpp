@@ -1,4 +1,4 @@
-// Conformance tests that every World backend passes (issue 2): straight lines, spinning in
+// Conformance tests that every World backend passes: straight lines, spinning in
 // place, circles of the predicted radius, containment under extreme commands, rejected NaN,
 // a ball that slows and stops, kicks, collisions and determinism.
 #include <gtest/gtest.h>
@@ -209,7 +209,7 @@ TEST_P(WorldConformance, APushedBallSlowsDownAndStops) {
   }
   EXPECT_LT(world->state().ball.velocity.norm(), 1e-3);
   const double rolled = world->state().ball.position.x() - 60.0;
-  EXPECT_GT(rolled, 20.0);  // SPEC §1.3: a kicked ball rolls a plausible 20–60 cm
+  EXPECT_GT(rolled, 20.0);  // the thesis's simulator, Appendix A: a kicked ball rolls a plausible 20–60 cm
   EXPECT_LT(rolled, 60.0);
   EXPECT_NEAR(world->state().ball.position.y(), 120.0, 0.1);
 }

@@ -1,4 +1,4 @@
-// What a careless or hostile user does (issue 9): malformed files, inputs that are not files,
+// What a careless or hostile user does: malformed files, inputs that are not files,
 // outputs that must survive failed, concurrent and killed runs, and learning that diverges.
 #include <gtest/gtest.h>
 

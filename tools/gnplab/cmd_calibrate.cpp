@@ -60,7 +60,7 @@ int calibrate(const CalibrateOptions& o) {
   }
 
   std::string md = "# Calibration: the kinematic model against Box2D, open loop\n\n";
-  md += "Fixed wheel commands on " + source + ". *gap* is |Box2D − kinematic| / |kinematic|; *ideal* is SPEC §1's model.\n\n";
+  md += "Fixed wheel commands on " + source + ". *gap* is |Box2D − kinematic| / |kinematic|; *ideal* is thesis §3.1's model.\n\n";
   md += "| case | quantity | ideal | kinematic | Box2D | gap | tolerance | robot RMS (cm) | agrees |\n|---|---|---|---|---|---|---|---|---|\n";
   std::string csv = "case,quantity,ideal,kinematic,box2d,gap,tolerance,robot_rms_cm,robot_max_cm,ball_rms_cm,within_tolerance\n";
   bool all = true;

@@ -1,7 +1,7 @@
 #pragma once
 /// `gnplab run` of a scenario with `evolution`: evolve the GNP controller's individuals on the
 /// training environments, re-test the fittest on the held-out test environments, choose by that
-/// measurement (never by fitness alone: SPEC §4.1, Table 3.5), and run the chosen one.
+/// measurement (never by fitness alone: thesis §2.4, §3.4, Table 3.5), and run the chosen one.
 #include <filesystem>
 #include <functional>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-/// Fuzzy systems written in scenario YAML (SPEC §2): input variables with their terms,
+/// Fuzzy systems written in scenario YAML (thesis §2.1, §3.2): input variables with their terms,
 /// singleton outputs, and a rule table (a fuzzy associative memory) and/or text rules.
 #include <string>
 

@@ -23,7 +23,7 @@ JudgmentFunction readJudgment(const ConfigNode& n) {
   n.require("name");
   j.name = n.text("name", "");
   if (n.has("near_wall_cm")) {
-    // SPEC §6's wall judgment: which wall the robot is close to, from its coordinates.
+    // thesis chapter 5's wall judgment: which wall the robot is close to, from its coordinates.
     for (const char* key : {"input", "thresholds", "fuzzy"}) {
       if (n.has(key)) n.fail(key, "a wall judgment (near_wall_cm) takes no other input or regions");
     }

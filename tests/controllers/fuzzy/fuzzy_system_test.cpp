@@ -21,7 +21,7 @@ LinguisticVariable angle() {
 }  // namespace
 
 TEST(FuzzySystem, WorkedExampleOfTheThesisGivesExactly7Point5) {
-  // SPEC §2 (thesis §2.1.2, Fig. 2.2): distance 25 → NEAR 0, MEDIUM 0.5, FAR 0.5;
+  // thesis §2.1.2, Fig. 2.2: distance 25 → NEAR 0, MEDIUM 0.5, FAR 0.5;
   // rules NEAR→1, MEDIUM→5, FAR→10: (0·1 + 0.5·5 + 0.5·10) / (0 + 0.5 + 0.5) = 7.5.
   const SingletonOutput out{"speed", {{"one", 1}, {"five", 5}, {"ten", 10}}, 0.0};
   const FuzzySystem s("example", {distance()}, out, rulesFromTable({distance()}, std::vector<int>{0, 1, 2}));
