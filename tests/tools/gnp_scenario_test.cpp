@@ -140,6 +140,19 @@ TEST(ChapterFiveScenarios, TheNodeLogCountsNearAWallWithinItsOwnDistance) {
 
 class GnpCli : public test::Cli {};
 
+// Into a log (stderr not a terminal) an evolution prints a progress line per 10 % of its
+// generations (or per 10 s), not one per generation: 11 lines for 200 generations.
+TEST_F(GnpCli, AnEvolutionLogsProgressPerTenthNotPerGeneration) {
+  const fs::path scenario = write("gnp.yaml", withGenerations("sec3_4_gnp.yaml", 200));
+  const test::Result r = runGnplab("run " + scenario.string() + " --out " + (dir / "o").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::size_t lines = 0;
+  for (std::size_t at = 0; (at = r.output.find("gnplab: generation ", at)) != std::string::npos; ++at) ++lines;
+  EXPECT_GE(lines, 11u) << r.output;
+  EXPECT_LE(lines, 25u) << r.output;  // a slow machine may add one per 10 s
+  EXPECT_NE(r.output.find("gnplab: generation 200/200"), std::string::npos) << r.output;
+}
+
 TEST_F(GnpCli, AnEvolutionRunWritesItsNumbersPicturesAndIndividual) {
   const fs::path scenario = write("gnp.yaml", withGenerations("sec3_4_gnp_rl.yaml", 5));
   const fs::path out = dir / "o";

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -82,6 +83,18 @@ int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& r
     for (const evolution::GenerationStats& g : resumeFrom->generations) log.append(generationCsvLine(g));
   }
   const bool terminal = !quiet && ::isatty(2);
+  // Into a log (not a terminal) a line per 10 % of the generations or per 10 s, whichever comes
+  // first, and the last: a log of the main job had 200 progress lines.
+  int loggedTenth = -1;
+  auto loggedAt = std::chrono::steady_clock::now();
+  const auto logDue = [&](int generation) {
+    const int tenth = generation * 10 / generations;
+    const auto now = std::chrono::steady_clock::now();
+    if (tenth == loggedTenth && now - loggedAt < std::chrono::seconds(10) && generation != generations) return false;
+    loggedTenth = tenth;
+    loggedAt = now;
+    return true;
+  };
   double elapsed = resumeFrom ? resumeFrom->wallTimeS : 0.0;
   EvolutionControl control;
   control.resumeFrom = resumeFrom;
@@ -95,6 +108,7 @@ int evolve(const Scenario& scenario, OutputFolder& folder, const RunRecording& r
         log.append(generationCsvLine(g));
         elapsed += g.wallTimeS;
         if (quiet) return;
+        if (g.skipped == 0 && !terminal && !logDue(g.generation)) return;
         const double rate = elapsed > 0 ? g.generation / elapsed : 0.0;
         std::fprintf(stderr, "%sgnplab: generation %d/%d  best %.2f  mean %.2f  (%.1f gen/s, ETA %.0f s)%s", terminal ? "\r" : "",
                      g.generation, generations, g.best, g.mean, rate, rate > 0 ? (generations - g.generation) / rate : 0.0,
