@@ -246,7 +246,8 @@ int run(const RunOptions& o) {
   std::optional<Checkpoint> checkpoint;
   const std::filesystem::path out = o.out.empty() ? o.resume : o.out;
   const std::string checkpointPath = o.resume.empty() ? std::string() : checkpointPathFor(o.resume).string();
-  if (out.empty()) throw UsageError(o.scenario.empty() ? "name a scenario file, or --resume DIR to go on with an interrupted run" : "--out DIR is required");
+  if (o.resume.empty() && o.scenario.empty()) throw UsageError("name a scenario file, or --resume DIR to go on with an interrupted run");
+  if (out.empty()) throw UsageError("--out DIR is required");
   // One run at a time into DIR: a second run waits, so it never removes or resumes the first
   // one's checkpoint while that one writes it. A resume takes DIR before it reads the checkpoint;
   // a new run once its scenario has been read (nothing is written for a scenario refused).
@@ -269,10 +270,6 @@ int run(const RunOptions& o) {
     if (!o.out.empty() && checkpointPathFor(o.out).string() != checkpointPath) {
       throw UsageError("--out must be the folder being resumed (" + o.resume.string() + ") or left out");
     }
-  } else if (o.scenario.empty()) {
-    throw UsageError("name a scenario file, or --resume DIR to go on with an interrupted run");
-  } else if (o.out.empty()) {
-    throw UsageError("--out DIR is required");
   }
   if (!o.scenario.empty()) checkOutputPath(out, {o.scenario});
   const Scenario scenario = checkpoint ? resumedScenario(o, *checkpoint, checkpointPath, overrides)
