@@ -206,29 +206,21 @@ int train(const Scenario& scenario, OutputFolder& folder, const RunRecording& re
   return status;
 }
 
-/// The scenario of `gnplab run --resume DIR`: the checkpoint's, checked against SCENARIO when
-/// that is given too.
-Scenario resumedScenario(const RunOptions& o, const Checkpoint& c, const std::string& checkpointPath, const ScenarioOverrides& overrides) {
+/// The scenario of `gnplab run --resume DIR`: the checkpoint's `s` (as readCheckpoint read and
+/// checked it), checked against SCENARIO when that is given too.
+Scenario resumedScenario(const RunOptions& o, const Checkpoint& c, Scenario s, const std::string& checkpointPath,
+                         const ScenarioOverrides& overrides) {
   if (overrides.seed || overrides.backend || overrides.steps) {
     throw UsageError("--seed, --backend and --steps cannot change a run being resumed (" + checkpointPath + ")");
   }
-  ScenarioOverrides threadsOnly;
-  threadsOnly.threads = overrides.threads;
-  Scenario s = parseScenario(c.scenarioYaml, checkpointPath + " (scenario)", threadsOnly);
+  if (overrides.threads && s.evolution) s.evolution->threads = *overrides.threads;  // as loadScenario applies it
   if (!o.scenario.empty()) {
-    // Compared as resolved under one name and one thread count (neither changes a result).
-    ScenarioOverrides same;
-    same.threads = 1;
+    // Compared as resolved under one name (the name does not change a result).
     const Scenario given = loadScenario(o.scenario, {});
-    if (parseScenario(given.resolvedYaml, o.scenario, same).resolvedYaml != parseScenario(c.scenarioYaml, o.scenario, same).resolvedYaml) {
+    if (parseScenario(given.resolvedYaml, o.scenario).resolvedYaml != parseScenario(c.scenarioYaml, o.scenario).resolvedYaml) {
       throw ConfigError(o.scenario + ": error: this is not the scenario the run in " + o.resume.string() +
                         " was started with (" + c.scenarioSource + " as it was then); resume without naming a scenario, "
                         "or start a new run into another folder");
-    }
-  }
-  for (const InputFile& f : c.inputs) {  // read again here: changed since the checkpoint was checked?
-    if (std::find(s.inputs.begin(), s.inputs.end(), f) == s.inputs.end()) {
-      throw ConfigError(checkpointPath + ": error: " + f.path + ", read by the run, changed while the resume started; try again");
     }
   }
   s.sourcePath = c.scenarioSource;
@@ -244,6 +236,7 @@ int run(const RunOptions& o) {
   if (o.backend) overrides.backend = parseBackend(*o.backend);
   // Nothing is written before the scenario (or the checkpoint) has been read and checked.
   std::optional<Checkpoint> checkpoint;
+  Scenario checkpointScenario;  // the checkpoint's own, as it was read and checked
   const std::filesystem::path out = o.out.empty() ? o.resume : o.out;
   const std::string checkpointPath = o.resume.empty() ? std::string() : checkpointPathFor(o.resume).string();
   if (o.resume.empty() && o.scenario.empty()) throw UsageError("name a scenario file, or --resume DIR to go on with an interrupted run");
@@ -266,13 +259,13 @@ int run(const RunOptions& o) {
       throw ConfigError(checkpointPath + ": error: no checkpoint to resume from (a run into " + o.resume.string() +
                         " that was interrupted leaves one; a completed run removes it)");
     }
-    checkpoint = readCheckpoint(checkpointPath);
+    checkpoint = readCheckpoint(checkpointPath, &checkpointScenario);
     if (!o.out.empty() && checkpointPathFor(o.out).string() != checkpointPath) {
       throw UsageError("--out must be the folder being resumed (" + o.resume.string() + ") or left out");
     }
   }
   if (!o.scenario.empty()) checkOutputPath(out, {o.scenario});
-  const Scenario scenario = checkpoint ? resumedScenario(o, *checkpoint, checkpointPath, overrides)
+  const Scenario scenario = checkpoint ? resumedScenario(o, *checkpoint, std::move(checkpointScenario), checkpointPath, overrides)
                                        : loadScenario(o.scenario, overrides);
   if (!lock) takeFolder();
   if (!o.quiet) {

@@ -486,7 +486,7 @@ std::string checkpointYaml(const Checkpoint& c, std::span<const std::string> epi
   return (head ? *head : checkpointHeadYaml(c)) + rest + (c.training ? trainingYaml(*c.training, episodeLines) : populationYaml(c));
 }
 
-Checkpoint readCheckpoint(const std::string& path) {
+Checkpoint readCheckpoint(const std::string& path, Scenario* scenarioRead) {
   const ConfigNode root = ConfigNode::loadFile(path);
   requireFileFormat(root, "gnplab-checkpoint", kCheckpointFormatVersion, "checkpoint");
   (void)root.text("gnplab", "");
@@ -496,7 +496,7 @@ Checkpoint readCheckpoint(const std::string& path) {
   c.scenarioYaml = root.text("scenario", "");
   // Everything below is checked against the run's own scenario, so that what does not fit it is
   // refused here, located, rather than deep inside the resumed run.
-  const Scenario scenario = parseScenario(c.scenarioYaml, path + " (scenario)");
+  Scenario scenario = parseScenario(c.scenarioYaml, path + " (scenario)");
   c.inputs = readInputs(root, scenario);
   const std::string kind = root.text("kind", "evolution");
   if (kind != "evolution" && kind != "training") root.fail("kind", "expected evolution or training");
@@ -508,6 +508,7 @@ Checkpoint readCheckpoint(const std::string& path) {
     c.wallTimeS = root.number("wall_time_s", 0.0, 0.0, 1e12);
     c.training = readTraining(root, scenario);
     root.finish();
+    if (scenarioRead) *scenarioRead = std::move(scenario);
     return c;
   }
   const EvolutionSettings& evolution = *scenario.evolution;
@@ -594,6 +595,7 @@ Checkpoint readCheckpoint(const std::string& path) {
     c.state.population.push_back(std::move(ind));
   }
   root.finish();
+  if (scenarioRead) *scenarioRead = std::move(scenario);
   return c;
 }
 

@@ -23,6 +23,8 @@
 
 namespace gnplab {
 
+struct Scenario;
+
 inline constexpr int kCheckpointFormatVersion = 1;
 
 /// Where a training run (a scenario without `evolution`) stands after some training episodes.
@@ -72,9 +74,11 @@ std::string checkpointYaml(const Checkpoint& checkpoint, std::span<const std::st
 std::string checkpointHeadYaml(const Checkpoint& checkpoint);
 /// One training episode's entry in the checkpoint (a line), with the file of its picture trace.
 std::string trainingEpisodeYaml(const EpisodeResult& episode, const std::string& pictureTrace);
-/// Read a checkpoint; throws ConfigError (file:line:column, key) when the file is not one. Its
-/// individuals are checked against the scenario's node list when the run restores them.
-Checkpoint readCheckpoint(const std::string& path);
+/// Read a checkpoint; throws ConfigError (file:line:column, key) when the file is not one, or
+/// does not fit its own scenario (its node list, population, environments, learned table, and
+/// the files it read, by digest). `scenario`, when given, is set to that scenario as it was read
+/// for the checks: a resumed run goes on with it, so its files are read (and checked) once.
+Checkpoint readCheckpoint(const std::string& path, Scenario* scenario = nullptr);
 /// Where a run into output folder DIR keeps its checkpoint: DIR.checkpoint.yaml beside DIR
 /// (never inside: DIR is replaced as a whole only when the run ends).
 std::filesystem::path checkpointPathFor(const std::filesystem::path& outDir);
