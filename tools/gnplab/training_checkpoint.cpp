@@ -137,26 +137,21 @@ bool isGnplabCheckpoint(const fs::path& path) { return startsWith(path, "format:
 
 void removeCheckpoint(const fs::path& target, bool ownRun) {
   const fs::path checkpoint = checkpointPathFor(target), files = checkpointFilesFor(target), generations = checkpointGenerationsFor(target);
-  std::error_code ec;
-  if (ownRun) {  // this run's own checkpoint, written under its lock
-    fs::remove(checkpoint, ec);
-    fs::remove(generations, ec);
-    fs::remove_all(files, ec);
-    return;
-  }
-  const bool hasCheckpoint = fs::exists(fs::symlink_status(checkpoint, ec));
-  const bool hasFiles = fs::exists(fs::symlink_status(files, ec));
-  if (hasCheckpoint && !isGnplabCheckpoint(checkpoint)) {
-    throw OutputRefused(checkpoint.string() + ": error: is not a checkpoint gnplab wrote, so gnplab leaves it; a run into " +
-                        target.string() + " keeps its checkpoint there: move the file away, or choose another --out");
-  }
-  if (hasFiles && !(fs::is_directory(fs::symlink_status(files, ec)) && fs::is_regular_file(fs::symlink_status(files / kCheckpointFilesMarker, ec)))) {
-    throw OutputRefused(files.string() + ": error: is not a checkpoint's files folder gnplab wrote (it has no " +
-                        std::string(kCheckpointFilesMarker) + "), so gnplab leaves it; move it away, or choose another --out");
-  }
-  if (fs::exists(fs::symlink_status(generations, ec)) && !startsWith(generations, kGenerationsFileHeader)) {
-    throw OutputRefused(generations.string() + ": error: is not a checkpoint's generations file gnplab wrote, so gnplab leaves it; "
-                        "move it away, or choose another --out");
+  if (!ownRun) {  // the checkpoint of the run that ends now (written under its lock) needs no proof
+    std::error_code ec;
+    const auto exists = [&](const fs::path& p) { return fs::exists(fs::symlink_status(p, ec)); };
+    if (exists(checkpoint) && !isGnplabCheckpoint(checkpoint)) {
+      throw OutputRefused(checkpoint.string() + ": error: is not a checkpoint gnplab wrote, so gnplab leaves it; a run into " +
+                          target.string() + " keeps its checkpoint there: move the file away, or choose another --out");
+    }
+    if (exists(files) && !(fs::is_directory(fs::symlink_status(files, ec)) && fs::is_regular_file(fs::symlink_status(files / kCheckpointFilesMarker, ec)))) {
+      throw OutputRefused(files.string() + ": error: is not a checkpoint's files folder gnplab wrote (it has no " +
+                          std::string(kCheckpointFilesMarker) + "), so gnplab leaves it; move it away, or choose another --out");
+    }
+    if (exists(generations) && !startsWith(generations, kGenerationsFileHeader)) {
+      throw OutputRefused(generations.string() + ": error: is not a checkpoint's generations file gnplab wrote, so gnplab leaves "
+                          "it; move it away, or choose another --out");
+    }
   }
   std::error_code ignored;
   fs::remove(checkpoint, ignored);
