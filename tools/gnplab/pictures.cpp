@@ -64,10 +64,7 @@ Image episodesImage(OffscreenContext& context, const Scenario& scenario, const R
     layers.push_back({&traced[i]->trace, result.episodes.size() == 1 ? scenario.name : traced[i]->environment});
   }
   TraceImageConfig options = scenario.render.trace;
-  options.caption = traceCaption(scenario, steps) + (test ? " | held-out tests" : "");
-  if (layers.size() < episodes.size()) {
-    options.caption += " | " + std::to_string(layers.size()) + " of " + std::to_string(episodes.size()) + " episodes drawn";
-  }
+  options.caption = traceCaption(scenario, steps, layers.size(), episodes.size(), test);
   return renderTraceImage(context, scenario.world.field, layers, options);
 }
 

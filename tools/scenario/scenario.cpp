@@ -363,8 +363,7 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
     // The image as the run draws it, its caption included (it can take a line of its own).
     TraceImageConfig image = s.render.trace;
     const std::size_t layers = shownLayers(s.task.environments.size()).size();
-    image.caption = traceCaption(s, totalSteps(s.task));
-    if (layers < s.task.environments.size()) image.caption += " | " + std::to_string(layers) + " of " + std::to_string(s.task.environments.size()) + " episodes drawn";
+    image.caption = traceCaption(s, totalSteps(s.task), layers, s.task.environments.size());
     const TraceImageLayout layout(s.world.field, image, static_cast<int>(layers));
     if (const std::string cost = imageCost(layout.width(), layout.height()); !cost.empty() && std::max(layout.width(), layout.height()) <= OffscreenContext::kMaxSide) {
       s.warnings.push_back(root.map("render").location("px_per_cm") + ": warning: render: trace.png " + cost);
@@ -393,9 +392,12 @@ Scenario parseScenario(const std::string& text, const std::string& displayName, 
   return readScenario(ConfigNode::loadString(text, displayName), displayName, overrides, registry);
 }
 
-std::string traceCaption(const Scenario& scenario, long steps) {
-  return scenario.name + " | " + std::string(backendName(scenario.world.backend)) + " | " + scenario.controller.type + " | seed " +
-         std::to_string(scenario.seed) + " | " + std::to_string(steps) + " steps";
+std::string traceCaption(const Scenario& scenario, long steps, std::size_t drawn, std::size_t episodes, bool test) {
+  std::string caption = scenario.name + " | " + std::string(backendName(scenario.world.backend)) + " | " + scenario.controller.type +
+                        " | seed " + std::to_string(scenario.seed) + " | " + std::to_string(steps) + " steps";
+  if (test) caption += " | held-out tests";
+  if (drawn < episodes) caption += " | " + std::to_string(drawn) + " of " + std::to_string(episodes) + " episodes drawn";
+  return caption;
 }
 
 long totalSteps(const TaskConfig& task) {

@@ -104,8 +104,10 @@ Scenario loadScenario(const std::string& path, const ScenarioOverrides& override
 Scenario parseScenario(const std::string& text, const std::string& displayName, const ScenarioOverrides& overrides = {},
                        const ControllerRegistry& registry = builtinControllers());
 
-/// The caption of a trace picture of `steps` steps: "name | backend | controller | seed S | N steps".
-std::string traceCaption(const Scenario& scenario, long steps);
+/// The caption of a trace picture of `steps` steps that draws `drawn` of its `episodes`: "name |
+/// backend | controller | seed S | N steps", then " | held-out tests" for the tests and " | D of
+/// E episodes drawn" when it draws fewer than all (the run's pictures and validate's size check).
+std::string traceCaption(const Scenario& scenario, long steps, std::size_t drawn, std::size_t episodes, bool test = false);
 
 /// The total number of steps of the task's environments.
 long totalSteps(const TaskConfig& task);
