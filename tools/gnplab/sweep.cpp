@@ -123,7 +123,7 @@ SweepResult runSweep(const SweepConfig& options) {
           run = runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}, .stopRequested = options.stopRequested, .stopEndsRun = true},
                                onGeneration, suite ? &*suite : nullptr);
         } catch (const RunStopped&) {
-          return;  // stopped in its tests: the sweep ends below
+          return;  // stopped (in its evolution, episodes or tests): the sweep ends below
         }
         const RunResult& r = run.source;
         if (transfer) out.transferTest = run.transferred.meanTotal(true);
