@@ -41,7 +41,7 @@ add_executable(gnplab_tests
   tools/transfer_test.cpp
   tools/yaml_limits_test.cpp
 )
-target_link_libraries(gnplab_tests PRIVATE gnplab_cli GTest::gtest_main PkgConfig::FUZZYLITE gnplab_warnings)
+target_link_libraries(gnplab_tests PRIVATE gnplab_experiment GTest::gtest_main PkgConfig::FUZZYLITE gnplab_warnings)
 target_compile_definitions(gnplab_tests PRIVATE GNPLAB_EXE="$<TARGET_FILE:gnplab>" GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gnplab_tests gnplab)
 # Sanitizer builds carry their own LeakSanitizer suppressions (render/offscreen_context.cpp).
@@ -52,14 +52,14 @@ gtest_discover_tests(gnplab_tests DISCOVERY_TIMEOUT 60)
 # operator new themselves: there the test is not built.
 if(NOT GNPLAB_SANITIZE)
   add_executable(gnplab_alloc_tests sim/inner_loop_alloc_test.cpp)
-  target_link_libraries(gnplab_alloc_tests PRIVATE gnplab_cli GTest::gtest_main gnplab_warnings)
+  target_link_libraries(gnplab_alloc_tests PRIVATE gnplab_experiment GTest::gtest_main gnplab_warnings)
   target_compile_definitions(gnplab_alloc_tests PRIVATE GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(gnplab_alloc_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 if(GNPLAB_BUILD_BENCHMARKS)
   add_executable(gnplab_bench bench/gnplab_bench.cpp)
-  target_link_libraries(gnplab_bench PRIVATE gnplab_cli benchmark::benchmark PkgConfig::FUZZYLITE gnplab_warnings)
+  target_link_libraries(gnplab_bench PRIVATE gnplab_experiment benchmark::benchmark PkgConfig::FUZZYLITE gnplab_warnings)
   target_compile_definitions(gnplab_bench PRIVATE GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -18,18 +18,30 @@ target_link_libraries(gnplab_scenario PUBLIC gnplab_evolution gnplab_render gnpl
                                       PRIVATE yaml-cpp gnplab_warnings)
 target_compile_definitions(gnplab_scenario PUBLIC GNPLAB_VERSION="${PROJECT_VERSION}")
 
-# tools/gnplab: the gnplab command (CLI11), one file per command, and what the commands share.
-add_library(gnplab_cli
-  gnplab/compare.cpp
-  gnplab/methods.cpp
-  gnplab/evolution_run.cpp
-  gnplab/pictures.cpp
-  gnplab/run_scenario.cpp
-  gnplab/training_checkpoint.cpp
-  gnplab/sweep.cpp
+# tools/experiment: the experiments themselves, usable without the CLI: runs, evolutions with
+# choice by measurement, runs into a folder with checkpoints and resume, sweeps, transfer,
+# compare, calibrate, methods and the bench loops, and the writers of their reports.
+add_library(gnplab_experiment
+  experiment/bench.cpp
+  experiment/calibration_run.cpp
+  experiment/compare.cpp
+  experiment/evolution_run.cpp
+  experiment/methods.cpp
+  experiment/report/calibration_report.cpp
+  experiment/report/compare_report.cpp
+  experiment/report/evolution_report.cpp
+  experiment/report/methods_report.cpp
+  experiment/report/pictures.cpp
+  experiment/report/run_report.cpp
+  experiment/report/sweep_report.cpp
+  experiment/run.cpp
+  experiment/run_folder.cpp
+  experiment/sweep.cpp
+  experiment/training_checkpoint.cpp
 )
-target_link_libraries(gnplab_cli PUBLIC gnplab_scenario nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX PRIVATE gnplab_warnings)
+target_link_libraries(gnplab_experiment PUBLIC gnplab_scenario PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX gnplab_warnings)
 
+# tools/gnplab: the gnplab command (CLI11): option parsing, the progress it prints, exit codes.
 add_executable(gnplab
   gnplab/main.cpp
   gnplab/cmd_bench.cpp
@@ -43,6 +55,6 @@ add_executable(gnplab
   gnplab/cmd_validate.cpp
   gnplab/stop_signals.cpp
 )
-target_link_libraries(gnplab PRIVATE gnplab_cli CLI11::CLI11 gnplab_warnings)
+target_link_libraries(gnplab PRIVATE gnplab_experiment CLI11::CLI11 nlohmann_json::nlohmann_json gnplab_warnings)
 # Where commands with a shipped default scenario (bench) find it when no installed copy is beside the executable.
 target_compile_definitions(gnplab PRIVATE GNPLAB_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

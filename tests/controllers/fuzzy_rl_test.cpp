@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "sim/episode.hpp"
-#include "tools/gnplab/run_scenario.hpp"
+#include "tools/experiment/run.hpp"
 #include "tests/support/scenario_support.hpp"
 
 namespace gnplab {

@@ -17,8 +17,8 @@
 #include "tests/support/cli_support.hpp"
 #include "render/trace_image.hpp"
 #include "tests/support/scenario_support.hpp"
-#include "tools/gnplab/evolution_run.hpp"
-#include "tools/gnplab/training_checkpoint.hpp"
+#include "tools/experiment/evolution_run.hpp"
+#include "tools/experiment/training_checkpoint.hpp"
 #include "tools/scenario/checkpoint_file.hpp"
 #include "tools/scenario/config_node.hpp"
 

@@ -1,5 +1,5 @@
 // gnplab compare: the same episodes on both backends, closed and open loop.
-#include "tools/gnplab/compare.hpp"
+#include "tools/experiment/compare.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,8 @@
 #include <sstream>
 
 #include "tests/support/cli_support.hpp"
-#include "tools/gnplab/evolution_run.hpp"
+#include "tools/experiment/report/evolution_report.hpp"
+#include "tools/experiment/evolution_run.hpp"
 #include "tools/scenario/gnp_individual_file.hpp"
 
 namespace gnplab {

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "tools/gnplab/evolution_run.hpp"
+#include "tools/experiment/evolution_run.hpp"
 #include "tests/support/cli_support.hpp"
 
 namespace gnplab {

@@ -7,8 +7,9 @@
 
 #include "sim/episode.hpp"
 #include "tools/scenario/config_node.hpp"
-#include "tools/gnplab/run_scenario.hpp"
-#include "tools/gnplab/sweep.hpp"
+#include "tools/experiment/run.hpp"
+#include "tools/experiment/sweep.hpp"
+#include "tools/experiment/report/run_report.hpp"
 #include "tests/support/scenario_support.hpp"
 
 namespace fs = std::filesystem;
@@ -139,11 +140,9 @@ TEST(QTableFile, AMultiInputTableRoundTripsAndNamesItsInputs) {
 
 TEST(Sweep, ResultsDoNotDependOnTheThreadCount) {
   SweepConfig options;
-  options.scenarioPaths = {kScenario};
+  options.scenarios = loadSweepScenarios({kScenario}, 1100);  // past the scenario's late_from_step (1001)
   options.backends = {Backend::Kinematic, Backend::Box2D};
   options.seeds = 4;
-  options.steps = 1100;  // past the scenario's late_from_step (1001)
-  options.quiet = true;
   options.threads = 1;
   const SweepResult one = runSweep(options);
   options.threads = 2;
@@ -162,7 +161,7 @@ TEST(Sweep, ResultsDoNotDependOnTheThreadCount) {
     }
   }
   ASSERT_EQ(one.groups.size(), 2u);
-  EXPECT_EQ(one.groups[0].runs.size(), 4u);
+  EXPECT_EQ(one.groups[0].runCount, 4u);
   EXPECT_NE(one.runs[0].total[0], one.runs[1].total[0]) << "seeds differ";
   const MeanSd m = meanSd({1.0, 2.0, 3.0, 4.0});
   EXPECT_DOUBLE_EQ(m.mean, 2.5);

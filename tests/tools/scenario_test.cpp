@@ -5,7 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "tools/gnplab/run_scenario.hpp"
+#include "tools/experiment/report/run_report.hpp"
+#include "tools/experiment/run.hpp"
 
 #include "controllers/chase_controller.hpp"
 #include "controllers/constant_controller.hpp"

@@ -3,9 +3,11 @@
 
 #include <filesystem>
 
-#include "tools/gnplab/evolution_run.hpp"
-#include "tools/gnplab/methods.hpp"
-#include "tools/gnplab/sweep.hpp"
+#include "tools/experiment/evolution_run.hpp"
+#include "tools/experiment/methods.hpp"
+#include "tools/experiment/sweep.hpp"
+#include "tools/experiment/report/evolution_report.hpp"
+#include "tools/experiment/report/sweep_report.hpp"
 #include "tools/scenario/config_node.hpp"
 #include "tests/support/cli_support.hpp"
 #include "tests/support/scenario_support.hpp"
@@ -33,10 +35,9 @@ task:
     - {name: b, robot: {x: 170, y: 40, heading_deg: 180}, ball: {x: 30, y: 20}, steps: 200}
 )");
   SweepConfig options;
-  options.scenarioPaths = {path};
+  options.scenarios = loadSweepScenarios({path});
   options.backends = {Backend::Kinematic, Backend::Box2D};
   options.seeds = 2;
-  options.quiet = true;
   options.transfer = true;
   const SweepResult r = runSweep(options);
   ASSERT_EQ(r.runs.size(), 4u);
@@ -62,10 +63,8 @@ TEST_F(Transfer, ASweepEvolvesAScenarioThatEvolvesAsGnplabRunDoes) {
   text.replace(at, text.find('\n', at) - at, key + "3");
   const std::string path = write("gnp.yaml", text);
   SweepConfig options;
-  options.scenarioPaths = {path};
+  options.scenarios = loadSweepScenarios({path}, 150);
   options.seeds = 1;
-  options.steps = 150;
-  options.quiet = true;
   const SweepResult r = runSweep(options);
   ScenarioOverrides shorter;
   shorter.steps = 150;
@@ -94,26 +93,25 @@ TEST_F(Transfer, ASweepEvolvesAScenarioThatEvolvesAsGnplabRunDoes) {
 
 TEST_F(Transfer, ASuiteMustHaveTestsAndThePitchOfEveryScenario) {
   SweepConfig options;
-  options.scenarioPaths = {kScenarios + "chase_baseline.yaml"};
-  options.quiet = true;
-  options.testsFrom = kScenarios + "fig3_6_fuzzy_pursuit.yaml";
+  options.scenarios = loadSweepScenarios({kScenarios + "chase_baseline.yaml"});
+  options.testsFrom = loadScenario(kScenarios + "fig3_6_fuzzy_pursuit.yaml");
   try {
     (void)runSweep(options);
     ADD_FAILURE() << "a suite without tests was accepted";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("fig3_6_fuzzy_pursuit.yaml: error: it has no test environments"), std::string::npos) << e.what();
   }
-  options.testsFrom = write("small.yaml", "version: 2\nfield: {width_cm: 120, height_cm: 100}\nstart: {robot: {x: 60, y: 50}, ball: {x: 20, y: 50}}\n"
-                                          "task:\n  random_test_environments: {count: 2}\n");
+  options.testsFrom = loadScenario(write("small.yaml", "version: 2\nfield: {width_cm: 120, height_cm: 100}\nstart: {robot: {x: 60, y: 50}, ball: {x: 20, y: 50}}\n"
+                                                       "task:\n  random_test_environments: {count: 2}\n"));
   try {
     (void)runSweep(options);
     ADD_FAILURE() << "a suite on another pitch was accepted";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("small.yaml: error: its pitch is not the pitch of"), std::string::npos) << e.what();
   }
-  options.testsFrom = kScenarios + "suites/held_out.yaml";
+  options.testsFrom = loadScenario(kScenarios + "suites/held_out.yaml", {.steps = 50});
+  options.scenarios = loadSweepScenarios({kScenarios + "chase_baseline.yaml"}, 50);
   options.seeds = 1;
-  options.steps = 50;
   const SweepResult r = runSweep(options);
   ASSERT_TRUE(r.runs.front().test.has_value());  // chase_baseline has no tests of its own
 }

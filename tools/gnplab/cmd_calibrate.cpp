@@ -3,17 +3,12 @@
 #include <iostream>
 #include <optional>
 
-#include "render/contact_sheet.hpp"
-#include "render/offscreen_context.hpp"
-#include "render/trace_image.hpp"
-#include "sim/calibration.hpp"
-#include "sim/csv.hpp"
+#include "tools/experiment/calibration_run.hpp"
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/stop_signals.hpp"
-#include "tools/gnplab/pictures.hpp"
-#include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/output_folder.hpp"
 #include "tools/scenario/scenario.hpp"
+#include "tools/experiment/report/calibration_report.hpp"
 
 namespace gnplab::cli {
 
@@ -24,12 +19,6 @@ struct CalibrateOptions {
   std::filesystem::path out;
   bool quiet = false;
 };
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
 
 int calibrate(const CalibrateOptions& o) {
   WorldConfig world;
@@ -44,104 +33,22 @@ int calibrate(const CalibrateOptions& o) {
   }
   StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
   OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
-  const std::vector<CalibrationCase> cases = calibrationCases(world.field);
-  const std::vector<Box2DVariant> variants = box2dVariants();
-  std::vector<CalibrationOutcome> outcomes;
-  std::vector<std::vector<double>> sensitivity(cases.size());  // [case][variant]: Box2D's value
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    StopSignals::throwIfRequested();
-    outcomes.push_back(runCalibrationCase(cases[i], world));
-    for (const Box2DVariant& v : variants) {
-      StopSignals::throwIfRequested();
-      WorldConfig changed = world;
-      v.apply(changed.box2d);
-      sensitivity[i].push_back(runCalibrationCase(cases[i], changed).box2dValue);
-    }
-  }
-
-  std::string md = "# Calibration: the kinematic model against Box2D, open loop\n\n";
-  md += "Fixed wheel commands on " + source + ". *gap* is |Box2D − kinematic| / |kinematic|; *ideal* is thesis §3.1's model.\n\n";
-  md += "| case | quantity | ideal | kinematic | Box2D | gap | tolerance | robot RMS (cm) | agrees |\n|---|---|---|---|---|---|---|---|---|\n";
-  std::string csv = "case,quantity,ideal,kinematic,box2d,gap,tolerance,robot_rms_cm,robot_max_cm,ball_rms_cm,within_tolerance\n";
-  bool all = true;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const CalibrationCase& c = cases[i];
-    const CalibrationOutcome& r = outcomes[i];
-    const bool ok = r.withinTolerance(c);
-    all = all && ok;
-    md += "| " + c.name + " | " + c.quantity + " | " + fmt(c.expected) + " | " + fmt(r.kinematicValue) + " | " + fmt(r.box2dValue) + " | " +
-          fmt(r.relativeGap()) + " | " + fmt(c.tolerance) + " | " + fmt(r.deviation.robotRmsCm) + " | " + (ok ? "yes" : "**no**") + " |\n";
-    csv += csvField(c.name) + ',' + csvField(c.quantity);
-    for (double x : {c.expected, r.kinematicValue, r.box2dValue, r.relativeGap(), c.tolerance, r.deviation.robotRmsCm, r.deviation.robotMaxCm,
-                     r.deviation.ballRmsCm}) {
-      appendCsvNumber(csv, x);
-    }
-    csv += ok ? ",1\n" : ",0\n";
-  }
-  md += "\n## Which Box2D parameters move it\n\nBox2D's value of each case with one parameter changed (the default in the first row).\n\n| Box2D parameter |";
-  std::string sens = "variant";
-  for (const CalibrationCase& c : cases) {
-    md += " " + c.name + " |";
-    sens += "," + csvField(c.name);
-  }
-  md += "\n|---|";
-  for (std::size_t i = 0; i < cases.size(); ++i) md += "---|";
-  md += "\n| default |";
-  sens += "\ndefault";
-  for (const CalibrationOutcome& r : outcomes) {
-    md += " " + fmt(r.box2dValue) + " |";
-    appendCsvNumber(sens, r.box2dValue);
-  }
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    md += "\n| " + variants[v].name + " |";
-    sens += "\n" + csvField(variants[v].name);
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const bool moved = std::abs(sensitivity[i][v] - outcomes[i].box2dValue) > 0.02 * std::abs(outcomes[i].box2dValue);
-      md += " " + std::string(moved ? "**" : "") + fmt(sensitivity[i][v]) + (moved ? "**" : "") + " |";
-      appendCsvNumber(sens, sensitivity[i][v]);
-    }
-  }
-  md += "\n\nBold: more than 2 % from the default.\n";
-  sens += "\n";
-
-  std::vector<std::filesystem::path> written;
-  const auto write = [&](const std::string& name, const std::string& text) {
-    writeFileAtomically(folder.staging() / name, text);
-    written.push_back(folder.staging() / name);
-  };
-  write("calibration.md", md);
-  write("calibration.csv", csv);
-  write("sensitivity.csv", sens);
-  const int status = drawPicturesAfterNumbers(
-      [&] {
-        std::vector<std::filesystem::path> pictures;
-        OffscreenContext context;
-        std::vector<Image> images;
-        for (std::size_t i = 0; i < cases.size(); ++i) {
-          const TraceLayer layers[2] = {{&outcomes[i].kinematic, "kinematic"}, {&outcomes[i].box2d, "box2d"}};
-          TraceImageConfig options = image;
-          options.caption = cases[i].name + " | " + cases[i].quantity + " | kinematic " + fmt(outcomes[i].kinematicValue) + ", box2d " +
-                            fmt(outcomes[i].box2dValue);
-          images.push_back(renderTraceImage(context, world.field, layers, options));
-          const std::filesystem::path path = folder.staging() / ("calibration_" + cases[i].name + ".png");
-          writePng(path, images.back());
-          pictures.push_back(path);
-        }
-        writePng(folder.staging() / "calibration_sheet.png", contactSheet(images, 3));
-        pictures.push_back(folder.staging() / "calibration_sheet.png");
-        return pictures;
-      },
-      o.out, written);
+  const CalibrationReport report = runCalibration(world, source, &StopSignals::requested);
+  std::vector<std::filesystem::path> written = writeCalibrationOutputs(report, folder.staging());
+  const int status =
+      drawPicturesAfterNumbers([&] { return writeCalibrationPictures(report, image, folder.staging()); }, o.out, written);
   StopSignals::throwIfRequested();  // never commit what a stop cut short
   written = folder.commit(written);
   if (!o.quiet) {
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      std::fprintf(stderr, "  %-12s kinematic %9.4g  box2d %9.4g  gap %6.3f  (tolerance %.2f)%s\n", cases[i].name.c_str(), outcomes[i].kinematicValue,
-                   outcomes[i].box2dValue, outcomes[i].relativeGap(), cases[i].tolerance, outcomes[i].withinTolerance(cases[i]) ? "" : "  OUTSIDE");
+    for (std::size_t i = 0; i < report.cases.size(); ++i) {
+      const CalibrationCase& c = report.cases[i];
+      const CalibrationOutcome& r = report.outcomes[i];
+      std::fprintf(stderr, "  %-12s kinematic %9.4g  box2d %9.4g  gap %6.3f  (tolerance %.2f)%s\n", c.name.c_str(), r.kinematicValue,
+                   r.box2dValue, r.relativeGap(), c.tolerance, r.withinTolerance(c) ? "" : "  OUTSIDE");
     }
     for (const auto& path : written) std::cout << path.string() << '\n';
   }
-  if (!all && status == kExitOk) {
+  if (!report.allWithinTolerance() && status == kExitOk) {
     std::cerr << "gnplab: calibrate: Box2D is outside a case's tolerance (see calibration.md)\n";
     return kExitFailure;
   }

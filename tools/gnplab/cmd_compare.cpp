@@ -7,9 +7,10 @@
 
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/stop_signals.hpp"
-#include "tools/gnplab/compare.hpp"
+#include "tools/experiment/compare.hpp"
 #include "tools/scenario/input_file.hpp"
 #include "tools/scenario/output_folder.hpp"
+#include "tools/experiment/report/compare_report.hpp"
 
 namespace gnplab::cli {
 
@@ -19,22 +20,14 @@ struct CompareOptions {
   std::string scenario;
   std::filesystem::path out;
   std::optional<std::string> replay;
-  std::optional<std::uint64_t> seed;
-  std::optional<std::string> backend;
-  std::optional<long> steps;
-  std::optional<int> threads;
+  ScenarioOverrides overrides;
   CompareConfig config;
   bool quiet = false;
 };
 
 int compare(const CompareOptions& o) {
   checkOutputPath(o.out, o.replay ? std::vector<std::string>{o.scenario, *o.replay} : std::vector<std::string>{o.scenario});
-  ScenarioOverrides overrides;
-  overrides.seed = o.seed;
-  overrides.steps = o.steps;
-  overrides.threads = o.threads;
-  if (o.backend) overrides.backend = parseBackend(*o.backend);
-  const Scenario scenario = loadScenario(o.scenario, overrides);  // nothing is written before the inputs are read
+  const Scenario scenario = loadScenario(o.scenario, o.overrides);  // nothing is written before the inputs are read
   std::optional<Trace> recording;
   if (o.replay) recording = readTraceFile(*o.replay);
   if (!o.quiet) {
@@ -86,11 +79,7 @@ void addCompareCommand(CLI::App& app, int& status) {
   cmd->add_option("scenario", o->scenario, "the scenario file (its world: pitch and both backends' parameters)")->required();
   cmd->add_option("--out", o->out, "output folder (created if needed)")->required();
   cmd->add_option("--replay", o->replay, "replay this trace.csv's wheel commands open loop instead of running the controller");
-  cmd->add_option("--seed", o->seed, "override run.seed");
-  cmd->add_option("--backend", o->backend, "where the controller learns or evolves (default: the scenario's)")
-      ->check(CLI::IsMember({"kinematic", "box2d"}));
-  cmd->add_option("--steps", o->steps, "override run.steps and every environment's steps")->check(CLI::Range(1L, kMaxSteps));
-  cmd->add_option("--threads", o->threads, "override evolution.threads (results do not depend on it)")->check(CLI::Range(1, 256));
+  addScenarioOverrides(*cmd, o->overrides, kEveryOverride, "where the controller learns or evolves (default: the scenario's)");
   cmd->add_option("--apart-cm", o->config.apartCm, "robots further apart than this have diverged (default 5)")->check(CLI::Range(0.0, 1000.0));
   cmd->add_flag("--quiet", o->quiet, "print nothing but errors");
   cmd->footer(R"(Closed loop (default): a scenario with held-out tests learns or evolves on its backend, then

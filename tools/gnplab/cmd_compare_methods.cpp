@@ -4,9 +4,10 @@
 
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/stop_signals.hpp"
-#include "tools/gnplab/methods.hpp"
+#include "tools/experiment/methods.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/output_folder.hpp"
+#include "tools/experiment/report/methods_report.hpp"
 
 namespace gnplab::cli {
 
@@ -16,6 +17,8 @@ void addCompareMethodsCommand(CLI::App& app, int& status) {
     SweepConfig config;
     std::filesystem::path out;
     std::optional<std::string> backend;
+    std::optional<std::string> testsFrom;
+    bool quiet = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("compare-methods", "every method of a methods file on one held-out suite: one table, one chart per metric");
@@ -24,9 +27,9 @@ void addCompareMethodsCommand(CLI::App& app, int& status) {
   cmd->add_option("--seeds", o->config.seeds, "seeds per method and backend (default 10)")->check(CLI::Range(1, 100'000));
   cmd->add_option("--first-seed", o->config.firstSeed, "the first seed (default 1)")->check(CLI::Range(std::uint64_t{0}, kMaxSeed));
   cmd->add_option("--backend", o->backend, "backends (default: both)")->check(CLI::IsMember({"kinematic", "box2d", "both"}));
-  cmd->add_option("--tests-from", o->config.testsFrom, "the held-out suite (default: the methods file's tests_from)");
+  cmd->add_option("--tests-from", o->testsFrom, "the held-out suite (default: the methods file's tests_from)");
   cmd->add_option("--threads", o->config.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 256));
-  cmd->add_flag("--quiet", o->config.quiet, "print nothing but errors");
+  cmd->add_flag("--quiet", o->quiet, "print nothing but errors");
   cmd->footer(R"(Trains (or evolves) every method of the file with its own scenario, for each seed and backend,
 measures each on the held-out suite, and writes into DIR:
   methods.md, methods.csv      per method and backend: training wall time (one thread) and world
@@ -35,14 +38,15 @@ measures each on the held-out suite, and writes into DIR:
                                backend, bars of one sd
   sweep.csv, sweep.json        every run, as gnplab sweep writes them)");
   cmd->callback([o, &status] {
-    checkOutputPath(o->out, o->config.testsFrom ? std::vector<std::string>{o->methods, *o->config.testsFrom} : std::vector<std::string>{o->methods});
+    checkOutputPath(o->out, o->testsFrom ? std::vector<std::string>{o->methods, *o->testsFrom} : std::vector<std::string>{o->methods});
     const MethodsFile methods = readMethodsFile(o->methods);
     o->config.backends = !o->backend || *o->backend == "both" ? std::vector<Backend>{Backend::Kinematic, Backend::Box2D}
                                                                : std::vector<Backend>{*parseBackend(*o->backend)};
-    SweepConfig config = methodsSweep(methods, o->config);
+    SweepConfig config = methodsSweep(methods, o->config, o->testsFrom);
     StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
     OutputFolder folder(o->out);  // refuses a folder it may not replace before anything runs
     config.stopRequested = &StopSignals::requested;
+    if (!o->quiet) config.onRunDone = sweepProgress("gnplab compare-methods");
     const SweepResult result = runSweep(config);
     auto written = writeSweepOutputs(result, folder.staging());
     const GroupTable table = methodsTable(methods, result);
@@ -53,7 +57,7 @@ measures each on the held-out suite, and writes into DIR:
     status = drawPicturesAfterNumbers([&] { return writeMethodsPictures(methods, result, folder.staging()); }, o->out, written);
     StopSignals::throwIfRequested();  // never commit what a stop cut short
     written = folder.commit(written);
-    if (!o->config.quiet) {
+    if (!o->quiet) {
       std::cout << table.markdown();
       for (const auto& path : written) std::cout << path.string() << '\n';
     }

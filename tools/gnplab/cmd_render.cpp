@@ -7,7 +7,7 @@
 #include "render/offscreen_context.hpp"
 #include "render/trace_image.hpp"
 #include "tools/gnplab/commands.hpp"
-#include "tools/gnplab/pictures.hpp"
+#include "tools/experiment/report/pictures.hpp"
 #include "tools/scenario/input_file.hpp"
 #include "tools/scenario/scenario.hpp"
 

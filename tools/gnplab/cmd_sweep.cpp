@@ -4,8 +4,9 @@
 
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/stop_signals.hpp"
-#include "tools/gnplab/sweep.hpp"
+#include "tools/experiment/sweep.hpp"
 #include "tools/scenario/output_folder.hpp"
+#include "tools/experiment/report/sweep_report.hpp"
 
 namespace gnplab::cli {
 
@@ -14,19 +15,23 @@ void addSweepCommand(CLI::App& app, int& status) {
     SweepConfig config;
     std::filesystem::path out;
     std::optional<std::string> backend;
+    std::vector<std::string> scenarios;
+    std::optional<std::string> testsFrom;
+    ScenarioOverrides overrides;
+    bool quiet = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("sweep", "many seeds (and backends) in parallel: mean and spread");
-  cmd->add_option("scenarios", o->config.scenarioPaths, "scenario files")->required();
+  cmd->add_option("scenarios", o->scenarios, "scenario files")->required();
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_option("--seeds", o->config.seeds, "seeds per scenario and backend (default 10)")->check(CLI::Range(1, 100'000));
   cmd->add_option("--first-seed", o->config.firstSeed, "the first seed (default 1)")->check(CLI::Range(std::uint64_t{0}, kMaxSeed));
   cmd->add_option("--backend", o->backend, "backends to run (default: each scenario's own)")
       ->check(CLI::IsMember({"kinematic", "box2d", "both"}));
-  cmd->add_option("--steps", o->config.steps, "override run.steps and every environment's steps")->check(CLI::Range(1L, kMaxSteps));
+  addScenarioOverrides(*cmd, o->overrides, kStepsOption);
   cmd->add_option("--threads", o->config.threads, "worker threads (default: all cores)")->check(CLI::Range(1, 256));
-  cmd->add_flag("--quiet", o->config.quiet, "print nothing but errors");
-  cmd->add_option("--tests-from", o->config.testsFrom,
+  cmd->add_flag("--quiet", o->quiet, "print nothing but errors");
+  cmd->add_option("--tests-from", o->testsFrom,
                   "measure every scenario on this scenario file's held-out test environments (one suite for all)");
   cmd->add_flag("--transfer", o->config.transfer,
                 "also run each run's held-out tests, with the controller as it ended the run, on the other backend");
@@ -52,9 +57,12 @@ scenario, backend and seed.)");
       throw UsageError("sweep: --first-seed " + std::to_string(o->config.firstSeed) + " with --seeds " +
                        std::to_string(o->config.seeds) + " passes the largest seed, " + std::to_string(kMaxSeed));
     }
-    std::vector<std::string> inputs = o->config.scenarioPaths;
-    if (o->config.testsFrom) inputs.push_back(*o->config.testsFrom);
+    std::vector<std::string> inputs = o->scenarios;
+    if (o->testsFrom) inputs.push_back(*o->testsFrom);
     checkOutputPath(o->out, inputs);
+    o->config.scenarios = loadSweepScenarios(o->scenarios, o->overrides.steps);  // all are checked before any runs
+    if (o->testsFrom) o->config.testsFrom = loadScenario(*o->testsFrom, o->overrides);
+    if (!o->quiet) o->config.onRunDone = sweepProgress("gnplab sweep");
     StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
     OutputFolder folder(o->out);  // refuses a folder it may not replace before anything runs
     o->config.stopRequested = &StopSignals::requested;
@@ -63,7 +71,7 @@ scenario, backend and seed.)");
     status = drawPicturesAfterNumbers([&] { return writeSweepPictures(result, folder.staging()); }, o->out, written);
     StopSignals::throwIfRequested();  // never commit what a stop cut short
     written = folder.commit(written);
-    if (!o->config.quiet) {
+    if (!o->quiet) {
       std::cout << sweepTable(result);
       for (const auto& path : written) std::cout << path.string() << '\n';
     }

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tools/scenario/scenario.hpp"
+
 namespace gnplab::cli {
 
 inline constexpr int kExitOk = 0;
@@ -27,6 +29,17 @@ void addCalibrateCommand(CLI::App& app, int& status);
 void addCompareMethodsCommand(CLI::App& app, int& status);
 void addBenchCommand(CLI::App& app, int& status);
 void addExportFllCommand(CLI::App& app, int& status);
+
+/// The options that override a scenario's keys, declared once for every command that has them.
+enum OverrideOption : unsigned { kSeedOption = 1, kBackendOption = 2, kStepsOption = 4, kThreadsOption = 8, kEveryOverride = 15 };
+/// Adds the options of `which` (OverrideOption bits) to `cmd`, writing into `overrides`.
+/// `backendHelp` replaces --backend's help (compare: where the controller learns).
+void addScenarioOverrides(CLI::App& cmd, ScenarioOverrides& overrides, unsigned which = kEveryOverride,
+                          const std::string& backendHelp = "override world.backend");
+
+/// A sweep's progress for SweepConfig::onRunDone: "NAME: k/n runs", live on a terminal (and
+/// nothing into a log).
+std::function<void(long, long)> sweepProgress(const std::string& name);
 
 /// Check an output path before anything runs: it is not empty, and it is none of the command's
 /// inputs (the same file by any name: a link, "./x", "../d/x"), which writing it would destroy.

@@ -2,13 +2,14 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string_view>
 
 #include "render/render_error.hpp"
 #include "tools/gnplab/commands.hpp"
-#include "tools/gnplab/run_scenario.hpp"
+#include "tools/experiment/run.hpp"
 #include "tools/gnplab/stop_signals.hpp"
 #include "tools/scenario/config_node.hpp"
 #include "tools/scenario/atomic_file.hpp"
@@ -42,6 +43,34 @@ void checkOutputPath(const std::filesystem::path& out, const std::vector<std::st
                        "): writing it would destroy it; give another path");
     }
   }
+}
+
+void addScenarioOverrides(CLI::App& cmd, ScenarioOverrides& overrides, unsigned which, const std::string& backendHelp) {
+  if (which & kSeedOption) {
+    cmd.add_option_function<std::uint64_t>("--seed", [&overrides](std::uint64_t seed) { overrides.seed = seed; }, "override run.seed")
+        ->type_name("UINT");
+  }
+  if (which & kBackendOption) {
+    cmd.add_option_function<std::string>("--backend", [&overrides](const std::string& b) { overrides.backend = parseBackend(b); }, backendHelp)
+        ->check(CLI::IsMember({"kinematic", "box2d"}));
+  }
+  if (which & kStepsOption) {
+    cmd.add_option_function<long>("--steps", [&overrides](long steps) { overrides.steps = steps; },
+                                  "override run.steps and every environment's steps")
+        ->check(CLI::Range(1L, kMaxSteps));
+  }
+  if (which & kThreadsOption) {
+    cmd.add_option_function<int>("--threads", [&overrides](int threads) { overrides.threads = threads; },
+                                 "override evolution.threads (results do not depend on it)")
+        ->check(CLI::Range(1, 256));
+  }
+}
+
+std::function<void(long, long)> sweepProgress(const std::string& name) {
+  if (!::isatty(2)) return {};
+  return [name](long finished, long total) {
+    std::fprintf(stderr, "\r%s: %ld/%ld runs%s", name.c_str(), finished, total, finished == total ? "\n" : "");
+  };
 }
 
 std::string shippedScenario(const std::string& name) {

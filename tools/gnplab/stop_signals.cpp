@@ -1,6 +1,6 @@
 #include "tools/gnplab/stop_signals.hpp"
 
-#include "tools/gnplab/run_scenario.hpp"
+#include "tools/experiment/run.hpp"
 
 #include <csignal>
 

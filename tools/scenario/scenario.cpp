@@ -392,6 +392,12 @@ Scenario parseScenario(const std::string& text, const std::string& displayName, 
   return readScenario(ConfigNode::loadString(text, displayName), displayName, overrides, registry);
 }
 
+Scenario withOverrides(const Scenario& scenario, const ScenarioOverrides& overrides, const ControllerRegistry& registry) {
+  Scenario s = parseScenario(scenario.resolvedYaml, scenario.sourcePath, overrides, registry);
+  if (!overrides.threads && s.evolution && scenario.evolution) s.evolution->threads = scenario.evolution->threads;
+  return s;
+}
+
 std::string traceCaption(const Scenario& scenario, long steps, std::size_t drawn, std::size_t episodes, bool test) {
   std::string caption = scenario.name + " | " + std::string(backendName(scenario.world.backend)) + " | " + scenario.controller.type +
                         " | seed " + std::to_string(scenario.seed) + " | " + std::to_string(steps) + " steps";

@@ -91,10 +91,10 @@ inline constexpr long kMaxSteps = 100'000'000;
 /// Command-line settings that take precedence over the file. They are written into the
 /// document before it is read, so they obey the same rules as the keys they replace.
 struct ScenarioOverrides {
-  std::optional<std::uint64_t> seed;  ///< run.seed
-  std::optional<Backend> backend;     ///< world.backend
-  std::optional<long> steps;          ///< run.steps and every environment's steps
-  std::optional<int> threads;         ///< evolution.threads (scenarios that evolve)
+  std::optional<std::uint64_t> seed{};  ///< run.seed
+  std::optional<Backend> backend{};     ///< world.backend
+  std::optional<long> steps{};          ///< run.steps and every environment's steps
+  std::optional<int> threads{};         ///< evolution.threads (scenarios that evolve)
 };
 
 /// Read and validate a scenario file; throws ConfigError (file:line:column, key, expectation).
@@ -102,6 +102,13 @@ Scenario loadScenario(const std::string& path, const ScenarioOverrides& override
                       const ControllerRegistry& registry = builtinControllers());
 /// The same from text, under a display name (tests).
 Scenario parseScenario(const std::string& text, const std::string& displayName, const ScenarioOverrides& overrides = {},
+                       const ControllerRegistry& registry = builtinControllers());
+
+/// The scenario with `overrides` applied as loadScenario applies them: its resolved YAML
+/// re-read with them, so that every field and scenario.resolved.yaml (which a checkpoint
+/// stores, and a resume runs) describe one experiment. Change a loaded scenario this way, never
+/// by assigning its fields. Threads not overridden stay as they were.
+Scenario withOverrides(const Scenario& scenario, const ScenarioOverrides& overrides,
                        const ControllerRegistry& registry = builtinControllers());
 
 /// The caption of a trace picture of `steps` steps that draws `drawn` of its `episodes`: "name |

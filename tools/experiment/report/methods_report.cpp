@@ -1,20 +1,14 @@
-#include "tools/gnplab/methods.hpp"
+#include "tools/experiment/report/methods_report.hpp"
 
 #include <algorithm>
-
 #include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"
 #include "sim/csv.hpp"
-#include "tools/gnplab/pictures.hpp"
+#include "tools/experiment/report/pictures.hpp"
+#include "tools/experiment/report/pictures.hpp"
+#include "tools/experiment/report/summary_json.hpp"
 
 namespace gnplab {
-
-SweepConfig methodsSweep(const MethodsFile& methods, SweepConfig base) {
-  base.scenarioPaths.clear();
-  for (const MethodEntry& m : methods.methods) base.scenarioPaths.push_back(m.scenario);
-  if (methods.testsFrom && !base.testsFrom) base.testsFrom = methods.testsFrom;
-  return base;
-}
 
 GroupTable methodsTable(const MethodsFile& methods, const SweepResult& result) {
   GroupTable table({"method", "backend"}, {"key", "method", "scenario", "backend"});
@@ -35,7 +29,7 @@ std::vector<std::filesystem::path> writeMethodsPictures(const MethodsFile& metho
   for (const SweepGroup& g : result.groups) {
     if (std::find(backends.begin(), backends.end(), g.backend) == backends.end()) backends.push_back(g.backend);
   }
-  const int seeds = result.groups.empty() ? 0 : static_cast<int>(result.groups.front().runs.size());
+  const int seeds = result.groups.empty() ? 0 : static_cast<int>(result.groups.front().runCount);
   for (const std::string_view name : kMethodChartMetrics) {
     const std::size_t metric = metricIndex(name);
     LinePlot plot;

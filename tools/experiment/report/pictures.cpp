@@ -1,4 +1,4 @@
-#include "tools/gnplab/pictures.hpp"
+#include "tools/experiment/report/pictures.hpp"
 
 #include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"

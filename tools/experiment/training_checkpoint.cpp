@@ -1,4 +1,4 @@
-#include "tools/gnplab/training_checkpoint.hpp"
+#include "tools/experiment/training_checkpoint.hpp"
 
 #include <unistd.h>
 

@@ -6,7 +6,7 @@
 
 #include "render/heat_map.hpp"
 #include "render/plot.hpp"
-#include "tools/gnplab/run_scenario.hpp"
+#include "tools/experiment/report/run_report.hpp"
 
 namespace gnplab {
 

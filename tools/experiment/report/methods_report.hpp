@@ -1,17 +1,13 @@
 #pragma once
-/// `gnplab compare-methods`: the methods of a methods file swept over seeds (and backends) on
-/// one held-out suite, as one table and one chart per metric.
+/// What `gnplab compare-methods` leaves in its folder: methods.md/.csv and one chart per metric.
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "tools/gnplab/sweep.hpp"
-#include "tools/scenario/methods_file.hpp"
+#include "tools/experiment/methods.hpp"
+#include "tools/experiment/report/sweep_report.hpp"
 
 namespace gnplab {
-
-/// The sweep of the methods' scenarios, measured on the file's suite.
-SweepConfig methodsSweep(const MethodsFile& methods, SweepConfig base);
 
 /// methods.md and methods.csv: per method and backend the training cost (wall time on one
 /// thread, world steps) and every test metric's mean and sample sd over the seeds.

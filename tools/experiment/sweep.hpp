@@ -5,37 +5,43 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "evolution/gnp_evolution.hpp"
 #include "render/plot.hpp"
-#include "tools/gnplab/run_scenario.hpp"
+#include "tools/experiment/run.hpp"
 
 namespace gnplab {
 
 struct SweepConfig {
-  std::vector<std::string> scenarioPaths;
+  std::vector<Scenario> scenarios;  ///< each run is one of them with its seed and backend (see withOverrides)
   std::vector<Backend> backends;   ///< empty: each scenario's own backend
   int seeds = 10;                  ///< seeds first_seed .. first_seed + seeds − 1
   std::uint64_t firstSeed = 1;
-  std::optional<long> steps;       ///< override run.steps
   int threads = 0;                 ///< 0: OpenMP's default
-  bool quiet = false;
   /// Also run each run's held-out tests, with the controller as it ended the run, on the other
   /// backend: trained on one, tested on both (the transfer table).
   bool transfer = false;
-  /// Measure every scenario on this scenario file's held-out test environments instead of its
-  /// own (one suite for every method); evolutions still choose on their own.
-  std::optional<std::string> testsFrom;
+  /// Measure every scenario on this scenario's held-out test environments instead of its own
+  /// (one suite for every method; its pitch must be theirs); evolutions still choose on their own.
+  std::optional<Scenario> testsFrom;
   /// Asked before each run, between generations and every 256 steps: true ends the sweep
   /// (runSweep throws RunStopped once the runs under way have stopped).
   std::function<bool()> stopRequested;
+  /// Called after each run (from the worker thread that ran it, one call at a time): runs
+  /// finished so far, of how many.
+  std::function<void(long finished, long total)> onRunDone;
 };
+
+/// The scenario files of a sweep, read and checked (ConfigError), with `steps` overriding
+/// run.steps and every environment's steps.
+std::vector<Scenario> loadSweepScenarios(const std::vector<std::string>& paths, std::optional<long> steps = std::nullopt);
 
 /// One run of the sweep.
 struct SweepRun {
-  std::size_t scenarioIndex = 0;     ///< which of SweepConfig::scenarioPaths
+  std::size_t scenarioIndex = 0;     ///< which of SweepConfig::scenarios
   std::string scenario;              ///< its name
   Backend backend = Backend::Kinematic;
   std::uint64_t seed = 0;
@@ -59,12 +65,14 @@ struct MeanSd {
   int n = 0;  ///< how many values
 };
 
-/// The runs of one scenario on one backend.
+/// The runs of one scenario on one backend: SweepResult::runs[firstRun, firstRun + runCount).
 struct SweepGroup {
   std::size_t scenarioIndex = 0;
   std::string scenario;
   Backend backend = Backend::Kinematic;
-  std::vector<const SweepRun*> runs;
+  std::size_t firstRun = 0, runCount = 0;
+  double trainingWallTimeS = 0.0;  ///< mean over the runs: evolving and the training episodes
+  double trainingSteps = 0.0;      ///< mean over the runs: world steps of the same
   std::array<MeanSd, kSpanMetrics.size()> total{}, late{}, test{}, transferTest{};
   bool hasTest = false;
   bool hasTransfer = false;
@@ -79,44 +87,21 @@ struct SweepResult {
   std::vector<SweepGroup> groups;
   double wallTimeS = 0.0;
   int threads = 1;
+
+  std::span<const SweepRun> runsOf(const SweepGroup& g) const { return {runs.data() + g.firstRun, g.runCount}; }
 };
 
-/// Load every scenario (all are validated before any run), run everything, summarise. A
-/// scenario that evolves is evolved, and its chosen individual run, as `gnplab run` does.
-/// Throws ConfigError for an invalid scenario; an error in a run is rethrown after the
-/// parallel loop, naming the run (scenario, backend, seed).
+/// Run everything, summarise. A scenario that evolves is evolved, and its chosen individual
+/// run, as `gnplab run` does. Throws ConfigError for a tests_from scenario that cannot measure
+/// them; an error in a run is rethrown after the parallel loop, naming the run (scenario,
+/// backend, seed).
 SweepResult runSweep(const SweepConfig& options);
 
 MeanSd meanSd(const std::vector<double>& values);
-
-/// Writes sweep.csv and sweep.json into outDir, and with transfer runs transfer.md and
-/// transfer.csv (per scenario, trained on, tested on: the test metrics). Returns the files written.
-std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, const std::filesystem::path& outDir);
-/// windows_ball_angle.png/.csv and, when a scenario evolves, fitness.png/.csv (each group's
-/// top-3 fitness per generation, mean over seeds); a RenderError is left to the caller.
-std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result, const std::filesystem::path& outDir);
-
-/// Text for a Markdown table cell: a | would end the cell.
-std::string markdownCell(std::string_view text);
-
-/// A Markdown and a CSV table of sweep groups (transfer.md, methods.md): one row per add(),
-/// its leading cells, then the group's seeds, mean training cost (wall time on one thread,
-/// world steps) and every metric of `stats` as mean ± sd.
-class GroupTable {
- public:
-  /// The leading columns' names in each table.
-  GroupTable(const std::vector<std::string>& markdownColumns, const std::vector<std::string>& csvColumns);
-  /// Cells as they are written: Markdown cells raw, CSV cells quoted by the caller if need be.
-  void add(const std::vector<std::string>& markdownCells, const std::vector<std::string>& csvCells, const SweepGroup& group,
-           const std::array<MeanSd, kSpanMetrics.size()>& stats);
-  const std::string& markdown() const { return m_markdown; }
-  const std::string& csv() const { return m_csv; }
-
- private:
-  std::string m_markdown, m_csv;
-};
-
-/// A text table of the groups for the terminal.
-std::string sweepTable(const SweepResult& result);
+/// The mean of a generation's three fittest (the top-3 fitness of Figures 5.12, 5.13).
+double top3Mean(const evolution::GenerationStats& g);
+/// An evolving run's best and top-3 fitness at its last generation (NaN for one that does not evolve).
+double lastBestFitness(const SweepRun& run);
+double lastTop3Fitness(const SweepRun& run);
 
 }  // namespace gnplab

@@ -4,7 +4,6 @@
 /// environments — and the numbers and files it leaves.
 #include <filesystem>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <vector>
@@ -94,25 +93,5 @@ RunResult runScenario(const Scenario& scenario, const RunRecording& recording = 
 /// (nodes.csv, nodes_ENV.csv, test_nodes_ENV.csv: step, node, function).
 RunResult runController(const Scenario& scenario, Controller& controller, const RunRecording& recording, bool training,
                         const TrainingControl& control = {});
-
-/// The fields every summary.json opens with: format and gnplab versions, scenario and its
-/// file, backend, controller.
-nlohmann::ordered_json summaryJsonHead(const Scenario& scenario);
-/// Every metric by its kSpanMetrics name: null when it has no value, counts as integers.
-nlohmann::ordered_json metricsJson(const MetricValues& values);
-/// summary.json text.
-std::string summaryJson(const Scenario& scenario, const RunResult& result);
-/// summary.json's `episodes`: per environment its name, test, steps, terminated, metrics,
-/// late_metrics and (training, with windows) its windows.
-nlohmann::ordered_json episodesJson(const Scenario& scenario, const RunResult& result);
-/// A learned table's coverage: per state its id, name, steps spent there and their fraction.
-std::string stateVisitsCsv(const QTableArtefact& table);
-/// The per-window metrics of the training episodes as CSV.
-std::string windowsCsv(const RunResult& result);
-
-/// Write the numeric outputs the scenario asks for into `outDir` (an OutputFolder's staging
-/// folder), and scenario.resolved.yaml. Returns the files written, the streamed traces first.
-std::vector<std::filesystem::path> writeRunOutputs(const Scenario& scenario, const RunResult& result,
-                                                   const std::filesystem::path& outDir);
 
 }  // namespace gnplab

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/gnplab/run_scenario.hpp"
+#include "tools/experiment/run.hpp"
 
 namespace gnplab {
 

@@ -1,150 +1,21 @@
-#include "tools/gnplab/evolution_run.hpp"
+#include "tools/experiment/report/evolution_report.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <limits>
 #include <nlohmann/json.hpp>
-
 #include "controllers/gnp/dot.hpp"
 #include "render/graph_image.hpp"
 #include "render/offscreen_context.hpp"
 #include "sim/csv.hpp"
 #include "sim/number_text.hpp"
-#include "tools/gnplab/pictures.hpp"
+#include "tools/experiment/report/pictures.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/gnp_individual_file.hpp"
+#include "tools/experiment/report/run_report.hpp"
+#include "tools/experiment/report/summary_json.hpp"
 
 namespace gnplab {
-
-gnp::GnpController controllerFor(const Scenario& scenario, const gnp::Individual& individual) {
-  gnp::GnpConfig config = *scenario.controller.gnp;
-  config.individual = individual;
-  return gnp::GnpController(std::move(config));
-}
-
-double choiceScore(ChoiceMeasure measure, const MetricValues& test) {
-  const double angle = test[kBallAngleMetric], speed = test[kDesiredSpeedMetric];
-  switch (measure) {
-    case ChoiceMeasure::PursuitScore: return speed + (1.0 - angle / 180.0);
-    case ChoiceMeasure::BallAngle: return -angle;
-    case ChoiceMeasure::DesiredSpeed: return speed;
-    case ChoiceMeasure::WallsPursuitScore: return speed + (1.0 - angle / 180.0) - test[metricIndex("wall_contact_steps")] / 100.0;
-  }
-  return 0.0;
-}
-
-EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recording, const GenerationCallback& onGeneration,
-                             const EvolutionControl& control) {
-  const EvolutionSettings& settings = *scenario.evolution;
-  const gnp::GnpConfig& prototype = *scenario.controller.gnp;
-  evolution::Problem problem{scenario.world, scenario.task, settings.fitness};
-  evolution::GnpEvaluator evaluator(problem, prototype, settings.threads);
-  evolution::GnpEvolution evolution(settings.generation, prototype.library, evaluator, scenario.seed);
-  EvolutionResult result;
-  result.threads = evaluator.threads();
-  double before = 0.0;  // evolving time before the resume
-  std::vector<evolution::EvaluationFault> earlierFaults;
-  if (const Checkpoint* c = control.resumeFrom) {
-    evolution.restore(c->state);
-    evaluator.restoreWorldSteps(c->worldSteps);
-    result.generations = c->generations;
-    earlierFaults = c->faults;
-    before = c->wallTimeS;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  const auto allFaults = [&] {
-    std::vector<evolution::EvaluationFault> all = earlierFaults;
-    all.insert(all.end(), evaluator.faults().begin(), evaluator.faults().end());
-    return all;
-  };
-  while (!evolution.done()) {
-    result.generations.push_back(evolution.runGeneration());
-    if (onGeneration) onGeneration(result.generations.back());
-    const bool stop = control.stopRequested && control.stopRequested();
-    const int g = evolution.generation();
-    if (control.writeCheckpoint && !evolution.done() &&
-        (stop || (control.checkpointEvery > 0 && g % control.checkpointEvery == 0))) {
-      control.writeCheckpoint(Checkpoint{scenario.sourcePath, scenario.resolvedYaml, evolution.state(), result.generations,
-                                         allFaults(), evaluator.worldSteps(), elapsed(), std::nullopt, scenario.inputs});
-    }
-    if (stop && !evolution.done()) {
-      result.interrupted = true;
-      break;
-    }
-  }
-  // A stop asked during the last generation is one asked during the evolution: the run ends as
-  // an interrupted one does, with its re-tests and outputs (it has done every generation).
-  if (!result.interrupted && control.stopRequested && control.stopRequested()) result.interrupted = true;
-  result.evolutionWallTimeS = elapsed();
-  result.worldSteps = evaluator.worldSteps();
-  result.faults = allFaults();
-
-  // Re-test the fittest on the held-out tests, all on the same episode seeds, and rank them by
-  // the measurement (ties: the fitter first).
-  const std::vector<std::size_t> order = evolution.ranking();
-  const std::size_t top = std::min(order.size(), static_cast<std::size_t>(settings.top));
-  result.tested.resize(top);
-  // A stop asked for while the fittest of a finished evolution are re-tested ends the run
-  // (RunStopped); after an interrupted evolution the re-tests are part of what it hands out.
-  RunRecording measureOnly{.keepTraces = false, .traceFolder = {}};
-  if (!result.interrupted) measureOnly.stopRequested = control.stopRequested;
-  for (std::size_t r = 0; r < top; ++r) {
-    TestedIndividual& t = result.tested[r];
-    t.fitnessRank = static_cast<int>(r + 1);
-    t.index = order[r];
-    t.fitness = evolution.fitness()[t.index];
-    t.individual = evolution.population()[t.index];
-    gnp::GnpController controller = controllerFor(scenario, t.individual);
-    try {
-      t.test = runController(scenario, controller, measureOnly, false).meanTotal(true);
-      t.score = choiceScore(settings.choose, t.test);
-    } catch (const PhysicsFault& fault) {  // never chosen; reported with the evolution's skips
-      t.test.fill(std::numeric_limits<double>::quiet_NaN());
-      t.score = evolution::kSkippedFitness;
-      result.faults.push_back({static_cast<std::uint64_t>(evolution.generation()), t.index, false,
-                               std::string("re-testing: ") + fault.what()});
-    }
-  }
-  std::stable_sort(result.tested.begin(), result.tested.end(),
-                   [](const TestedIndividual& a, const TestedIndividual& b) { return a.score > b.score; });
-  gnp::GnpController chosen = controllerFor(scenario, result.tested.front().individual);
-  RunRecording chosenRecording = recording;
-  // The chosen individual's run is part of what was done after an interrupted evolution; after a
-  // finished one, a stop anywhere in it ends the run.
-  chosenRecording.stopRequested = result.interrupted ? std::function<bool()>{} : control.stopRequested;
-  chosenRecording.stopEndsRun = true;
-  result.chosenRun = runController(scenario, chosen, chosenRecording, true);
-  return result;
-}
-
-ScenarioController scenarioController(const Scenario& scenario, const GenerationCallback& onGeneration,
-                                      const std::function<bool()>& stopRequested) {
-  if (!scenario.evolution) return {scenario.controller.make()};
-  EvolutionControl control;
-  control.stopRequested = stopRequested;
-  const EvolutionResult evolved = runEvolution(scenario, RunRecording{.keepTraces = false, .traceFolder = {}}, onGeneration, control);
-  if (evolved.interrupted) throw RunStopped("during an evolution");
-  return {std::make_unique<gnp::GnpController>(controllerFor(scenario, evolved.tested.front().individual)), evolved.evolutionWallTimeS,
-          evolved.worldSteps};
-}
-
-TransferredRun runAndTransfer(const Scenario& scenario, std::optional<Backend> other, const RunRecording& recording,
-                              const GenerationCallback& onGeneration, const std::vector<Environment>* measuredOn) {
-  const ScenarioController made = scenarioController(scenario, onGeneration, recording.stopEndsRun ? recording.stopRequested : std::function<bool()>{});
-  Controller& controller = *made.controller;
-  Scenario measured = scenario;
-  if (measuredOn) measured.task.testEnvironments = *measuredOn;
-  TransferredRun out;
-  out.source = runController(measured, controller, recording, true);
-  out.trainingWallTimeS = made.evolutionWallTimeS + out.source.trainingWallTimeS;
-  out.trainingSteps = made.evolutionSteps + out.source.trainingSteps();
-  if (!other) return out;
-  Scenario elsewhere = measured;
-  elsewhere.world.backend = *other;
-  out.transferred = runController(elsewhere, controller, recording, false);
-  return out;
-}
 
 std::string generationCsvLine(const evolution::GenerationStats& s) {
   std::string line = std::to_string(s.generation);
@@ -197,12 +68,12 @@ using Json = nlohmann::ordered_json;
 
 constexpr std::size_t kFaultsListed = 20;  ///< summary.json lists the first skipped evaluations (all are counted)
 
+}  // namespace
+
 std::string individualTitle(const Scenario& scenario, const TestedIndividual& t) {
   return scenario.name + " | chosen individual " + std::to_string(t.index) + " (fitness rank " + std::to_string(t.fitnessRank) +
          ", fitness " + numberText(std::round(t.fitness * 100) / 100) + ")";
 }
-
-}  // namespace
 
 std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenario, const EvolutionResult& result,
                                                          const std::filesystem::path& outDir) {

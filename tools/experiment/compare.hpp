@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "sim/trace_deviation.hpp"
-#include "tools/gnplab/evolution_run.hpp"
-#include "tools/gnplab/run_scenario.hpp"
+#include "tools/experiment/evolution_run.hpp"
+#include "tools/experiment/run.hpp"
 
 namespace gnplab {
 
@@ -48,14 +48,5 @@ CompareResult compareController(const Scenario& scenario, const CompareConfig& c
 /// Open loop: the recording's wheel commands from its first row's state, on both backends,
 /// with the scenario's world. Throws std::invalid_argument for a trace that skips steps.
 CompareResult compareReplay(const Scenario& scenario, const Trace& recording, const std::string& name, const CompareConfig& config);
-
-/// compare.json, compare.csv (one row per episode and backend: every metric and the
-/// deviation), deviation.csv (every step) and compare.md (the report). Returns the files.
-std::vector<std::filesystem::path> writeCompareOutputs(const Scenario& scenario, const CompareResult& result,
-                                                       const CompareConfig& config, const std::filesystem::path& outDir);
-/// overlay_ENV.png per episode (both runs, and a replay's recording, on one pitch),
-/// overlay_sheet.png, deviation.png (robot) and deviation_ball.png over the steps. Throws RenderError.
-std::vector<std::filesystem::path> writeComparePictures(const Scenario& scenario, const CompareResult& result,
-                                                        const std::filesystem::path& outDir);
 
 }  // namespace gnplab

@@ -11,7 +11,7 @@
 #include "controllers/gnp/gnp_controller.hpp"
 #include "controllers/gnp/individual.hpp"
 #include "evolution/gnp_evolution.hpp"
-#include "tools/gnplab/run_scenario.hpp"
+#include "tools/experiment/run.hpp"
 #include "tools/scenario/checkpoint_file.hpp"
 
 namespace gnplab {
@@ -84,24 +84,5 @@ TransferredRun runAndTransfer(const Scenario& scenario, std::optional<Backend> o
 gnp::GnpController controllerFor(const Scenario& scenario, const gnp::Individual& individual);
 /// The choice measure of test metrics (larger is better).
 double choiceScore(ChoiceMeasure measure, const MetricValues& test);
-
-/// nodes_by_wall.csv: per node, the steps it was in charge with the robot near no wall and
-/// within metrics.wall_close_cm of each wall, in the held-out tests and in training.
-std::string nodesByWallCsv(const RunResult& run, const gnp::NodeLibrary& library);
-/// Table 3.5's file: the re-tested individuals, ranked.
-std::string testedIndividualsCsv(const EvolutionResult& result);
-/// One line of generations.csv, newline included (the header: kGenerationsCsvHeader).
-std::string generationCsvLine(const evolution::GenerationStats& stats);
-inline constexpr std::string_view kGenerationsCsvHeader =
-    "generation,best,mean,worst,second,third,best_before_hill_climbing,hill_climbed,hill_climb_evaluations,hill_climb_skipped,"
-    "skipped,wall_time_s";
-
-/// Write what the run leaves besides the streamed files: scenario.resolved.yaml,
-/// individual.yaml/.dot, tested_individuals.csv, fitness.csv, summary.json.
-std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenario, const EvolutionResult& result,
-                                                         const std::filesystem::path& outDir);
-/// fitness.png (Figure 3.20), individual.png, trace.png and test_traces.png. Throws RenderError.
-std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenario, const EvolutionResult& result,
-                                                          const std::filesystem::path& outDir);
 
 }  // namespace gnplab

@@ -1,6 +1,4 @@
-#include "tools/gnplab/sweep.hpp"
-
-#include <unistd.h>
+#include "tools/experiment/report/sweep_report.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -10,181 +8,17 @@
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
-
-#include "evolution/batch.hpp"
 #include "render/offscreen_context.hpp"
 #include "sim/number_text.hpp"
 #include "sim/csv.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/version.hpp"
-#include "tools/gnplab/evolution_run.hpp"
-#include "tools/gnplab/pictures.hpp"
+#include "tools/experiment/evolution_run.hpp"
+#include "tools/experiment/report/pictures.hpp"
+#include "tools/experiment/report/pictures.hpp"
+#include "tools/experiment/report/summary_json.hpp"
 
 namespace gnplab {
-
-MeanSd meanSd(const std::vector<double>& values) {
-  MeanSd m;
-  for (double v : values) {
-    if (std::isnan(v)) continue;
-    m.mean += v;
-    ++m.n;
-  }
-  if (m.n == 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(), 0};
-  m.mean /= m.n;
-  if (m.n > 1) {
-    double ss = 0.0;
-    for (double v : values) {
-      if (!std::isnan(v)) ss += (v - m.mean) * (v - m.mean);
-    }
-    m.sd = std::sqrt(ss / (m.n - 1));
-  }
-  return m;
-}
-
-namespace {
-
-std::array<MeanSd, kSpanMetrics.size()> statistics(const std::vector<const SweepRun*>& runs,
-                                                   const MetricValues* (*pick)(const SweepRun&)) {
-  std::array<MeanSd, kSpanMetrics.size()> out{};
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    std::vector<double> values;
-    for (const SweepRun* r : runs) {
-      if (const MetricValues* v = pick(*r)) values.push_back((*v)[i]);
-    }
-    out[i] = meanSd(values);
-  }
-  return out;
-}
-
-double lastBestFitness(const SweepRun& run) {
-  return run.generations.empty() ? std::numeric_limits<double>::quiet_NaN() : run.generations.back().best;
-}
-
-double top3Mean(const evolution::GenerationStats& g) { return (g.top[0] + g.top[1] + g.top[2]) / 3.0; }
-
-double lastTop3Fitness(const SweepRun& run) {
-  return run.generations.empty() ? std::numeric_limits<double>::quiet_NaN() : top3Mean(run.generations.back());
-}
-
-}  // namespace
-
-SweepResult runSweep(const SweepConfig& options) {
-  struct Job {
-    std::size_t scenario;
-    Backend backend;
-    std::uint64_t seed;
-  };
-  ScenarioOverrides overrides;
-  overrides.steps = options.steps;
-  std::vector<Scenario> scenarios;
-  for (const std::string& path : options.scenarioPaths) scenarios.push_back(loadScenario(path, overrides));
-  std::optional<std::vector<Environment>> suite;
-  if (options.testsFrom) {
-    const Scenario from = loadScenario(*options.testsFrom, overrides);
-    if (from.task.testEnvironments.empty()) throw ConfigError(*options.testsFrom + ": error: it has no test environments to measure on");
-    for (const Scenario& s : scenarios) {
-      if (s.world.field.widthCm != from.world.field.widthCm || s.world.field.heightCm != from.world.field.heightCm) {
-        throw ConfigError(*options.testsFrom + ": error: its pitch is not the pitch of " + s.sourcePath);
-      }
-    }
-    suite = from.task.testEnvironments;
-  }
-  std::vector<Job> jobs;
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    const Scenario& s = scenarios[i];
-    const std::vector<Backend> backends = options.backends.empty() ? std::vector<Backend>{s.world.backend} : options.backends;
-    for (Backend b : backends) {
-      for (int k = 0; k < options.seeds; ++k) jobs.push_back({i, b, options.firstSeed + static_cast<std::uint64_t>(k)});
-    }
-  }
-
-  SweepResult result;
-  result.runs.resize(jobs.size());
-  result.threads = evolution::resolveThreads(options.threads);
-  std::atomic<long> done{0};
-  const bool progress = !options.quiet && ::isatty(2);  // a live counter on a terminal only
-  const auto t0 = std::chrono::steady_clock::now();
-  const long n = static_cast<long>(jobs.size());
-  evolution::parallelBatch(
-      jobs.size(), result.threads,
-      [&](std::size_t i, int) {
-        if (options.stopRequested && options.stopRequested()) return;  // the sweep is stopped: its outputs are not written
-        const Job& job = jobs[i];
-        Scenario s = scenarios[job.scenario];
-        s.world.backend = job.backend;
-        s.seed = job.seed;
-        const bool tested = suite || !s.task.testEnvironments.empty();
-        const bool transfer = options.transfer && tested;
-        const std::optional<Backend> other = transfer ? std::optional(otherBackend(job.backend)) : std::nullopt;
-        SweepRun& out = result.runs[i];
-        const auto onGeneration = [&out](const evolution::GenerationStats& g) { out.generations.push_back(g); };
-        TransferredRun run;
-        try {
-          run = runAndTransfer(s, other, RunRecording{.keepTraces = false, .traceFolder = {}, .stopRequested = options.stopRequested, .stopEndsRun = true},
-                               onGeneration, suite ? &*suite : nullptr);
-        } catch (const RunStopped&) {
-          return;  // stopped (in its evolution, episodes or tests): the sweep ends below
-        }
-        const RunResult& r = run.source;
-        if (transfer) out.transferTest = run.transferred.meanTotal(true);
-        out.scenarioIndex = job.scenario;
-        out.scenario = s.name;
-        out.backend = job.backend;
-        out.seed = job.seed;
-        out.total = r.meanTotal(false);
-        out.late = r.meanLate();
-        if (tested) out.test = r.meanTotal(true);
-        out.lateFromStep = r.episodes.front().late.startStep;
-        out.windows = r.trainingWindows();
-        out.wallTimeS = r.wallTimeS;
-        out.trainingWallTimeS = run.trainingWallTimeS;
-        out.trainingSteps = run.trainingSteps;
-        const long finished = ++done;
-        if (progress) {
-#pragma omp critical(gnplab_progress)
-          std::fprintf(stderr, "\rgnplab sweep: %ld/%ld runs", finished, n);
-        }
-      },
-      [&](std::size_t i) {
-        const Job& job = jobs[i];
-        return "sweep run failed: " + options.scenarioPaths[job.scenario] + " (" + std::string(backendName(job.backend)) + ", seed " +
-               std::to_string(job.seed) + ")";
-      });
-  if (progress) std::fprintf(stderr, "\n");
-  if (options.stopRequested && options.stopRequested()) {
-    throw RunStopped("after " + std::to_string(done.load()) + " of " + std::to_string(n) + " sweep runs");
-  }
-  result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  for (const SweepRun& run : result.runs) {
-    if (result.groups.empty() || result.groups.back().scenarioIndex != run.scenarioIndex ||
-        result.groups.back().backend != run.backend) {
-      SweepGroup g;
-      g.scenarioIndex = run.scenarioIndex;
-      g.scenario = run.scenario;
-      g.backend = run.backend;
-      g.windowSteps = scenarios[run.scenarioIndex].metrics.windowSteps;
-      g.hasTest = run.test.has_value();
-      g.hasTransfer = run.transferTest.has_value();
-      result.groups.push_back(std::move(g));
-    }
-    result.groups.back().runs.push_back(&run);
-  }
-  for (SweepGroup& g : result.groups) {
-    g.total = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return &r.total; });
-    g.late = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return &r.late; });
-    g.test = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return r.test ? &*r.test : nullptr; });
-    g.transferTest = statistics(g.runs, [](const SweepRun& r) -> const MetricValues* { return r.transferTest ? &*r.transferTest : nullptr; });
-    std::vector<double> best, top3;
-    for (const SweepRun* r : g.runs) {
-      best.push_back(lastBestFitness(*r));
-      top3.push_back(lastTop3Fitness(*r));
-    }
-    g.bestFitness = meanSd(best);
-    g.top3Fitness = meanSd(top3);
-  }
-  return result;
-}
 
 namespace {
 
@@ -265,13 +99,13 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
   json["wall_time_s"] = result.wallTimeS;
   Json groups = Json::array();
   for (const SweepGroup& g : result.groups) {
-    Json gj = {{"scenario", g.scenario}, {"backend", backendName(g.backend)}, {"seeds", g.runs.size()}};
-    gj["late_from_step"] = g.runs.front()->lateFromStep;  // a group has at least one run
+    Json gj = {{"scenario", g.scenario}, {"backend", backendName(g.backend)}, {"seeds", g.runCount}};
+    gj["late_from_step"] = result.runs[g.firstRun].lateFromStep;  // a group has at least one run
     gj["metrics"] = statsJson(g.total);
     gj["late_metrics"] = statsJson(g.late);
     if (g.hasTest) gj["test_metrics"] = statsJson(g.test);
     if (g.bestFitness.n > 0) {
-      gj["generations"] = g.runs.front()->generations.size();
+      gj["generations"] = result.runs[g.firstRun].generations.size();
       gj["best_fitness"] = meanSdJson(g.bestFitness);
       gj["top3_fitness"] = meanSdJson(g.top3Fitness);
     }
@@ -306,16 +140,16 @@ LinePlot sweepFitnessPlot(const SweepResult& result) {
   bool marked = false;
   std::size_t drawn = 0;
   for (const SweepGroup& g : result.groups) {
-    const std::vector<evolution::GenerationStats>& first = g.runs.front()->generations;
+    const std::vector<evolution::GenerationStats>& first = result.runs[g.firstRun].generations;
     if (first.empty()) continue;
-    const std::string seeds = std::to_string(g.runs.size()) + (g.runs.size() == 1 ? " seed" : " seeds");
+    const std::string seeds = std::to_string(g.runCount) + (g.runCount == 1 ? " seed" : " seeds");
     PlotSeries top3{.name = g.scenario + " (" + std::string(backendName(g.backend)) + ", " + seeds + ")"};
     const std::size_t barEvery = std::max<std::size_t>(1, first.size() / 10);
     const std::size_t barShift = drawn++ * std::max<std::size_t>(1, barEvery / 4) % barEvery;
     for (std::size_t k = 0; k < first.size(); ++k) {
       std::vector<double> values;
-      for (const SweepRun* r : g.runs) {
-        if (k < r->generations.size()) values.push_back(top3Mean(r->generations[k]));
+      for (const SweepRun& r : result.runsOf(g)) {
+        if (k < r.generations.size()) values.push_back(top3Mean(r.generations[k]));
       }
       const MeanSd m = meanSd(values);
       top3.x.push_back(static_cast<double>(k + 1));
@@ -353,17 +187,17 @@ std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result,
     LinePlot plot;
     long windowSteps = 0;
     for (const SweepGroup& g : result.groups) {
-      if (g.windowSteps <= 0 || g.runs.empty()) continue;
+      if (g.windowSteps <= 0 || g.runCount == 0) continue;
       windowSteps = g.windowSteps;
       // The first run's plot gives the labels and window positions; y becomes the mean over seeds.
-      LinePlot one = windowMetricPlot(g.runs.front()->windows, g.windowSteps, "", kind);
+      LinePlot one = windowMetricPlot(result.runs[g.firstRun].windows, g.windowSteps, "", kind);
       PlotSeries s = std::move(one.series.front());
-      s.name = g.scenario + " (" + std::string(backendName(g.backend)) + ", mean of " + std::to_string(g.runs.size()) + ")";
+      s.name = g.scenario + " (" + std::string(backendName(g.backend)) + ", mean of " + std::to_string(g.runCount) + ")";
       s.points = false;
       for (std::size_t w = 0; w < s.y.size(); ++w) {
         double sum = 0.0;
-        for (const SweepRun* r : g.runs) sum += w < r->windows.size() ? kSpanMetrics[kind.metric].value(r->windows[w]) : 0.0;
-        s.y[w] = sum / static_cast<double>(g.runs.size());
+        for (const SweepRun& r : result.runsOf(g)) sum += w < r.windows.size() ? kSpanMetrics[kind.metric].value(r.windows[w]) : 0.0;
+        s.y[w] = sum / static_cast<double>(g.runCount);
       }
       plot.series.push_back(std::move(s));
       if (one.series.size() > 1) plot.series.push_back(runningMeanOf(plot.series.back(), plot.series.back().name + ", running mean"));
@@ -408,20 +242,13 @@ GroupTable::GroupTable(const std::vector<std::string>& markdownColumns, const st
 
 void GroupTable::add(const std::vector<std::string>& markdownCells, const std::vector<std::string>& csvCells, const SweepGroup& group,
                      const std::array<MeanSd, kSpanMetrics.size()>& stats) {
-  double wall = 0.0, steps = 0.0;
-  for (const SweepRun* r : group.runs) {
-    wall += r->trainingWallTimeS;
-    steps += static_cast<double>(r->trainingSteps);
-  }
-  const double n = static_cast<double>(std::max<std::size_t>(1, group.runs.size()));
-  wall /= n;
-  steps /= n;
+  const double wall = group.trainingWallTimeS, steps = group.trainingSteps;
   char text[96];
   for (const std::string& c : markdownCells) m_markdown += "| " + c + " ";
-  std::snprintf(text, sizeof text, "| %zu | %.3g | %.3g |", group.runs.size(), wall, steps);
+  std::snprintf(text, sizeof text, "| %zu | %.3g | %.3g |", group.runCount, wall, steps);
   m_markdown += text;
   for (const std::string& c : csvCells) m_csv += c + ",";
-  m_csv += std::to_string(group.runs.size());
+  m_csv += std::to_string(group.runCount);
   appendCsvNumber(m_csv, wall);
   appendCsvNumber(m_csv, steps);
   for (const MeanSd& m : stats) {
@@ -463,7 +290,7 @@ std::string sweepTable(const SweepResult& result) {
   for (const SweepGroup& g : result.groups) {
     column(g.scenario.substr(0, 29).c_str(), 30);
     column(std::string(backendName(g.backend)).c_str(), 10);
-    column(std::to_string(g.runs.size()).c_str(), 6);
+    column(std::to_string(g.runCount).c_str(), 6);
     stat(g.late[0]);
     for (const MeanSd& m : g.total) stat(m);
     out += '\n';

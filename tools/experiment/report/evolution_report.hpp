@@ -1,0 +1,35 @@
+#pragma once
+/// What an evolution run leaves in its folder: generations.csv's lines, Table 3.5's file, the
+/// nodes in charge by wall, the chosen individual, summary.json — and its pictures.
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tools/experiment/evolution_run.hpp"
+
+namespace gnplab {
+
+/// The title of the chosen individual's graph: "NAME | chosen individual I (fitness rank R, fitness F)".
+std::string individualTitle(const Scenario& scenario, const TestedIndividual& t);
+
+/// nodes_by_wall.csv: per node, the steps it was in charge with the robot near no wall and
+/// within metrics.wall_close_cm of each wall, in the held-out tests and in training.
+std::string nodesByWallCsv(const RunResult& run, const gnp::NodeLibrary& library);
+/// Table 3.5's file: the re-tested individuals, ranked.
+std::string testedIndividualsCsv(const EvolutionResult& result);
+/// One line of generations.csv, newline included (the header: kGenerationsCsvHeader).
+std::string generationCsvLine(const evolution::GenerationStats& stats);
+inline constexpr std::string_view kGenerationsCsvHeader =
+    "generation,best,mean,worst,second,third,best_before_hill_climbing,hill_climbed,hill_climb_evaluations,hill_climb_skipped,"
+    "skipped,wall_time_s";
+
+/// Write what the run leaves besides the streamed files: scenario.resolved.yaml,
+/// individual.yaml/.dot, tested_individuals.csv, fitness.csv, summary.json.
+std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenario, const EvolutionResult& result,
+                                                         const std::filesystem::path& outDir);
+/// fitness.png (Figure 3.20), individual.png, trace.png and test_traces.png. Throws RenderError.
+std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenario, const EvolutionResult& result,
+                                                          const std::filesystem::path& outDir);
+
+}  // namespace gnplab
