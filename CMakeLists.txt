@@ -11,14 +11,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GNPLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(GNPLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(GNPLAB_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# Tests and benchmarks only for gnplab's own build, not for a project that adds it as a subdirectory.
+option(GNPLAB_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(GNPLAB_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
+option(GNPLAB_WITH_RENDER "Draw pictures (OSMesa, libpng, Graphviz); OFF: runs write their numbers only" ON)
 option(GNPLAB_WERROR "Treat compiler warnings as errors" OFF)
 option(GNPLAB_TSAN "Build with ThreadSanitizer (the parallel evaluator's race check)" OFF)
 option(GNPLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with AddressSanitizer and UBSan)" OFF)
 
-# build/gnplab, build/gnplab_tests, ... : every executable lands at the top of the build tree.
+# build/gnplab, build/gnplab_unit_tests, ... : every executable lands at the top of the build tree.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The libraries are static; a Python extension module (a shared object) links them.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
 
 add_library(gnplab_warnings INTERFACE)
 target_compile_options(gnplab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -26,7 +31,7 @@ if(GNPLAB_WERROR)
   target_compile_options(gnplab_warnings INTERFACE -Werror)
 endif()
 # Results must not depend on whether the compiler fuses a*b + c into one rounding (an FMA
-# target, another compiler version): tests/tools/golden_test.cpp pins them.
+# target, another compiler version): tests/golden/golden_test.cpp pins them.
 add_compile_options(-ffp-contract=off)
 if(GNPLAB_SANITIZE OR GNPLAB_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -46,13 +51,23 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GnplabDependencies)
 
-# One library per layer (README, Layout); includes are written from the repository root
-# ("sim/world.hpp"), so the folder of every concept is visible at its use.
+# One library per layer (docs/architecture.md), each also named gnplab::LAYER; includes are
+# written from the repository root ("sim/world.hpp"), so the folder of every concept is
+# visible at its use. Installed, the headers are under include/gnplab/.
+function(gnplab_layer target name)
+  add_library(gnplab::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gnplab>)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:gnplab_warnings>)
+endfunction()
 add_subdirectory(sim)
 add_subdirectory(controllers)
 add_subdirectory(evolution)
 add_subdirectory(render)
 add_subdirectory(tools)
+include(GnplabPackage)  # install(), gnplabConfig.cmake: find_package(gnplab) in another project
 
 if(GNPLAB_BUILD_TESTS)
   enable_testing()

@@ -16,4 +16,5 @@ add_library(gnplab_controllers
   rl/policy.cpp
   rl/td_learner.cpp
 )
-target_link_libraries(gnplab_controllers PUBLIC gnplab_sim PRIVATE gnplab_warnings)
+gnplab_layer(gnplab_controllers controllers)
+target_link_libraries(gnplab_controllers PUBLIC gnplab_sim)

@@ -6,4 +6,5 @@ add_library(gnplab_evolution
   gnp_evolution.cpp
   gnp_operators.cpp
 )
-target_link_libraries(gnplab_evolution PUBLIC gnplab_controllers OpenMP::OpenMP_CXX PRIVATE gnplab_warnings)
+gnplab_layer(gnplab_evolution evolution)
+target_link_libraries(gnplab_evolution PUBLIC gnplab_controllers OpenMP::OpenMP_CXX)

@@ -10,5 +10,6 @@ add_library(gnplab_render
   png.cpp
   trace_image.cpp
 )
-target_link_libraries(gnplab_render PUBLIC gnplab_sim PRIVATE PkgConfig::OSMESA PkgConfig::GVC PNG::PNG gnplab_warnings)
+gnplab_layer(gnplab_render render)
+target_link_libraries(gnplab_render PUBLIC gnplab_sim PRIVATE PkgConfig::OSMESA PkgConfig::GVC PNG::PNG)
 target_include_directories(gnplab_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})

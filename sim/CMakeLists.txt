@@ -13,5 +13,5 @@ add_library(gnplab_sim
   world.cpp
   world_factory.cpp
 )
-target_include_directories(gnplab_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gnplab_sim PUBLIC Eigen3::Eigen PRIVATE box2d::box2d gnplab_warnings)
+gnplab_layer(gnplab_sim sim)
+target_link_libraries(gnplab_sim PUBLIC Eigen3::Eigen PRIVATE box2d::box2d)

@@ -1,5 +1,22 @@
 include(GoogleTest)
-add_executable(gnplab_tests
+# The suite, one executable per kind of test, each with its ctest label (ctest -L unit, -L cli, ...):
+#   unit       one function or class, in-process, milliseconds: sim, controllers, evolution,
+#              render and the scenario readers
+#   behaviour  short seeded experiments in-process, checking measured outcomes (a controller
+#              chases the ball, keeps off the walls, an evolution resumes to the same result)
+#   cli        the gnplab command end to end: options, files, exit status, signals, crashes
+#   golden     results pinned to the last bit, on the fixture scenarios under tests/golden/
+# behaviour and cli are also labelled slow (seconds a test): ctest -LE slow runs the rest.
+function(gnplab_test_executable name labels)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE gnplab_experiment GTest::gtest_main PkgConfig::FUZZYLITE gnplab_warnings)
+  target_compile_definitions(${name} PRIVATE GNPLAB_EXE="$<TARGET_FILE:gnplab>" GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} gnplab)
+  # Sanitizer builds carry their own LeakSanitizer suppressions (render/offscreen_context.cpp).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+endfunction()
+
+gnplab_test_executable(gnplab_unit_tests unit
   sim/angles_test.cpp
   sim/ball_placement_test.cpp
   sim/calibration_test.cpp
@@ -16,8 +33,6 @@ add_executable(gnplab_tests
   controllers/fuzzy/fll_export_test.cpp
   controllers/fuzzy/fuzzy_system_test.cpp
   controllers/fuzzy/membership_test.cpp
-  controllers/fuzzy_pursuit_test.cpp
-  controllers/fuzzy_rl_test.cpp
   controllers/gnp/gnp_controller_test.cpp
   controllers/rl/td_learner_test.cpp
   evolution/gnp_evolution_test.cpp
@@ -27,25 +42,39 @@ add_executable(gnplab_tests
   render/plot_test.cpp
   render/png_test.cpp
   render/trace_image_test.cpp
-  tools/checkpoint_test.cpp
-  tools/cli_test.cpp
-  tools/compare_test.cpp
-  tools/fuzzy_config_test.cpp
-  tools/gnp_scenario_test.cpp
-  tools/golden_test.cpp
-  tools/input_file_test.cpp
-  tools/output_paths_test.cpp
-  tools/hardening_test.cpp
-  tools/q_table_file_test.cpp
-  tools/scenario_test.cpp
-  tools/transfer_test.cpp
-  tools/yaml_limits_test.cpp
+  scenario/fuzzy_config_test.cpp
+  scenario/input_file_test.cpp
+  scenario/q_table_file_test.cpp
+  scenario/scenario_test.cpp
+  scenario/yaml_limits_test.cpp
 )
-target_link_libraries(gnplab_tests PRIVATE gnplab_experiment GTest::gtest_main PkgConfig::FUZZYLITE gnplab_warnings)
-target_compile_definitions(gnplab_tests PRIVATE GNPLAB_EXE="$<TARGET_FILE:gnplab>" GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(gnplab_tests gnplab)
-# Sanitizer builds carry their own LeakSanitizer suppressions (render/offscreen_context.cpp).
-gtest_discover_tests(gnplab_tests DISCOVERY_TIMEOUT 60)
+gnplab_test_executable(gnplab_behaviour_tests "behaviour;slow"
+  controllers/fuzzy_pursuit_test.cpp
+  controllers/fuzzy_rl_test.cpp
+  experiment/checkpoint_test.cpp
+  experiment/compare_test.cpp
+  experiment/gnp_scenario_test.cpp
+  experiment/run_folder_test.cpp
+  experiment/transfer_test.cpp
+)
+gnplab_test_executable(gnplab_cli_tests "cli;slow"
+  cli/cli_test.cpp
+  cli/hardening_test.cpp
+  cli/output_paths_test.cpp
+  cli/resume_test.cpp
+)
+gnplab_test_executable(gnplab_golden_tests golden golden/golden_test.cpp)
+
+# The architecture's two checks: no include goes up the layers, and another project builds and
+# runs against an installed package (not in sanitizer builds: their flags are not the package's).
+add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(layers PROPERTIES LABELS unit)
+if(NOT GNPLAB_SANITIZE AND NOT GNPLAB_FUZZ AND NOT GNPLAB_TSAN)
+  add_test(NAME package.consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/package-test
+                   -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
+  set_tests_properties(package.consumer PROPERTIES LABELS "package;slow")
+endif()
 
 # The allocation-counting test replaces global operator new, so it has an executable of its
 # own (the replacement must not reach OSMesa/LLVM in the main suite). Sanitizer builds replace

@@ -14,8 +14,8 @@ add_library(gnplab_scenario
   scenario/q_table_file.cpp
   scenario/scenario.cpp
 )
-target_link_libraries(gnplab_scenario PUBLIC gnplab_evolution gnplab_render gnplab_controllers gnplab_sim
-                                      PRIVATE yaml-cpp gnplab_warnings)
+gnplab_layer(gnplab_scenario scenario)
+target_link_libraries(gnplab_scenario PUBLIC gnplab_evolution gnplab_render gnplab_controllers gnplab_sim PRIVATE yaml-cpp)
 target_compile_definitions(gnplab_scenario PUBLIC GNPLAB_VERSION="${PROJECT_VERSION}")
 
 # tools/experiment: the experiments themselves, usable without the CLI: runs, evolutions with
@@ -39,7 +39,9 @@ add_library(gnplab_experiment
   experiment/sweep.cpp
   experiment/training_checkpoint.cpp
 )
-target_link_libraries(gnplab_experiment PUBLIC gnplab_scenario PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX gnplab_warnings)
+gnplab_layer(gnplab_experiment experiment)
+# nlohmann's JSON is header-only and stays out of the public headers: nothing of it is exported.
+target_link_libraries(gnplab_experiment PUBLIC gnplab_scenario PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> OpenMP::OpenMP_CXX)
 
 # tools/gnplab: the gnplab command (CLI11): option parsing, the progress it prints, exit codes.
 add_executable(gnplab

@@ -18,7 +18,7 @@ jobs="$(nproc)"
 
 if [[ "$what" == asan || "$what" == all ]]; then
   cmake -S . -B build-sanitize "${CLANG_CMAKE_ARGS[@]}" -DGNPLAB_SANITIZE=ON -DGNPLAB_FUZZ=ON -DGNPLAB_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build build-sanitize -j "$jobs" --target gnplab gnplab_tests >/dev/null
+  cmake --build build-sanitize -j "$jobs" --target gnplab gnplab_unit_tests gnplab_behaviour_tests gnplab_cli_tests gnplab_golden_tests >/dev/null
   echo "gnplab sanitizers: the test suite under AddressSanitizer + UBSan" >&2
   ctest --test-dir build-sanitize --output-on-failure -j "$jobs"
 fi

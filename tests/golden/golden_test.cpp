@@ -14,7 +14,7 @@
 namespace gnplab {
 namespace {
 
-const std::string kScenarios = GNPLAB_SOURCE_DIR "/scenarios/";
+const std::string kFixtures = GNPLAB_SOURCE_DIR "/tests/golden/";  // copies: users may edit the shipped scenarios
 
 /// FNV-1a, 64 bits: a fingerprint of the trace's exact CSV text (numbers round-trip).
 std::uint64_t fingerprint(const std::string& text) {
@@ -50,8 +50,7 @@ TEST(Golden, TheChaseBaselineTraceOnEachBackend) {
     std::uint64_t expected;
   } cases[] = {{Backend::Kinematic, 0xbcd6073baf062950ull}, {Backend::Box2D, 0x96dc4660bbacde6bull}};
   for (const auto& c : cases) {
-    Scenario s = loadScenario(kScenarios + "chase_baseline.yaml");
-    s.world.backend = c.backend;
+    const Scenario s = loadScenario(kFixtures + "chase_baseline.yaml", {.backend = c.backend});
     const std::uint64_t got = fingerprint(traceToCsv(runScenario(s).episodes.front().trace));
     EXPECT_EQ(got, c.expected) << backendName(c.backend) << ": the trace changed; if deliberate, pin " << hex(got);
   }
@@ -60,14 +59,8 @@ TEST(Golden, TheChaseBaselineTraceOnEachBackend) {
 TEST(Golden, AShortSeededEvolutionsBestFitnessOnOneAndTwoThreads) {
   if (!pinnedPlatform()) GTEST_SKIP() << "golden values are pinned for x86-64 with FMA and AVX2";
   const double expected = 3502.4959800794923;
-  std::string text = test::readFile(kScenarios + "ch5_gnp_fuzzy_rl.yaml");
-  const std::string key = "  generations: ";
-  const std::size_t at = text.find(key);
-  text.replace(at, text.find('\n', at) - at, key + "6");  // hill climbing at generations 1 and 5
   for (const int threads : {1, 2}) {
-    ScenarioOverrides o;
-    o.threads = threads;
-    const Scenario s = parseScenario(text, kScenarios + "ch5_gnp_fuzzy_rl.yaml", o);
+    const Scenario s = loadScenario(kFixtures + "ch5_short_evolution.yaml", {.threads = threads});
     const EvolutionResult r = runEvolution(s, RunRecording{.keepTraces = false, .traceFolder = {}}, {});
     char got[40];
     std::snprintf(got, sizeof got, "%.17g", r.generations.back().best);

@@ -1,0 +1,43 @@
+# The layer-include check (ctest: layers): every #include "..." of the project's own headers goes
+# down the layers, never up (docs/architecture.md):
+#   sim <- controllers <- evolution <- tools/scenario <- tools/experiment <- tools/gnplab
+#   sim <- render <- tools/scenario
+# The repository-root include path cannot enforce this; this test can.
+#   cmake -DSOURCE_DIR=... -P check_layers.cmake
+cmake_minimum_required(VERSION 3.25)
+set(allowed_sim sim)
+set(allowed_controllers sim controllers)
+set(allowed_evolution sim controllers evolution)
+set(allowed_render sim render)
+set(allowed_tools/scenario sim controllers evolution render tools/scenario)
+set(allowed_tools/experiment sim controllers evolution render tools/scenario tools/experiment)
+set(allowed_tools/gnplab sim controllers evolution render tools/scenario tools/experiment tools/gnplab)
+
+set(violations "")
+set(checked 0)
+foreach(layer sim controllers evolution render tools/scenario tools/experiment tools/gnplab)
+  file(GLOB_RECURSE files ${SOURCE_DIR}/${layer}/*.hpp ${SOURCE_DIR}/${layer}/*.cpp)
+  foreach(file IN LISTS files)
+    math(EXPR checked "${checked} + 1")
+    file(STRINGS ${file} includes REGEX "^#include \"")
+    foreach(line IN LISTS includes)
+      string(REGEX REPLACE "^#include \"([^\"]+)\".*" "\\1" header "${line}")
+      string(REGEX MATCH "^(tools/[a-z_]+|[a-z_]+)/" target_layer "${header}")
+      string(REGEX REPLACE "/$" "" target_layer "${target_layer}")
+      if(target_layer STREQUAL "" OR NOT EXISTS ${SOURCE_DIR}/${header})
+        continue()  # not one of the project's headers (stb/..., a file beside it)
+      endif()
+      if(NOT target_layer IN_LIST allowed_${layer})
+        file(RELATIVE_PATH rel ${SOURCE_DIR} ${file})
+        string(APPEND violations "  ${rel}: #include \"${header}\" goes up from ${layer} to ${target_layer}\n")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(checked LESS 100)
+  message(FATAL_ERROR "layer check: only ${checked} files found under ${SOURCE_DIR}: wrong SOURCE_DIR?")
+endif()
+if(violations)
+  message(FATAL_ERROR "layer check: includes that go up the layers:\n${violations}")
+endif()
+message(STATUS "layer check: ${checked} files, every include goes down the layers")
