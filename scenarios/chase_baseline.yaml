@@ -1,5 +1,5 @@
 # The chase baseline: a proportional controller pursuing a rolling ball (the quick physics demo).
-# Every key below is optional except `version`; the README lists all keys and defaults.
+# Every key below is optional except `version`; docs/scenarios.md lists all keys and defaults.
 version: 1
 name: chase_baseline
 description: >

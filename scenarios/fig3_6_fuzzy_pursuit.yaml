@@ -1,7 +1,7 @@
 # Figure 3.6 (thesis §3.2): Algorithm 1, fuzzy ball pursuit with speed control.
 # Two fuzzy systems with the same inputs (angle from ball: 7 sets, distance from ball: 4 sets);
 # Tables 3.1 (steering) and 3.2 (speed) are transcribed verbatim below. The membership
-# breakpoints and the numeric singletons are ours (the thesis's plots are lost): see README.
+# breakpoints and the numeric singletons are ours (the thesis's plots are lost): see docs/model.md §7.2.
 version: 1
 name: fig3_6_fuzzy_pursuit
 description: >

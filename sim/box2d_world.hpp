@@ -1,5 +1,5 @@
 #pragma once
-/// The Box2D backend (README, Physics backends): a top-down, zero-gravity world with a bi-wheel robot
+/// The Box2D backend (docs/model.md §6.2): a top-down, zero-gravity world with a bi-wheel robot
 /// driven at its wheel contact points, a rolling ball and four static walls.
 /// This header never shows a Box2D type: box2d_world.cpp is the only file that includes Box2D.
 #include <memory>

@@ -2,7 +2,7 @@
 /// The thesis's kinematic model (the thesis's simulator, Appendix A) with geometric contacts: cheap, deterministic,
 /// allocation-free per step.
 ///
-/// Contact model (README "The kinematic contact model"):
+/// Contact model (docs/model.md §6.1):
 ///  - the robot is its 7.5 cm square: its rotated corners stay inside the pitch (the centre is
 ///    clamped by the square's extent along each axis), and a new contact with a wall is a
 ///    collision;

@@ -1,5 +1,5 @@
 #pragma once
-/// The metrics (the README's metrics table), over a whole episode and per window of steps.
+/// The metrics (docs/model.md §12), over a whole episode and per window of steps.
 #include <array>
 #include <cmath>
 #include <limits>

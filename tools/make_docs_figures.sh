@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the figures under docs/ that README.md shows, from the shipped scenarios.
+# Regenerates the figures under docs/ that README.md and docs/results.md show, from the shipped scenarios.
 # Run after tools/setup.sh; writes its working files under out/docs/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."

@@ -58,7 +58,7 @@ TEST_P(FuzzyPursuit, ReachesTheBallKeepsWithItAndControlsSpeed) {
     EXPECT_GT(o.reachedAt, 0) << st.bx << "," << st.by;
     EXPECT_LT(o.reachedAt, 200) << st.bx << "," << st.by;
     // After the initial turn the robot keeps the ball ahead. The bound is the thesis's
-    // RL-with-fuzzified-input level (~15°) less a margin; measured 1.9° to 4° (README).
+    // RL-with-fuzzified-input level (~15°) less a margin; measured 1.75° to 4° (docs/results.md, fuzzy pursuit).
     EXPECT_LT(o.meanAbsAngleAfterTurn, 10.0) << st.bx << "," << st.by;
     // Table 3.2: slow near the ball, fast when it is far and ahead.
     EXPECT_LT(o.meanSpeedNear, 0.8) << st.bx << "," << st.by;

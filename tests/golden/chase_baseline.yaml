@@ -1,7 +1,7 @@
 # A golden-test fixture (tests/golden/golden_test.cpp pins its trace): scenarios/chase_baseline.yaml
 # as it was pinned. A copy, so that editing the shipped scenario changes no pin.
 # The chase baseline: a proportional controller pursuing a rolling ball (the quick physics demo).
-# Every key below is optional except `version`; the README lists all keys and defaults.
+# Every key below is optional except `version`; docs/scenarios.md lists all keys and defaults.
 version: 1
 name: chase_baseline
 description: >

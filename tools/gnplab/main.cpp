@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "exit status: 0 success, 1 the run failed, 2 bad command line or invalid input.\n"
-      "The scenario format and every key's default are documented in README.md.");
+      "The scenario format and every key's default are documented in docs/scenarios.md.");
   int status = kExitOk;
   addRunCommand(app, status);
   addValidateCommand(app, status);

@@ -1,7 +1,7 @@
 #pragma once
 /// A scenario: one experiment described in YAML. Format version 2 adds the task (several
 /// environments, a termination rule, held-out test environments); version 1 files load
-/// unchanged. Every number the thesis leaves open has its default here and in the README.
+/// unchanged. Every number the thesis leaves open has its default here and in docs/scenarios.md.
 #include <cstdint>
 #include <limits>
 #include <optional>
