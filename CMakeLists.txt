@@ -65,7 +65,9 @@ endfunction()
 add_subdirectory(sim)
 add_subdirectory(controllers)
 add_subdirectory(evolution)
-add_subdirectory(render)
+if(GNPLAB_WITH_RENDER)
+  add_subdirectory(render)
+endif()
 add_subdirectory(tools)
 include(GnplabPackage)  # install(), gnplabConfig.cmake: find_package(gnplab) in another project
 

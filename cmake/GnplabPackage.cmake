@@ -29,10 +29,15 @@ set(GNPLAB_HEADER_FOLDERS sim controllers evolution tools/scenario tools/experim
 if(TARGET gnplab_render)
   list(APPEND GNPLAB_HEADER_FOLDERS render)
 endif()
+if(NOT TARGET gnplab_render)
+  install(FILES ${PROJECT_SOURCE_DIR}/render/picture_config.hpp ${PROJECT_SOURCE_DIR}/render/render_error.hpp
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gnplab/render)
+  set(GNPLAB_HEADER_EXCLUDES PATTERN "pictures.hpp" EXCLUDE)
+endif()
 foreach(folder IN LISTS GNPLAB_HEADER_FOLDERS)
   get_filename_component(parent "${folder}" DIRECTORY)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gnplab/${parent}
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "summary_json.hpp" EXCLUDE)
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "summary_json.hpp" EXCLUDE ${GNPLAB_HEADER_EXCLUDES})
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/gnplab)
 

@@ -19,6 +19,15 @@ int keepGraphvizMessage(char* message) {
   return 0;
 }
 
+/// The one Graphviz context of the process, made at the first drawing and never freed. Graphviz
+/// 2.42's pango plugin caches the font of the last text it measured across contexts: a context
+/// made after another was freed reads that one's freed memory (AddressSanitizer: heap-use-after-free
+/// in textspan_size, seen on the second run into a folder in one process).
+GVC_t* graphvizContext() {
+  static GVC_t* const context = gvContext();
+  return context;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> renderDotPng(std::string_view dot) {
@@ -29,19 +38,19 @@ std::vector<std::uint8_t> renderDotPng(std::string_view dot) {
   // --quiet: they are kept, and reported only with a failure.
   g_graphvizMessages.clear();
   agseterrf(&keepGraphvizMessage);
-  const std::unique_ptr<GVC_t, int (*)(GVC_t*)> gvc(gvContext(), &gvFreeContext);
-  if (!gvc) throw RenderError("Graphviz: cannot create a context");
+  GVC_t* const gvc = graphvizContext();
+  if (gvc == nullptr) throw RenderError("Graphviz: cannot create a context");
   const std::string text(dot);
   const std::unique_ptr<Agraph_t, int (*)(Agraph_t*)> graph(agmemread(text.c_str()), &agclose);
   if (!graph) throw RenderError("Graphviz: cannot read the DOT graph");
-  if (gvLayout(gvc.get(), graph.get(), "dot") != 0) throw RenderError("Graphviz: the dot layout failed");
+  if (gvLayout(gvc, graph.get(), "dot") != 0) throw RenderError("Graphviz: the dot layout failed");
   char* data = nullptr;
   unsigned int length = 0;
-  const int rendered = gvRenderData(gvc.get(), graph.get(), "png", &data, &length);
+  const int rendered = gvRenderData(gvc, graph.get(), "png", &data, &length);
   std::vector<std::uint8_t> png;
   if (rendered == 0 && data != nullptr) png.assign(data, data + length);
   gvFreeRenderData(data);
-  gvFreeLayout(gvc.get(), graph.get());
+  gvFreeLayout(gvc, graph.get());
   if (png.empty()) {
     throw RenderError("Graphviz: cannot render PNG (is the gd or cairo plugin installed?)" +
                       (g_graphvizMessages.empty() ? std::string() : ": " + g_graphvizMessages));

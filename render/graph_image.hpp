@@ -5,13 +5,9 @@
 #include <string_view>
 #include <vector>
 
-namespace gnplab {
+#include "render/picture_config.hpp"
 
-/// The most edges a graph picture is drawn with [ours]. Graphviz's dot layout grows fast with the
-/// edges and cannot be stopped once started: measured on a GNP individual, 130 connections lay
-/// out in 0.1 s, 370 in 3 s, and a judgment of 1000 thresholds ran for more than 10 minutes.
-/// A larger graph is not drawn (its DOT file still is), and `gnplab validate` warns of it.
-inline constexpr int kMaxDrawnEdges = 256;
+namespace gnplab {
 
 /// The PNG bytes of a DOT graph; throws RenderError when Graphviz cannot read or draw it.
 /// Graphviz's messages are kept out of the terminal and put into the error, if there is one.

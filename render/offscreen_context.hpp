@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/image.hpp"
+#include "render/picture_config.hpp"
 
 namespace gnplab {
 
@@ -20,8 +21,8 @@ std::string imageCost(int width, int height);
 
 class OffscreenContext {
  public:
-  /// Largest image side OSMesa renders (OSMESA_MAX_WIDTH/HEIGHT of Mesa's gallium OSMesa).
-  static constexpr int kMaxSide = 16384;
+  /// Largest image side OSMesa renders.
+  static constexpr int kMaxSide = kMaxImageSide;
 
   /// Creates the context; throws RenderError naming what is missing if OSMesa cannot.
   OffscreenContext();

@@ -9,6 +9,7 @@
 #include "render/color.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_context.hpp"
+#include "render/picture_config.hpp"
 
 namespace gnplab {
 
@@ -38,11 +39,6 @@ struct LinePlot {
   /// A categorical x axis: category k at x = k, labelled with its name (series then give x = k,
   /// or k plus a small offset to set several series side by side).
   std::vector<std::string> xCategories;
-};
-
-struct PlotConfig {
-  int widthPx = 800;
-  int heightPx = 480;
 };
 
 /// A numbered axis: from lo to hi with ticks every step.

@@ -63,13 +63,6 @@ TraceImageLayout::TraceImageLayout(const Field& field, const TraceImageConfig& o
   m_height = static_cast<int>(std::ceil(m_footerTop + footerLines * kLine + kGap));
 }
 
-std::vector<std::size_t> shownLayers(std::size_t count) {
-  std::vector<std::size_t> out;
-  const std::size_t n = std::min(count, kMaxTraceLayers);
-  for (std::size_t i = 0; i < n; ++i) out.push_back(n == 1 ? 0 : i * (count - 1) / (n - 1));
-  return out;
-}
-
 Rgba robotTrailColor(int layer, int layerCount) {
   return layerCount <= 1 ? colors::kWhite : colors::kSeries[static_cast<std::size_t>(layer) % colors::kSeries.size()];
 }

@@ -10,6 +10,7 @@
 #include "render/color.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_context.hpp"
+#include "render/picture_config.hpp"
 #include "sim/field.hpp"
 #include "sim/trace.hpp"
 
@@ -19,17 +20,6 @@ namespace gnplab {
 struct TraceLayer {
   const Trace* trace = nullptr;
   std::string label;  ///< legend text (images with several layers)
-};
-
-struct TraceImageConfig {
-  double pxPerCm = 4.0;        ///< scale: the 220 × 180 cm pitch is 880 × 720 px at 4
-  int widthPx = 0;             ///< if > 0, the image width in pixels: the scale is chosen to fill it
-  double dotRadiusPx = 1.5;    ///< radius of a trail dot
-  int dotEvery = 1;            ///< draw every n-th row of a trace
-  bool grid = true;            ///< 10 cm grid, stronger every 50 cm, with cm ticks
-  bool startMarkers = true;    ///< rings at the robot's and the ball's start
-  bool finalPose = true;       ///< robot square with heading mark and ball disc at the end
-  std::string caption;         ///< a line under the pitch (scenario, backend, controller, seed, steps)
 };
 
 /// Where things land in a trace image. Pixel coordinates: origin top-left, y down.
@@ -56,11 +46,6 @@ class TraceImageLayout {
   int m_width, m_height;
 };
 
-/// The most layers one trace image draws: one colour each (colors::kSeries) and a legend line.
-inline constexpr std::size_t kMaxTraceLayers = 8;
-/// Which of `count` layers an image draws: all of them, or kMaxTraceLayers evenly spaced from
-/// the first to the last (a long training run shows how its behaviour changed).
-std::vector<std::size_t> shownLayers(std::size_t count);
 
 /// The colours of layer i of n: one layer is the thesis's white robot and red ball.
 Rgba robotTrailColor(int layer, int layerCount);

@@ -38,16 +38,16 @@ gnplab_test_executable(gnplab_unit_tests unit
   evolution/gnp_evolution_test.cpp
   evolution/hill_climbing_test.cpp
   evolution/parallel_evaluator_test.cpp
-  render/heat_map_test.cpp
-  render/plot_test.cpp
-  render/png_test.cpp
-  render/trace_image_test.cpp
   scenario/fuzzy_config_test.cpp
   scenario/input_file_test.cpp
   scenario/q_table_file_test.cpp
+  scenario/scenario_docs_test.cpp
   scenario/scenario_test.cpp
   scenario/yaml_limits_test.cpp
 )
+if(GNPLAB_WITH_RENDER)
+  target_sources(gnplab_unit_tests PRIVATE render/heat_map_test.cpp render/plot_test.cpp render/png_test.cpp render/trace_image_test.cpp)
+endif()
 gnplab_test_executable(gnplab_behaviour_tests "behaviour;slow"
   controllers/fuzzy_pursuit_test.cpp
   controllers/fuzzy_rl_test.cpp

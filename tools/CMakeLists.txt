@@ -15,8 +15,13 @@ add_library(gnplab_scenario
   scenario/scenario.cpp
 )
 gnplab_layer(gnplab_scenario scenario)
-target_link_libraries(gnplab_scenario PUBLIC gnplab_evolution gnplab_render gnplab_controllers gnplab_sim PRIVATE yaml-cpp)
-target_compile_definitions(gnplab_scenario PUBLIC GNPLAB_VERSION="${PROJECT_VERSION}")
+# Without the renderer the scenario layer still reads and checks `render` (render/picture_config.hpp
+# is header-only); every layer above sees GNPLAB_WITH_RENDER.
+target_link_libraries(gnplab_scenario PUBLIC gnplab_evolution gnplab_controllers gnplab_sim PRIVATE yaml-cpp)
+if(GNPLAB_WITH_RENDER)
+  target_link_libraries(gnplab_scenario PUBLIC gnplab_render)
+endif()
+target_compile_definitions(gnplab_scenario PUBLIC GNPLAB_VERSION="${PROJECT_VERSION}" GNPLAB_WITH_RENDER=$<BOOL:${GNPLAB_WITH_RENDER}>)
 
 # tools/experiment: the experiments themselves, usable without the CLI: runs, evolutions with
 # choice by measurement, runs into a folder with checkpoints and resume, sweeps, transfer,
@@ -31,7 +36,6 @@ add_library(gnplab_experiment
   experiment/report/compare_report.cpp
   experiment/report/evolution_report.cpp
   experiment/report/methods_report.cpp
-  experiment/report/pictures.cpp
   experiment/report/run_report.cpp
   experiment/report/sweep_report.cpp
   experiment/run.cpp
@@ -41,6 +45,18 @@ add_library(gnplab_experiment
 )
 gnplab_layer(gnplab_experiment experiment)
 # nlohmann's JSON is header-only and stays out of the public headers: nothing of it is exported.
+# The picture writers are built with the renderer; without it, writers that say so (no_pictures.cpp).
+if(GNPLAB_WITH_RENDER)
+  target_sources(gnplab_experiment PRIVATE
+    experiment/report/calibration_pictures.cpp
+    experiment/report/compare_pictures.cpp
+    experiment/report/evolution_pictures.cpp
+    experiment/report/methods_pictures.cpp
+    experiment/report/run_pictures.cpp
+    experiment/report/sweep_pictures.cpp)
+else()
+  target_sources(gnplab_experiment PRIVATE experiment/report/no_pictures.cpp)
+endif()
 target_link_libraries(gnplab_experiment PUBLIC gnplab_scenario PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> OpenMP::OpenMP_CXX)
 
 # tools/gnplab: the gnplab command (CLI11): option parsing, the progress it prints, exit codes.

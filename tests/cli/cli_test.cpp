@@ -133,6 +133,7 @@ TEST_F(Cli, ValidateChecksEveryShippedScenario) {
 }
 
 TEST_F(Cli, RunDrawsTheTraceAndTheWindowPlot) {
+  GNPLAB_REQUIRE_PICTURES();
   const fs::path out = dir / "o";
   const Result r = runGnplab("run " + kScenarios + "chase_baseline.yaml --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -158,6 +159,7 @@ TEST_F(Cli, PicturesCanBeTurnedOff) {
 }
 
 TEST_F(Cli, WhenPicturesFailTheNumbersAreStillWritten) {
+  GNPLAB_REQUIRE_PICTURES();
   // 100 px/cm makes a 22 000 px wide image, beyond the off-screen renderer's limit.
   const fs::path s = write("s.yaml", "version: 1\nrun: {steps: 20}\nrender: {px_per_cm: 100}\n");
   const Result r = runGnplab("run " + s.string() + " --out " + (dir / "o").string());
@@ -170,6 +172,7 @@ TEST_F(Cli, WhenPicturesFailTheNumbersAreStillWritten) {
 }
 
 TEST_F(Cli, RenderRedrawsSavedTracesIntoOneImage) {
+  GNPLAB_REQUIRE_PICTURES();
   for (const char* backend : {"kinematic", "box2d"}) {
     ASSERT_EQ(runGnplab("run " + kScenarios + "chase_baseline.yaml --quiet --steps 100 --backend " + backend + " --out " +
                         (dir / backend).string()).status, 0);
@@ -238,7 +241,9 @@ TEST_F(Cli, AVersion2TaskRunsItsEnvironmentsTerminatesAndMeasuresHeldOutTests) {
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* file : {"trace_wall1.csv", "trace_wall4.csv", "test_trace_random1.csv", "test_trace_random3.csv",
                            "trace.png", "test_traces.png", "summary.json", "scenario.resolved.yaml", "windows.csv"}) {
-    EXPECT_TRUE(fs::exists(out / file)) << file;
+    if (writesFile(file)) {
+      EXPECT_TRUE(fs::exists(out / file)) << file;
+    }
   }
   const std::string summary = readFile(out / "summary.json");
   EXPECT_NE(summary.find("\"test_metrics\""), std::string::npos);
@@ -252,6 +257,7 @@ TEST_F(Cli, AVersion2TaskRunsItsEnvironmentsTerminatesAndMeasuresHeldOutTests) {
 }
 
 TEST_F(Cli, EachTestCanHaveItsOwnImageAndAllShareAContactSheet) {
+  GNPLAB_REQUIRE_PICTURES();
   const fs::path out = dir / "o";
   const Result r = runGnplab("run " + write("t.yaml", std::string(kTaskScenario) + "output: {test_trace_images: true}\n").string() + " --out " +
                              out.string() + " --quiet");
@@ -275,7 +281,9 @@ TEST_F(Cli, TheResolvedScenarioRepeatsTheRunExactly) {
     EXPECT_NE(readFile(first / "summary.json").find("\"gnplab_version\""), std::string::npos);
     if (fs::exists(first / "q_table.yaml")) {  // a learner: its coverage, as numbers and as a heat map
       EXPECT_NE(readFile(first / "q_table_visits.csv").find("state,name,visits,fraction\n0,NL,"), std::string::npos);
-      EXPECT_GT(readPng(first / "q_table_visits.png").width, 0);
+      if (kWithPictures) {
+        EXPECT_GT(readPng(first / "q_table_visits.png").width, 0);
+      }
     }
     fs::remove_all(first);
     fs::remove_all(again);
@@ -283,6 +291,7 @@ TEST_F(Cli, TheResolvedScenarioRepeatsTheRunExactly) {
 }
 
 TEST_F(Cli, CompareWritesTheReportAndPicturesAndRejectsABadTrace) {
+  GNPLAB_REQUIRE_PICTURES();
   const fs::path out = dir / "compare";
   const Result r = runGnplab("compare " + kScenarios + "fig3_6_fuzzy_pursuit.yaml --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -299,6 +308,7 @@ TEST_F(Cli, CompareWritesTheReportAndPicturesAndRejectsABadTrace) {
 }
 
 TEST_F(Cli, CalibrateReportsEveryCaseWithinToleranceAndDrawsThem) {
+  GNPLAB_REQUIRE_PICTURES();
   const fs::path out = dir / "calibration";
   const Result r = runGnplab("calibrate --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;

@@ -279,6 +279,10 @@ TEST_F(Cli, WhatKilledRunsLeftIsRemovedAndLiveRunsAreLeftAlone) {
     write(name + "/trace.csv", "half a trace");
   }
   ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + (dir / "o").string() + " --steps 1100 --quiet").status, 0);
+  if (!kWithPictures) {  // render draws nothing, so it leaves the dead render's temporary file
+    EXPECT_EQ(listing(dir), (std::vector<std::string>{".o.staging-" + live, ".x.png.tmp-" + dead, "o"}));
+    return;
+  }
   ASSERT_EQ(runGnplab("render " + (dir / "o" / "trace.csv").string() + " --out " + (dir / "x.png").string()).status, 0);
   EXPECT_EQ(listing(dir), (std::vector<std::string>{".o.staging-" + live, "o", "x.png"}));
 }
@@ -297,6 +301,7 @@ TEST_F(Cli, OnlyFoldersAndFilesGnplabWroteAreReplaced) {
   fs::create_directory(dir / "empty");
   ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + (dir / "empty").string() + " --steps 1100 --quiet").status, 0);
   ASSERT_EQ(runGnplab("run " + kFuzzyRl + " --out " + (dir / "empty").string() + " --steps 1100 --quiet").status, 0);
+  if (!kWithPictures) return;  // render draws nothing
   // render never renames over something that is not a regular file (as root, /dev/full would go).
   const fs::path fifo = dir / "fifo.png";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
@@ -319,6 +324,7 @@ TEST_F(Cli, SeedsAndCountsHaveOneRangeEverywhere) {
 }
 
 TEST_F(Cli, ValidateWarnsWhenPicturesCannotBeDrawn) {
+  GNPLAB_REQUIRE_PICTURES();
   const Result r = runGnplab("validate " + write("big.yaml", "version: 1\nrender: {px_per_cm: 100}\n").string());
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("big.yaml:2:21: warning: render.px_per_cm: the trace image would be"), std::string::npos) << r.output;

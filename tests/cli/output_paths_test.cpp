@@ -35,8 +35,8 @@ TEST_F(Cli, AnOutputThatIsOneOfTheInputsIsRefusedByAnyNameAndTheInputKept) {
   EXPECT_EQ(readFile(trace), before);
   EXPECT_EQ(readFile(scenario), scenarioBefore);
   EXPECT_TRUE(fs::is_symlink(dir / "link.csv"));
-  // Another path is written as before.
-  EXPECT_EQ(runGnplab("render " + trace.string() + " --out " + other).status, 0);
+  // Another path is written as before (by a gnplab that draws).
+  EXPECT_EQ(runGnplab("render " + trace.string() + " --out " + other).status, kWithPictures ? 0 : 1);
 }
 
 TEST_F(Cli, AnEmptyOutIsAClearUsageErrorForEveryCommand) {
@@ -93,6 +93,7 @@ TEST_F(Cli, BenchFindsItsShippedDefaultScenarioFromAnyFolder) {
 // validate names the trace image's size as the run draws it (its caption line included: it said
 // 16502 x 13530 where the run said 16502 x 13554), and warns of the cost of a very large one.
 TEST_F(Cli, ValidateNamesTheTraceImageSizeTheRunDrawsAndWarnsOfALargeOnesCost) {
+  GNPLAB_REQUIRE_PICTURES();
   const auto size = [](const std::string& text) {
     const std::size_t px = text.find(" px");
     const std::size_t start = text.rfind("be ", px);

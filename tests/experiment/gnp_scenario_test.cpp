@@ -163,14 +163,18 @@ TEST_F(GnpCli, AnEvolutionRunWritesItsNumbersPicturesAndIndividual) {
   for (const char* file : {"generations.csv", "fitness.png", "fitness.csv", "individual.yaml", "individual.dot", "individual.png",
                            "tested_individuals.csv", "trace.png", "test_traces.png", "trace_start.csv", "nodes_start.csv",
                            "test_trace_random3.csv", "test_nodes_random3.csv", "summary.json", "scenario.resolved.yaml"}) {
-    EXPECT_TRUE(fs::exists(out / file)) << file;
+    if (test::writesFile(file)) {
+      EXPECT_TRUE(fs::exists(out / file)) << file;
+    }
   }
   const std::string generations = test::readFile(out / "generations.csv");
   EXPECT_EQ(std::count(generations.begin(), generations.end(), '\n'), 6) << generations;
   EXPECT_EQ(generations.substr(0, generations.find('\n')), std::string(kGenerationsCsvHeader));
   EXPECT_NE(test::readFile(out / "nodes_start.csv").find("step,node,function\n1,"), std::string::npos);
   EXPECT_NE(test::readFile(out / "tested_individuals.csv").find(",yes\n"), std::string::npos);
-  EXPECT_GT(test::readPng(out / "individual.png").width, 100);
+  if (test::kWithPictures) {
+    EXPECT_GT(test::readPng(out / "individual.png").width, 100);
+  }
   // The chosen individual runs again as an ordinary controller, from its file.
   std::string text = test::readFile(scenario);
   text.replace(text.find("evolution:"), text.find("run:") - text.find("evolution:"), "");

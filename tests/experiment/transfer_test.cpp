@@ -57,6 +57,7 @@ task:
 }
 
 TEST_F(Transfer, ASweepEvolvesAScenarioThatEvolvesAsGnplabRunDoes) {
+  GNPLAB_REQUIRE_PICTURES();
   std::string text = test::readFile(kScenarios + "sec3_4_gnp.yaml");
   const std::string key = "  generations: ";
   const std::size_t at = text.find(key);
@@ -133,6 +134,7 @@ TEST_F(Transfer, TheThesisMethodsFileNamesEveryMethodAndItsSuite) {
 }
 
 TEST_F(Transfer, CompareMethodsTablesAndChartsEachMethodOnEachBackend) {
+  GNPLAB_REQUIRE_PICTURES();
   const std::string methods = write("m.yaml", "format: gnplab-methods\nversion: 1\ntests_from: " + kScenarios +
                                                   "suites/held_out.yaml\nmethods:\n  - {key: Alg1, label: fuzzy, scenario: " + kScenarios +
                                                   "fig3_6_fuzzy_pursuit.yaml}\n  - {key: chase, scenario: " + kScenarios + "chase_baseline.yaml}\n");

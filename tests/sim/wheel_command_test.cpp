@@ -31,7 +31,7 @@ TEST(WheelCommand, RoundTripsBothWays) {
   EXPECT_NEAR(back.right, w.right, 1e-12);
 }
 
-TEST(SpeedTable, ThresholdsOfSpec) {
+TEST(SpeedTable, ThresholdsOfTheChapter5SpeedTable) {
   EXPECT_EQ(desiredSpeedForDistance(9.99), 0.5);
   EXPECT_EQ(desiredSpeedForDistance(10.0), 1.0);
   EXPECT_EQ(desiredSpeedForDistance(19.99), 1.0);

@@ -14,7 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "render/image.hpp"
+#if GNPLAB_WITH_RENDER
 #include "render/png.hpp"
+#endif
 
 namespace gnplab::test {
 
@@ -61,17 +64,33 @@ inline int waitGnplab(pid_t pid) {
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : WIFSIGNALED(raw) ? -WTERMSIG(raw) : -1000;
 }
 
+#if GNPLAB_WITH_RENDER
 inline Image readPng(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return decodePng(bytes);
 }
+#define GNPLAB_REQUIRE_PICTURES() (void)0
+inline constexpr bool kWithPictures = true;
+#else
+inline constexpr bool kWithPictures = false;
+inline Image readPng(const fs::path&) { return {}; }  // not reached: a test that reads pictures skips
+/// A test of pictures skips in a gnplab built without them.
+#define GNPLAB_REQUIRE_PICTURES() GTEST_SKIP() << "gnplab is built without pictures (GNPLAB_WITH_RENDER=OFF)"
+#endif
 
 inline std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// Whether this gnplab writes an output file of that name: without pictures, no PNG and none of the
+/// plot data written beside one (fitness.csv, windows_*.csv).
+inline bool writesFile(const std::string& name) {
+  const bool drawn = name.ends_with(".png") || name == "fitness.csv" || name.rfind("windows_", 0) == 0;
+  return kWithPictures || !drawn;
 }
 
 /// A fresh temporary folder for each test, removed afterwards.

@@ -3,10 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "render/contact_sheet.hpp"
-#include "render/offscreen_context.hpp"
 #include "sim/csv.hpp"
-#include "tools/experiment/report/pictures.hpp"
 #include "tools/experiment/run.hpp"
 #include "tools/scenario/atomic_file.hpp"
 

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "render/trace_image.hpp"
 #include "sim/calibration.hpp"
 
 namespace gnplab {

@@ -3,16 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
-#include <nlohmann/json.hpp>
 
-#include "controllers/gnp/dot.hpp"
-#include "render/graph_image.hpp"
-#include "render/offscreen_context.hpp"
-#include "sim/csv.hpp"
-#include "sim/number_text.hpp"
-#include "tools/experiment/report/pictures.hpp"
-#include "tools/scenario/atomic_file.hpp"
-#include "tools/scenario/gnp_individual_file.hpp"
 
 namespace gnplab {
 

@@ -2,10 +2,7 @@
 
 #include <algorithm>
 
-#include "render/contact_sheet.hpp"
-#include "render/offscreen_context.hpp"
 #include "sim/csv.hpp"
-#include "tools/experiment/report/pictures.hpp"
 
 namespace gnplab {
 

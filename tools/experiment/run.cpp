@@ -7,15 +7,10 @@
 #include <cstring>
 #include <functional>
 #include <optional>
-#include <nlohmann/json.hpp>
 
-#include "render/trace_image.hpp"
+#include "render/picture_config.hpp"
 #include "sim/csv.hpp"
-#include "sim/number_text.hpp"
 #include "sim/random.hpp"
-#include "tools/scenario/atomic_file.hpp"
-#include "tools/scenario/q_table_file.hpp"
-#include "tools/scenario/version.hpp"
 
 namespace gnplab {
 

@@ -1,10 +1,10 @@
 #pragma once
-#include <stdexcept>
-/// `gnplab run`: one scenario — its environments in order, then its held-out test
-/// environments — and the numbers and files it leaves.
+/// A run of a scenario: its environments in order (learning carries over), then its held-out
+/// test environments, and what it measured (the files it leaves: report/run_report.hpp).
 #include <filesystem>
 #include <functional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 

@@ -6,8 +6,6 @@
 #include <cerrno>
 #include <cstring>
 
-#include "render/render_error.hpp"
-#include "tools/experiment/report/pictures.hpp"
 #include "tools/experiment/training_checkpoint.hpp"
 #include "tools/scenario/output_folder.hpp"
 #include "tools/experiment/report/run_report.hpp"
@@ -40,13 +38,15 @@ class LineLog {
 };
 
 /// Draw pictures after the numbers are written: a drawing failure keeps the numbers and is
-/// reported in `error`.
-void drawPictures(const std::function<std::vector<fs::path>()>& draw, std::vector<fs::path>& written, std::string& error) {
+/// reported in run.pictureError (a gnplab built without pictures: run.picturesNotBuilt).
+void drawPictures(const std::function<std::vector<fs::path>()>& draw, std::vector<fs::path>& written, FolderRun& run) {
   try {
     const auto pictures = draw();
     written.insert(written.end(), pictures.begin(), pictures.end());
+  } catch (const PicturesNotBuilt&) {
+    run.picturesNotBuilt = true;
   } catch (const RenderError& e) {
-    error = e.what();
+    run.pictureError = e.what();
   }
 }
 
@@ -77,7 +77,7 @@ void evolve(FolderRun& out, OutputFolder& folder, const RunRecording& recording,
   const EvolutionResult& result = *out.evolution;
   auto written = writeEvolutionOutputs(scenario, result, folder.staging());
   written.push_back(folder.staging() / "generations.csv");
-  drawPictures([&] { return writeEvolutionPictures(scenario, result, folder.staging()); }, written, out.pictureError);
+  drawPictures([&] { return writeEvolutionPictures(scenario, result, folder.staging()); }, written, out);
   if (!result.interrupted && observer.stopRequested()) throw RunStopped("while the pictures were drawn");
   out.written = folder.commit(written);
   if (result.interrupted) {
@@ -105,7 +105,7 @@ void train(FolderRun& out, OutputFolder& folder, const RunRecording& recording, 
   out.run = runScenario(scenario, recording, control);
   const RunResult& result = *out.run;
   auto written = writeRunOutputs(scenario, result, folder.staging());
-  drawPictures([&] { return writeRunPictures(scenario, result, folder.staging()); }, written, out.pictureError);
+  drawPictures([&] { return writeRunPictures(scenario, result, folder.staging()); }, written, out);
   if (!result.interrupted && observer.stopRequested()) throw RunStopped("while the pictures were drawn");
   out.written = folder.commit(written);
   if (result.interrupted) {

@@ -61,6 +61,7 @@ struct FolderRun {
   std::optional<RunResult> run;               ///< a scenario that does not evolve
   std::optional<EvolutionResult> evolution;   ///< one that does
   std::string pictureError;  ///< the pictures could not be drawn (the numbers were written): why
+  bool picturesNotBuilt = false;  ///< no pictures: this gnplab is built without them (GNPLAB_WITH_RENDER=OFF)
   std::string stoppedWhile;  ///< Uncommitted: what the stop cut short
   bool resumable = false;    ///< Uncommitted: a checkpoint is there to resume from
   bool interruptedInLastGeneration = false;  ///< Interrupted during an evolution's last generation: the run is complete

@@ -12,13 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "evolution/batch.hpp"
-#include "render/offscreen_context.hpp"
 #include "sim/number_text.hpp"
 #include "sim/csv.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/version.hpp"
 #include "tools/experiment/evolution_run.hpp"
-#include "tools/experiment/report/pictures.hpp"
 
 namespace gnplab {
 

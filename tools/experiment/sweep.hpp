@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "evolution/gnp_evolution.hpp"
-#include "render/plot.hpp"
 #include "tools/experiment/run.hpp"
 
 namespace gnplab {

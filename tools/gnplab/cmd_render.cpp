@@ -4,10 +4,13 @@
 #include <limits>
 #include <optional>
 
+#include "tools/gnplab/commands.hpp"
+#include "tools/experiment/report/run_report.hpp"
+#if GNPLAB_WITH_RENDER
 #include "render/offscreen_context.hpp"
 #include "render/trace_image.hpp"
-#include "tools/gnplab/commands.hpp"
 #include "tools/experiment/report/pictures.hpp"
+#endif
 #include "tools/scenario/input_file.hpp"
 #include "tools/scenario/scenario.hpp"
 
@@ -51,6 +54,9 @@ int render(const RenderOptions& o) {
     loaded.push_back(readTracePicture(path, o.from, o.to, TraceRecorder::kDefaultMaxRows));
     if (loaded.back().rows.empty()) throw UsageError(path + ": no steps between --from and --to");
   }
+#if !GNPLAB_WITH_RENDER
+  throw PicturesNotBuilt();  // every input was read and checked: only the drawing is missing
+#else
   std::vector<TraceLayer> layers;
   for (std::size_t i = 0; i < o.traces.size(); ++i) {
     const std::filesystem::path p(o.traces[i]);
@@ -66,6 +72,7 @@ int render(const RenderOptions& o) {
   writePng(o.out, renderTraceImage(context, field, layers, options));
   std::cout << o.out.string() << '\n';
   return kExitOk;
+#endif
 }
 
 }  // namespace
@@ -79,7 +86,7 @@ void addRenderCommand(CLI::App& app, int& status) {
   cmd->add_option("--caption", o->caption, "a line under the pitch");
   auto* px = cmd->add_option("--px-per-cm", o->pxPerCm, "scale (default 4: the pitch is 880 x 720 px)")->check(CLI::Range(0.5, 100.0));
   cmd->add_option("--width-px", o->widthPx, "image width instead: the scale is chosen to fill it")
-      ->check(CLI::Range(200, OffscreenContext::kMaxSide))
+      ->check(CLI::Range(200, kMaxImageSide))
       ->excludes(px);
   cmd->add_option("--from", o->from, "draw only the steps from this one")->check(CLI::NonNegativeNumber);
   cmd->add_option("--to", o->to, "draw only the steps up to this one")->check(CLI::NonNegativeNumber);

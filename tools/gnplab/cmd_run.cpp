@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 
+#include "tools/experiment/report/run_report.hpp"
 #include "tools/experiment/run_folder.hpp"
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/stop_signals.hpp"
@@ -125,6 +126,7 @@ int report(const FolderRun& r, bool quiet) {
     }
   }
   int status = kExitOk;
+  if (r.picturesNotBuilt && !quiet) std::cerr << "gnplab: no pictures: " << PicturesNotBuilt().what() << "; the numbers are in " << target << '\n';
   if (!r.pictureError.empty()) {
     std::cerr << "gnplab: error: cannot draw the pictures: " << r.pictureError << "\n"
               << "gnplab: the numeric outputs were written to " << r.target.string() << '\n';

@@ -9,7 +9,7 @@
 
 #include "render/render_error.hpp"
 #include "tools/gnplab/commands.hpp"
-#include "tools/experiment/run.hpp"
+#include "tools/experiment/report/run_report.hpp"
 #include "tools/gnplab/stop_signals.hpp"
 #include "tools/scenario/config_node.hpp"
 #include "tools/scenario/atomic_file.hpp"
@@ -22,6 +22,9 @@ int drawPicturesAfterNumbers(const std::function<std::vector<std::filesystem::pa
   try {
     const auto pictures = draw();
     written.insert(written.end(), pictures.begin(), pictures.end());
+    return kExitOk;
+  } catch (const PicturesNotBuilt& e) {
+    std::cerr << "gnplab: no pictures: " << e.what() << "; the numeric outputs were written to " << out.string() << '\n';
     return kExitOk;
   } catch (const RenderError& e) {
     std::cerr << "gnplab: error: cannot draw the pictures: " << e.what() << "\n"

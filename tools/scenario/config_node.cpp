@@ -284,7 +284,28 @@ YAML::Node scalarOf(const ConfigNode& parent, std::string_view key, const YAML::
 
 }  // namespace
 
+namespace {
+thread_local KeyReadRecorder* t_recorder = nullptr;
+}  // namespace
+
+KeyReadRecorder::KeyReadRecorder() : m_previous(t_recorder) { t_recorder = this; }
+KeyReadRecorder::~KeyReadRecorder() { t_recorder = m_previous; }
+
+bool ConfigNode::recordingReads() { return t_recorder != nullptr; }
+
+void ConfigNode::noteRead(std::string_view key, KeyRead read) const {
+  std::string path = pathOf(key);  // list indices dropped: "environments[3].x" -> "environments[].x"
+  for (std::size_t open = path.find('['); open != std::string::npos; open = path.find('[', open + 1)) {
+    path.erase(open + 1, path.find(']', open) - open - 1);
+  }
+  read.path = path;
+  read.file = m_file ? *m_file : std::string();
+  const std::pair<std::string, std::string> at{read.file, path};
+  t_recorder->m_reads[at] = std::move(read);
+}
+
 double ConfigNode::number(std::string_view key, double fallback, double min, double max) const {
+  if (recordingReads()) noteRead(key, KeyRead{.type = "number", .fallback = formatNumber(fallback), .min = formatNumber(min), .max = formatNumber(max)});
   const YAML::Node v = scalarOf(*this, key, at(key).m_node->yaml, "a number");
   if (!v.IsDefined()) {
     // The resolved scenario is validated, not only what was written: a default that other keys
@@ -305,6 +326,7 @@ double ConfigNode::number(std::string_view key, double fallback, double min, dou
 }
 
 long long ConfigNode::integer(std::string_view key, long long fallback, long long min, long long max) const {
+  if (recordingReads()) noteRead(key, KeyRead{.type = "integer", .fallback = std::to_string(fallback), .min = std::to_string(min), .max = std::to_string(max)});
   const YAML::Node v = scalarOf(*this, key, at(key).m_node->yaml, "an integer");
   if (!v.IsDefined()) {
     if (fallback < min || fallback > max) {
@@ -323,6 +345,7 @@ long long ConfigNode::integer(std::string_view key, long long fallback, long lon
 }
 
 bool ConfigNode::flag(std::string_view key, bool fallback) const {
+  if (recordingReads()) noteRead(key, KeyRead{.type = "flag", .fallback = fallback ? "true" : "false"});
   const YAML::Node v = scalarOf(*this, key, at(key).m_node->yaml, "true or false");
   if (!v.IsDefined()) {
     fillDefault(key, fallback);
@@ -334,6 +357,7 @@ bool ConfigNode::flag(std::string_view key, bool fallback) const {
 }
 
 std::string ConfigNode::text(std::string_view key, const std::string& fallback) const {
+  if (recordingReads()) noteRead(key, KeyRead{.type = "text", .fallback = fallback});
   const YAML::Node v = scalarOf(*this, key, at(key).m_node->yaml, "a string");
   if (v.IsDefined()) return v.Scalar();
   fillDefault(key, fallback);

@@ -5,6 +5,7 @@
 /// is written into the document, so `emit()` of the root after reading is the complete
 /// configuration that was used (scenario.resolved.yaml). yaml-cpp stays out of this header.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,34 @@ void requireFileFormat(const ConfigNode& root, std::string_view format, long lon
 
 /// A mapping in a YAML document. Every key read is remembered as known; finish() rejects
 /// the rest. Absent optional keys take the caller's default.
+/// A key a reader asked for, as it asked: what docs/scenarios.md is checked against (the readers
+/// are the one table of every key, its type, range and default).
+struct KeyRead {
+  std::string file{};      ///< the file (or display name) it was read from
+  std::string path{};      ///< "task.environments[].robot.x": list indices written []
+  std::string type{};      ///< number, integer, flag, text, choice
+  std::string fallback{};  ///< the default as text
+  std::string min{}, max{};  ///< a number's or an integer's range, as text
+  std::string choices{};   ///< a choice's names: "a, b, c"
+};
+
+/// While one lives, every key read on this thread is recorded (the last reading of a key of a
+/// file wins).
+class KeyReadRecorder {
+ public:
+  KeyReadRecorder();
+  ~KeyReadRecorder();
+  KeyReadRecorder(const KeyReadRecorder&) = delete;
+  KeyReadRecorder& operator=(const KeyReadRecorder&) = delete;
+  /// Every key read so far, by file and path.
+  const std::map<std::pair<std::string, std::string>, KeyRead>& reads() const { return m_reads; }
+
+ private:
+  friend class ConfigNode;
+  std::map<std::pair<std::string, std::string>, KeyRead> m_reads;
+  KeyReadRecorder* m_previous;
+};
+
 class ConfigNode {
  public:
   /// Parse a file; throws ConfigError if it cannot be read or is not YAML, or is not a mapping.
@@ -71,6 +100,7 @@ class ConfigNode {
   template <class E, std::size_t N>
   E choice(std::string_view key, E fallback, const std::array<EnumName<E>, N>& table) const {
     const std::string name = text(key, std::string(enumName(table, fallback)));
+    if (recordingReads()) noteRead(key, KeyRead{.type = "choice", .fallback = std::string(enumName(table, fallback)), .choices = enumNames(table)});
     if (const auto value = parseEnum(table, name)) return *value;
     fail(key, "expected " + enumNames(table) + ", got '" + messageText(name) + "'");
   }
@@ -117,6 +147,9 @@ class ConfigNode {
   std::string here() const;
   template <class T>
   void fillDefault(std::string_view key, const T& fallback) const;
+  /// A KeyReadRecorder lives on this thread; noteRead records a read with it.
+  static bool recordingReads();
+  void noteRead(std::string_view key, KeyRead read) const;
 
   std::shared_ptr<Node> m_node;
   std::shared_ptr<const std::string> m_file;

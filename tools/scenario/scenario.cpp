@@ -1,6 +1,10 @@
 #include "tools/scenario/scenario.hpp"
 
-#include "render/graph_image.hpp"
+#include "render/picture_config.hpp"
+#if GNPLAB_WITH_RENDER
+#include "render/offscreen_context.hpp"
+#include "render/trace_image.hpp"
+#endif
 
 #include <algorithm>
 #include <filesystem>
@@ -254,15 +258,15 @@ RenderConfig readRender(const ConfigNode& n) {
   RenderConfig r;
   TraceImageConfig& t = r.trace;
   t.pxPerCm = n.number("px_per_cm", t.pxPerCm, 0.5, 100.0);
-  t.widthPx = static_cast<int>(n.integer("width_px", 0, 0, OffscreenContext::kMaxSide));
+  t.widthPx = static_cast<int>(n.integer("width_px", 0, 0, kMaxImageSide));
   if (t.widthPx > 0 && t.widthPx < 200) n.fail("width_px", "expected 0 (use px_per_cm) or at least 200 pixels");
   t.dotRadiusPx = n.number("dot_radius_px", t.dotRadiusPx, 0.25, 50.0);
   t.dotEvery = static_cast<int>(n.integer("dot_every", t.dotEvery, 1, 1'000'000));
   t.grid = n.flag("grid", t.grid);
   t.startMarkers = n.flag("start_markers", t.startMarkers);
   t.finalPose = n.flag("final_pose", t.finalPose);
-  r.plot.widthPx = static_cast<int>(n.integer("plot_width_px", r.plot.widthPx, 200, OffscreenContext::kMaxSide));
-  r.plot.heightPx = static_cast<int>(n.integer("plot_height_px", r.plot.heightPx, 150, OffscreenContext::kMaxSide));
+  r.plot.widthPx = static_cast<int>(n.integer("plot_width_px", r.plot.widthPx, 200, kMaxImageSide));
+  r.plot.heightPx = static_cast<int>(n.integer("plot_height_px", r.plot.heightPx, 150, kMaxImageSide));
   n.finish();
   return r;
 }
@@ -359,6 +363,7 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
     // keeps the file's value, summary.json's `execution` says what was used.
     if (overrides.threads) s.evolution->threads = *overrides.threads;
   }
+#if GNPLAB_WITH_RENDER  // a gnplab built without pictures draws none: nothing to warn of
   if (s.output.tracePng) {
     // The image as the run draws it, its caption included (it can take a line of its own).
     TraceImageConfig image = s.render.trace;
@@ -375,6 +380,7 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
                            " px, so trace.png cannot be drawn (lower render.px_per_cm, or set render.width_px)");
     }
   }
+#endif
   root.finish();
   s.resolvedYaml = "# gnplab " + std::string(kGnplabVersion) + ": " + source +
                    " with every default filled in; gnplab run this file to repeat the run\n" + root.emit();

@@ -8,8 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/plot.hpp"
-#include "render/trace_image.hpp"
+#include "render/picture_config.hpp"
 #include "evolution/gnp_evolution.hpp"
 #include "sim/task.hpp"
 #include "sim/metrics.hpp"

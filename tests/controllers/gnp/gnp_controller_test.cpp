@@ -11,8 +11,10 @@
 #include "controllers/constant_controller.hpp"
 #include "controllers/fuzzy_rl_controller.hpp"
 #include "controllers/gnp/dot.hpp"
+#if GNPLAB_WITH_RENDER
 #include "render/graph_image.hpp"
 #include "render/png.hpp"
+#endif
 #include "tools/scenario/scenario.hpp"
 
 namespace gnplab::gnp {
@@ -187,12 +189,16 @@ TEST(GnpDot, TheReachableGraphIsExportedAndDrawn) {
   EXPECT_NE(dot.find("n1 -> n3 [label=\"left\"]"), std::string::npos) << dot;
   EXPECT_EQ(dot.find("n2 ["), std::string::npos) << "node 2 is unreachable";
   EXPECT_NE(dot.find("2 of 7 nodes unreachable"), std::string::npos) << dot;
-  const Image png = decodePng(renderDotPng(dot));
-  EXPECT_GT(png.width, 100);
-  EXPECT_GT(png.height, 100);
+#if GNPLAB_WITH_RENDER
+  for (int drawing = 0; drawing < 2; ++drawing) {  // a second drawing in one process (Graphviz keeps state)
+    const Image png = decodePng(renderDotPng(dot));
+    EXPECT_GT(png.width, 100);
+    EXPECT_GT(png.height, 100);
+  }
+#endif
 }
 
-TEST(ChapterFiveNodes, AvoidanceHeadingsAreThoseOfSpec6) {
+TEST(ChapterFiveNodes, AvoidanceHeadingsTurnAwayFromEachWall) {
   // Wall 1: 225° or 315°; Wall 2: 135° or 225°; Wall 3: 45° or 135°; Wall 4: 45° or 315°.
   EXPECT_EQ(avoidanceHeadingDeg(Wall::Top, -45), 315) << "heading up and right, the wall on the left";
   EXPECT_EQ(avoidanceHeadingDeg(Wall::Top, 45), 225);

@@ -2,26 +2,18 @@
 
 #include <cmath>
 #include <cstdio>
-#include "render/contact_sheet.hpp"
-#include "render/offscreen_context.hpp"
 #include "sim/csv.hpp"
-#include "tools/experiment/report/pictures.hpp"
 #include "tools/experiment/run.hpp"
 #include "tools/scenario/atomic_file.hpp"
-#include "tools/experiment/report/pictures.hpp"
 #include "tools/experiment/report/summary_json.hpp"
 
 namespace gnplab {
 
-namespace {
-
-std::string fmt(double v) {
+std::string calibrationNumber(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
 }
-
-}  // namespace
 
 std::vector<std::filesystem::path> writeCalibrationOutputs(const CalibrationReport& report, const std::filesystem::path& outDir) {
   const std::vector<CalibrationCase>& cases = report.cases;
@@ -37,8 +29,8 @@ std::vector<std::filesystem::path> writeCalibrationOutputs(const CalibrationRepo
     const CalibrationCase& c = cases[i];
     const CalibrationOutcome& r = outcomes[i];
     const bool ok = r.withinTolerance(c);
-    md += "| " + c.name + " | " + c.quantity + " | " + fmt(c.expected) + " | " + fmt(r.kinematicValue) + " | " + fmt(r.box2dValue) + " | " +
-          fmt(r.relativeGap()) + " | " + fmt(c.tolerance) + " | " + fmt(r.deviation.robotRmsCm) + " | " + (ok ? "yes" : "**no**") + " |\n";
+    md += "| " + c.name + " | " + c.quantity + " | " + calibrationNumber(c.expected) + " | " + calibrationNumber(r.kinematicValue) + " | " + calibrationNumber(r.box2dValue) + " | " +
+          calibrationNumber(r.relativeGap()) + " | " + calibrationNumber(c.tolerance) + " | " + calibrationNumber(r.deviation.robotRmsCm) + " | " + (ok ? "yes" : "**no**") + " |\n";
     csv += csvField(c.name) + ',' + csvField(c.quantity);
     for (double x : {c.expected, r.kinematicValue, r.box2dValue, r.relativeGap(), c.tolerance, r.deviation.robotRmsCm, r.deviation.robotMaxCm,
                      r.deviation.ballRmsCm}) {
@@ -57,7 +49,7 @@ std::vector<std::filesystem::path> writeCalibrationOutputs(const CalibrationRepo
   md += "\n| default |";
   sens += "\ndefault";
   for (const CalibrationOutcome& r : outcomes) {
-    md.append(" ").append(fmt(r.box2dValue)).append(" |");
+    md.append(" ").append(calibrationNumber(r.box2dValue)).append(" |");
     appendCsvNumber(sens, r.box2dValue);
   }
   for (std::size_t v = 0; v < variants.size(); ++v) {
@@ -65,7 +57,7 @@ std::vector<std::filesystem::path> writeCalibrationOutputs(const CalibrationRepo
     sens.append("\n").append(csvField(variants[v].name));
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const bool moved = std::abs(sensitivity[i][v] - outcomes[i].box2dValue) > 0.02 * std::abs(outcomes[i].box2dValue);
-      md.append(" ").append(moved ? "**" : "").append(fmt(sensitivity[i][v])).append(moved ? "**" : "").append(" |");
+      md.append(" ").append(moved ? "**" : "").append(calibrationNumber(sensitivity[i][v])).append(moved ? "**" : "").append(" |");
       appendCsvNumber(sens, sensitivity[i][v]);
     }
   }
@@ -78,28 +70,6 @@ std::vector<std::filesystem::path> writeCalibrationOutputs(const CalibrationRepo
     written.push_back(outDir / name);
   }
   return written;
-}
-
-std::vector<std::filesystem::path> writeCalibrationPictures(const CalibrationReport& report, const TraceImageConfig& image,
-                                                            const std::filesystem::path& outDir) {
-  const std::vector<CalibrationCase>& cases = report.cases;
-  const std::vector<CalibrationOutcome>& outcomes = report.outcomes;
-  std::vector<std::filesystem::path> pictures;
-  OffscreenContext context;
-  std::vector<Image> images;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const TraceLayer layers[2] = {{&outcomes[i].kinematic, "kinematic"}, {&outcomes[i].box2d, "box2d"}};
-    TraceImageConfig options = image;
-    options.caption = cases[i].name + " | " + cases[i].quantity + " | kinematic " + fmt(outcomes[i].kinematicValue) + ", box2d " +
-                      fmt(outcomes[i].box2dValue);
-    images.push_back(renderTraceImage(context, report.world.field, layers, options));
-    const std::filesystem::path path = outDir / ("calibration_" + cases[i].name + ".png");
-    writePng(path, images.back());
-    pictures.push_back(path);
-  }
-  writePng(outDir / "calibration_sheet.png", contactSheet(images, 3));
-  pictures.push_back(outDir / "calibration_sheet.png");
-  return pictures;
 }
 
 }  // namespace gnplab

@@ -5,10 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "render/trace_image.hpp"
+#include "render/picture_config.hpp"
 #include "tools/experiment/calibration_run.hpp"
 
 namespace gnplab {
+
+/// A number as the calibration report writes it: 4 significant digits.
+std::string calibrationNumber(double v);
 
 /// calibration.md, calibration.csv and sensitivity.csv into outDir; returns the files.
 std::vector<std::filesystem::path> writeCalibrationOutputs(const CalibrationReport& report, const std::filesystem::path& outDir);

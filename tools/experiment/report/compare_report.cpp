@@ -1,15 +1,10 @@
 #include "tools/experiment/report/compare_report.hpp"
 
 #include <nlohmann/json.hpp>
-#include "render/contact_sheet.hpp"
-#include "render/offscreen_context.hpp"
-#include "render/trace_image.hpp"
 #include "sim/angles.hpp"
 #include "sim/csv.hpp"
 #include "sim/number_text.hpp"
-#include "tools/experiment/report/pictures.hpp"
 #include "tools/scenario/atomic_file.hpp"
-#include "tools/experiment/report/pictures.hpp"
 #include "tools/experiment/report/summary_json.hpp"
 
 namespace gnplab {
@@ -39,43 +34,47 @@ Json deviationJson(const DeviationSummary& d) {
 }
 
 /// A number for the Markdown report: 3 significant digits, "–" for none.
-std::string cell(double v) {
+}  // namespace
+
+std::string compareCell(double v) {
   if (std::isnan(v)) return "–";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
 }
 
+namespace {
+
 std::string compareMarkdown(const Scenario& scenario, const CompareResult& result, const CompareConfig& config) {
   std::string md = "# " + scenario.name + ": kinematic model against Box2D\n\n";
-  md += result.basis + ". Seed " + std::to_string(scenario.seed) + "; robots more than " + cell(config.apartCm) +
+  md += result.basis + ". Seed " + std::to_string(scenario.seed) + "; robots more than " + compareCell(config.apartCm) +
         " cm apart have diverged.\n\n";
   md += "## Deviation, kinematic against Box2D\n\n";
   md += "| episode | steps | robot RMS (cm) | robot max (cm) | heading RMS (deg) | ball RMS (cm) | ball max (cm) | apart from step |\n";
   md += "|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < result.summaries.size(); ++i) {
     const DeviationSummary& d = result.summaries[i];
-    md += "| " + result.runs[0].episodes[i].environment + " | " + std::to_string(d.steps) + " | " + cell(d.robotRmsCm) + " | " +
-          cell(d.robotMaxCm) + " | " + cell(d.headingRmsDeg) + " | " + cell(d.ballRmsCm) + " | " + cell(d.ballMaxCm) + " | " +
+    md += "| " + result.runs[0].episodes[i].environment + " | " + std::to_string(d.steps) + " | " + compareCell(d.robotRmsCm) + " | " +
+          compareCell(d.robotMaxCm) + " | " + compareCell(d.headingRmsDeg) + " | " + compareCell(d.ballRmsCm) + " | " + compareCell(d.ballMaxCm) + " | " +
           (d.firstStepRobotApart < 0 ? std::string("never") : std::to_string(d.firstStepRobotApart)) + " |\n";
   }
   if (result.recording) {
     md += "\nEach replay against the recording: ";
     for (std::size_t k = 0; k < 2; ++k) {
       const DeviationSummary& d = result.fromRecording[k];
-      md += std::string(k ? "; " : "") + name(kComparedBackends[k]) + " robot RMS " + cell(d.robotRmsCm) + " cm, max " + cell(d.robotMaxCm) +
+      md += std::string(k ? "; " : "") + name(kComparedBackends[k]) + " robot RMS " + compareCell(d.robotRmsCm) + " cm, max " + compareCell(d.robotMaxCm) +
             " cm";
     }
     md += ".\n";
   }
   md += "\n## Behaviour, side by side\n\n| episode | backend |";
-  for (const SpanMetricInfo& m : kSpanMetrics) md += " " + std::string(m.name) + " |";
+  for (const SpanMetricInfo& m : kSpanMetrics) md.append(" ").append(m.name).append(" |");
   md += "\n|---|---|";
   for (std::size_t i = 0; i < kSpanMetrics.size(); ++i) md += "---|";
   md += "\n";
   const auto row = [&](const std::string& episode, std::size_t k, const MetricValues& v) {
     md += "| " + episode + " | " + name(kComparedBackends[k]) + " |";
-    for (double x : v) md.append(" ").append(cell(x)).append(" |");  // (not " " + cell(x): a GCC 12 -Wrestrict false alarm)
+    for (double x : v) md.append(" ").append(compareCell(x)).append(" |");  // (not " " + compareCell(x): a GCC 12 -Wrestrict false alarm)
     md += "\n";
   };
   for (std::size_t i = 0; i < result.runs[0].episodes.size(); ++i) {
@@ -102,7 +101,7 @@ std::vector<std::filesystem::path> writeCompareOutputs(const Scenario& scenario,
   j["apart_cm"] = config.apartCm;
   Json episodes = Json::array();
   std::string csv = "environment,backend";
-  for (const SpanMetricInfo& m : kSpanMetrics) csv += "," + std::string(m.name);
+  for (const SpanMetricInfo& m : kSpanMetrics) csv.append(",").append(m.name);
   csv += ",robot_rms_cm,robot_max_cm,heading_rms_deg,heading_max_deg,ball_rms_cm,ball_max_cm,first_step_robots_apart\n";
   for (std::size_t i = 0; i < result.summaries.size(); ++i) {
     const DeviationSummary& d = result.summaries[i];
@@ -137,50 +136,6 @@ std::vector<std::filesystem::path> writeCompareOutputs(const Scenario& scenario,
   write("deviation.csv", steps);
   write("compare.md", compareMarkdown(scenario, result, config));
   write("scenario.resolved.yaml", scenario.resolvedYaml);
-  return written;
-}
-
-std::vector<std::filesystem::path> writeComparePictures(const Scenario& scenario, const CompareResult& result,
-                                                        const std::filesystem::path& outDir) {
-  std::vector<std::filesystem::path> written;
-  OffscreenContext context;
-  std::vector<Image> overlays;
-  for (std::size_t i = 0; i < result.summaries.size(); ++i) {
-    const std::string& env = result.runs[0].episodes[i].environment;
-    std::vector<TraceLayer> layers;
-    if (result.recording) layers.push_back({&*result.recording, "recording"});  // beneath: a faithful replay covers it
-    for (std::size_t k = 0; k < 2; ++k) layers.push_back({&result.runs[k].episodes[i].trace, name(kComparedBackends[k])});
-    TraceImageConfig options = scenario.render.trace;
-    options.caption = scenario.name + " | " + env + " | kinematic against box2d | robot RMS " + cell(result.summaries[i].robotRmsCm) + " cm";
-    overlays.push_back(renderTraceImage(context, scenario.world.field, layers, options));
-    const std::filesystem::path path = outDir / ("overlay_" + env + ".png");
-    writePng(path, overlays.back());
-    written.push_back(path);
-  }
-  if (overlays.size() > 1) {
-    writePng(outDir / "overlay_sheet.png", contactSheet(overlays, 4));
-    written.push_back(outDir / "overlay_sheet.png");
-  }
-  const auto deviationPlot = [&](const std::string& file, const std::string& what, double StepDeviation::*field) {
-    LinePlot plot;
-    plot.title = what + ", kinematic against box2d";
-    plot.xLabel = "step";
-    plot.yLabel = what + " (cm)";
-    plot.yMin = 0.0;
-    for (std::size_t i : shownLayers(result.deviations.size())) {
-      PlotSeries s;
-      s.name = result.runs[0].episodes[i].environment;
-      for (const StepDeviation& d : result.deviations[i]) {
-        s.x.push_back(static_cast<double>(d.step));
-        s.y.push_back(d.*field);
-      }
-      plot.series.push_back(std::move(s));
-    }
-    writePng(outDir / file, renderPlot(context, plot, scenario.render.plot));
-    written.push_back(outDir / file);
-  };
-  deviationPlot("deviation.png", "robot position deviation", &StepDeviation::robotCm);
-  deviationPlot("deviation_ball.png", "ball position deviation", &StepDeviation::ballCm);
   return written;
 }
 

@@ -9,6 +9,9 @@
 
 namespace gnplab {
 
+/// A number as the comparison's tables write it: 3 significant digits, "–" for none.
+std::string compareCell(double v);
+
 /// compare.json, compare.csv (one row per episode and backend: every metric and the
 /// deviation), deviation.csv (every step) and compare.md (the report). Returns the files.
 std::vector<std::filesystem::path> writeCompareOutputs(const Scenario& scenario, const CompareResult& result,

@@ -24,11 +24,12 @@ inline constexpr std::string_view kGenerationsCsvHeader =
     "generation,best,mean,worst,second,third,best_before_hill_climbing,hill_climbed,hill_climb_evaluations,hill_climb_skipped,"
     "skipped,wall_time_s";
 
-/// Write what the run leaves besides the streamed files: scenario.resolved.yaml,
-/// individual.yaml/.dot, tested_individuals.csv, fitness.csv, summary.json.
+/// Write what the run leaves besides the streamed files and the pictures: scenario.resolved.yaml,
+/// individual.yaml/.dot, tested_individuals.csv, nodes_by_wall.csv, summary.json.
 std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenario, const EvolutionResult& result,
                                                          const std::filesystem::path& outDir);
-/// fitness.png (Figure 3.20), individual.png, trace.png and test_traces.png. Throws RenderError.
+/// fitness.png (Figure 3.20) with its data, fitness.csv (the same numbers as generations.csv),
+/// individual.png, and the chosen individual's run pictures (writeRunPictures). Throws RenderError.
 std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenario, const EvolutionResult& result,
                                                           const std::filesystem::path& outDir);
 

@@ -1,11 +1,7 @@
 #include "tools/experiment/report/methods_report.hpp"
 
 #include <algorithm>
-#include "render/contact_sheet.hpp"
-#include "render/offscreen_context.hpp"
 #include "sim/csv.hpp"
-#include "tools/experiment/report/pictures.hpp"
-#include "tools/experiment/report/pictures.hpp"
 #include "tools/experiment/report/summary_json.hpp"
 
 namespace gnplab {
@@ -18,46 +14,6 @@ GroupTable methodsTable(const MethodsFile& methods, const SweepResult& result) {
     table.add({markdownCell(m.label), backend}, {csvField(m.key), csvField(m.label), csvField(g.scenario), backend}, g, g.test);
   }
   return table;
-}
-
-std::vector<std::filesystem::path> writeMethodsPictures(const MethodsFile& methods, const SweepResult& result,
-                                                        const std::filesystem::path& outDir) {
-  std::vector<std::filesystem::path> written;
-  OffscreenContext context;
-  std::vector<Image> charts;
-  std::vector<Backend> backends;
-  for (const SweepGroup& g : result.groups) {
-    if (std::find(backends.begin(), backends.end(), g.backend) == backends.end()) backends.push_back(g.backend);
-  }
-  const int seeds = result.groups.empty() ? 0 : static_cast<int>(result.groups.front().runCount);
-  for (const std::string_view name : kMethodChartMetrics) {
-    const std::size_t metric = metricIndex(name);
-    LinePlot plot;
-    plot.title = std::string(kSpanMetrics[metric].label) + " on the held-out tests, mean and sd over " + std::to_string(seeds) + " seeds";
-    plot.yLabel = kSpanMetrics[metric].label;
-    plot.yMin = 0.0;
-    for (const MethodEntry& m : methods.methods) plot.xCategories.push_back(m.key);
-    for (std::size_t b = 0; b < backends.size(); ++b) {
-      PlotSeries s;
-      s.name = std::string(backendName(backends[b]));
-      s.lines = false;
-      const double offset = backends.size() > 1 ? (static_cast<double>(b) - 0.5) * 0.25 : 0.0;
-      for (const SweepGroup& g : result.groups) {
-        if (g.backend != backends[b] || g.test[metric].n == 0) continue;
-        s.x.push_back(static_cast<double>(g.scenarioIndex) + offset);
-        s.y.push_back(g.test[metric].mean);
-        s.yError.push_back(g.test[metric].n > 1 ? g.test[metric].sd : 0.0);
-      }
-      plot.series.push_back(std::move(s));
-    }
-    charts.push_back(renderPlot(context, plot, PlotConfig{900, 420}));
-    const std::filesystem::path path = outDir / ("methods_" + std::string(name) + ".png");
-    writePng(path, charts.back());
-    written.push_back(path);
-  }
-  writePng(outDir / "methods.png", contactSheet(charts, 1));
-  written.push_back(outDir / "methods.png");
-  return written;
 }
 
 }  // namespace gnplab

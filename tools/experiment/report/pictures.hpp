@@ -1,5 +1,6 @@
 #pragma once
-/// The pictures of a run: trace.png and the per-window plot, drawn headless with OSMesa.
+/// What the picture writers share (tools/experiment/report/*_pictures.cpp, built with the
+/// renderer only): per-window plots, the state-visits map, PNG files.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -9,8 +10,6 @@
 #include "tools/experiment/report/run_report.hpp"
 
 namespace gnplab {
-
-/// "default | kinematic | chase | seed 1 | 600 steps".
 
 /// A per-window plot of a run: its metric, file stem and labels.
 struct WindowPlotKind {
@@ -39,9 +38,5 @@ HeatMap stateVisitsMap(const Scenario& scenario, const QTableArtefact& table);
 /// Encode an image and write it atomically.
 void writePng(const std::filesystem::path& path, const Image& image);
 
-/// Draw the pictures the scenario asks for into outDir (which exists); returns the files
-/// written. Throws RenderError if pictures cannot be drawn.
-std::vector<std::filesystem::path> writeRunPictures(const Scenario& scenario, const RunResult& result,
-                                                    const std::filesystem::path& outDir);
 
 }  // namespace gnplab

@@ -5,14 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "render/render_error.hpp"
 #include "tools/experiment/run.hpp"
 
 namespace gnplab {
 
-/// The fields every summary.json opens with: format and gnplab versions, scenario and its
 /// summary.json text.
 std::string summaryJson(const Scenario& scenario, const RunResult& result);
-/// summary.json's `episodes`: per environment its name, test, steps, terminated, metrics,
 /// A learned table's coverage: per state its id, name, steps spent there and their fraction.
 std::string stateVisitsCsv(const QTableArtefact& table);
 /// The per-window metrics of the training episodes as CSV.
@@ -22,4 +21,18 @@ std::string windowsCsv(const RunResult& result);
 /// folder), and scenario.resolved.yaml. Returns the files written, the streamed traces first.
 std::vector<std::filesystem::path> writeRunOutputs(const Scenario& scenario, const RunResult& result,
                                                    const std::filesystem::path& outDir);
+
+/// Whether this gnplab draws pictures (built with GNPLAB_WITH_RENDER, the default). Without, every
+/// picture writer throws PicturesNotBuilt and a run writes its numbers only.
+inline constexpr bool kPicturesBuilt = GNPLAB_WITH_RENDER;
+struct PicturesNotBuilt : RenderError {
+  PicturesNotBuilt() : RenderError("this gnplab was built without pictures (GNPLAB_WITH_RENDER=OFF)") {}
+};
+
+/// trace.png (test_traces.png, one per test and their contact sheet when asked), the per-window
+/// plots and the learned table's coverage, as the scenario asks, into outDir (which exists);
+/// returns the files written. Throws RenderError if pictures cannot be drawn.
+std::vector<std::filesystem::path> writeRunPictures(const Scenario& scenario, const RunResult& result,
+                                                    const std::filesystem::path& outDir);
+
 }  // namespace gnplab

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The build without pictures, as CI checks it: configure with -DGNPLAB_WITH_RENDER=OFF (no
+# OSMesa, libpng or Graphviz is linked), build the gnplab command and the test suite into
+# build-norender/, and run it. Runs write their numbers only and say that pictures were not built.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+cmake -S . -B build-norender -DCMAKE_BUILD_TYPE=Release -DGNPLAB_WITH_RENDER=OFF -DGNPLAB_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-norender -j "$(nproc)" >/dev/null
+echo "gnplab without render: the test suite of a build without pictures" >&2
+ctest --test-dir build-norender --output-on-failure -j "$(nproc)"

@@ -1,0 +1,38 @@
+#include "tools/experiment/report/calibration_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include "render/contact_sheet.hpp"
+#include "render/offscreen_context.hpp"
+#include "sim/csv.hpp"
+#include "tools/experiment/report/pictures.hpp"
+#include "tools/experiment/run.hpp"
+#include "tools/scenario/atomic_file.hpp"
+#include "tools/experiment/report/summary_json.hpp"
+#include "render/trace_image.hpp"
+
+namespace gnplab {
+
+std::vector<std::filesystem::path> writeCalibrationPictures(const CalibrationReport& report, const TraceImageConfig& image,
+                                                            const std::filesystem::path& outDir) {
+  const std::vector<CalibrationCase>& cases = report.cases;
+  const std::vector<CalibrationOutcome>& outcomes = report.outcomes;
+  std::vector<std::filesystem::path> pictures;
+  OffscreenContext context;
+  std::vector<Image> images;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const TraceLayer layers[2] = {{&outcomes[i].kinematic, "kinematic"}, {&outcomes[i].box2d, "box2d"}};
+    TraceImageConfig options = image;
+    options.caption = cases[i].name + " | " + cases[i].quantity + " | kinematic " + calibrationNumber(outcomes[i].kinematicValue) + ", box2d " +
+                      calibrationNumber(outcomes[i].box2dValue);
+    images.push_back(renderTraceImage(context, report.world.field, layers, options));
+    const std::filesystem::path path = outDir / ("calibration_" + cases[i].name + ".png");
+    writePng(path, images.back());
+    pictures.push_back(path);
+  }
+  writePng(outDir / "calibration_sheet.png", contactSheet(images, 3));
+  pictures.push_back(outDir / "calibration_sheet.png");
+  return pictures;
+}
+
+}  // namespace gnplab

@@ -1,0 +1,68 @@
+#include "tools/experiment/report/evolution_report.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include "controllers/gnp/dot.hpp"
+#include "render/graph_image.hpp"
+#include "render/offscreen_context.hpp"
+#include "sim/csv.hpp"
+#include "sim/number_text.hpp"
+#include "tools/experiment/report/pictures.hpp"
+#include "tools/scenario/atomic_file.hpp"
+#include "tools/scenario/gnp_individual_file.hpp"
+#include "tools/experiment/report/run_report.hpp"
+
+namespace gnplab {
+
+std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenario, const EvolutionResult& result,
+                                                          const std::filesystem::path& outDir) {
+  std::vector<std::filesystem::path> written = writeRunPictures(scenario, result.chosenRun, outDir);
+  OffscreenContext context;
+  LinePlot plot;
+  plot.title = "fitness per generation (" + std::to_string(scenario.evolution->generation.populationSize()) + " individuals, " +
+               std::string(backendName(scenario.world.backend)) + ")";
+  plot.xLabel = "generation";
+  plot.yLabel = "fitness";
+  if (scenario.output.fitnessTop3) {
+    // Figures 5.12, 5.13: the three fittest, the hill-climbing generations marked. The
+    // population's worst would squash them: it is in fitness.csv's twin, generations.csv.
+    PlotSeries top[3];
+    for (std::size_t k = 0; k < 3; ++k) top[k].name = std::array{"1st", "2nd", "3rd"}[k];
+    for (const evolution::GenerationStats& g : result.generations) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        top[k].x.push_back(g.generation);
+        top[k].y.push_back(g.top[k]);
+      }
+      if (g.hillClimbed) plot.markers.push_back({static_cast<double>(g.generation), g.generation == 1 ? "hill climbing" : ""});
+    }
+    plot.series = {top[0], top[1], top[2]};
+    plot.title = "top 3 fitness per generation" + std::string(scenario.evolution->generation.hillClimbEvery > 0 ? ", hill climbing marked" : "") +
+                 " (" + std::string(backendName(scenario.world.backend)) + ")";
+  } else {
+    PlotSeries best{.name = "best"}, mean{.name = "mean"}, worst{.name = "worst"};
+    for (const evolution::GenerationStats& g : result.generations) {
+      for (PlotSeries* s : {&best, &mean, &worst}) s->x.push_back(g.generation);
+      best.y.push_back(g.best);
+      mean.y.push_back(g.mean);
+      worst.y.push_back(g.worst);
+    }
+    plot.series = {best, mean, worst};
+  }
+  if (result.interrupted) {
+    plot.xLabel += " (interrupted after " + std::to_string(result.generations.size()) + " of " +
+                   std::to_string(scenario.evolution->generation.generations) + ")";
+  }
+  writePng(outDir / "fitness.png", renderPlot(context, plot, scenario.render.plot));
+  writeFileAtomically(outDir / "fitness.csv", plotCsv(plot));
+  for (const char* name : {"fitness.png", "fitness.csv"}) written.push_back(outDir / name);
+  const gnp::NodeLibrary& library = *scenario.controller.gnp->library;
+  if (library.connectionCount() > kMaxDrawnEdges) return written;  // too large to lay out in bounded time (validate warns)
+  const std::vector<std::uint8_t> graph =
+      renderDotPng(gnp::toDot(result.tested.front().individual, library, individualTitle(scenario, result.tested.front())));
+  writeFileAtomically(outDir / "individual.png", std::string_view(reinterpret_cast<const char*>(graph.data()), graph.size()));
+  written.push_back(outDir / "individual.png");
+  return written;
+}
+
+}  // namespace gnplab
