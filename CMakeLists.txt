@@ -69,7 +69,17 @@ if(GNPLAB_WITH_RENDER)
   add_subdirectory(render)
 endif()
 add_subdirectory(tools)
-include(GnplabPackage)  # install(), gnplabConfig.cmake: find_package(gnplab) in another project
+# gnplab::gnplab: every layer (it links the top one).
+add_library(gnplab_all INTERFACE)
+set_target_properties(gnplab_all PROPERTIES EXPORT_NAME gnplab)
+target_link_libraries(gnplab_all INTERFACE gnplab_experiment)
+add_library(gnplab::gnplab ALIAS gnplab_all)
+# install() and gnplabConfig.cmake (find_package(gnplab) in another project): not for a project
+# that adds gnplab as a subdirectory, unless it asks.
+option(GNPLAB_INSTALL "Install gnplab's libraries, headers, command and CMake package" ${PROJECT_IS_TOP_LEVEL})
+if(GNPLAB_INSTALL)
+  include(GnplabPackage)
+endif()
 
 if(GNPLAB_BUILD_TESTS)
   enable_testing()

@@ -9,11 +9,6 @@
 # tests/package/consumer is such a project; the package.consumer test builds it against an install.
 include(CMakePackageConfigHelpers)
 
-add_library(gnplab_all INTERFACE)
-set_target_properties(gnplab_all PROPERTIES EXPORT_NAME gnplab)
-target_link_libraries(gnplab_all INTERFACE gnplab_experiment)
-add_library(gnplab::gnplab ALIAS gnplab_all)
-
 set(GNPLAB_LIBRARIES gnplab_sim gnplab_controllers gnplab_evolution gnplab_scenario gnplab_experiment gnplab_all)
 if(TARGET gnplab_render)
   list(APPEND GNPLAB_LIBRARIES gnplab_render)

@@ -69,7 +69,7 @@ gnplab_test_executable(gnplab_golden_tests golden golden/golden_test.cpp)
 # runs against an installed package (not in sanitizer builds: their flags are not the package's).
 add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 set_tests_properties(layers PROPERTIES LABELS unit)
-if(NOT GNPLAB_SANITIZE AND NOT GNPLAB_FUZZ AND NOT GNPLAB_TSAN)
+if(GNPLAB_INSTALL AND NOT GNPLAB_SANITIZE AND NOT GNPLAB_FUZZ AND NOT GNPLAB_TSAN)
   add_test(NAME package.consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/package-test
                    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)

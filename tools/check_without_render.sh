@@ -4,7 +4,10 @@
 # build-norender/, and run it. Runs write their numbers only and say that pictures were not built.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-cmake -S . -B build-norender -DCMAKE_BUILD_TYPE=Release -DGNPLAB_WITH_RENDER=OFF -DGNPLAB_BUILD_BENCHMARKS=OFF >/dev/null
+# -O1: this build checks what is built and that it passes, not speed; it compiles in much less
+# time than -O3 (results do not depend on the optimisation level: -ffp-contract=off, no fast math).
+cmake -S . -B build-norender -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+  -DGNPLAB_WITH_RENDER=OFF -DGNPLAB_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-norender -j "$(nproc)" >/dev/null
 echo "gnplab without render: the test suite of a build without pictures" >&2
 ctest --test-dir build-norender --output-on-failure -j "$(nproc)"

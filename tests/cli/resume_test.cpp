@@ -175,15 +175,14 @@ TEST_F(Cli, ACheckpointThatDoesNotFitItsScenarioOrHoldsImpossibleNumbersIsALocat
 
 /// The main job resolved (absolute paths), cut to 15 generations of 40 individuals, hill
 /// climbing its best at 1, 6 and 11, without pictures: a second (some 15 s under the sanitizers).
-fs::path writeResumeScenario(const fs::path& dir) {
+std::string resumeScenarioText() {
   std::string text = loadScenario(kScenarios + "default.yaml").resolvedYaml;
   text = withValue(text, "  generations", "15");
   text = withValue(text, "  hill_climbing", "{every: 5, elites: 1, skip_unused: true}");
   text = withValue(text, "  mutants", "17");
   text = withValue(text, "  crossovers", "20");
   for (const char* key : {"  test_trace_images", "  trace_png", "  window_plot"}) text = withValue(text, key, "false");
-  std::ofstream(dir / "resume.yaml") << text;
-  return dir / "resume.yaml";
+  return text;
 }
 
 /// Wait until the run has written a checkpoint of at least `done` generations (or, with
@@ -200,26 +199,17 @@ bool waitForCheckpoint(const fs::path& path, int done, const std::string& key = 
   return false;
 }
 
-/// A new empty folder for a test suite's shared files, named by `stem` and the process.
-fs::path freshSuiteFolder(const std::string& stem) {
-  const fs::path dir = fs::temp_directory_path() / (stem + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-/// Each test gets a fresh folder; the uninterrupted reference run is made once for all.
+/// Each test gets a fresh folder; the uninterrupted reference run is made once for all
+/// (sharedReferenceRun: once for every test process of the build).
 class Resume : public Cli {
  protected:
   static void SetUpTestSuite() {
-    shared = freshSuiteFolder("gnplab_resume_");
-    scenario = writeResumeScenario(shared);
-    reference = shared / "reference";
-    const Result r = runGnplab("run " + scenario.string() + " --out " + reference.string() + " --checkpoint-every 0 --quiet");
-    referenceMade = r.status == 0 && !fs::exists(checkpointPathFor(reference));
-    if (!referenceMade) std::cerr << r.output;
+    const ReferenceRun made = sharedReferenceRun("resume", resumeScenarioText(), "--checkpoint-every 0");
+    scenario = made.scenario;
+    reference = made.out;
+    referenceMade = made.result.status == 0 && !fs::exists(checkpointPathFor(reference));
+    if (!referenceMade) std::cerr << made.result.output;
   }
-  static void TearDownTestSuite() { fs::remove_all(shared); }
   void SetUp() override {
     Cli::SetUp();
     ASSERT_TRUE(referenceMade) << "the uninterrupted reference run failed";
@@ -227,7 +217,7 @@ class Resume : public Cli {
   static std::vector<std::string> runArgs(const fs::path& out) {
     return {"run", scenario.string(), "--out", out.string(), "--checkpoint-every", "3"};
   }
-  static inline fs::path shared, scenario, reference;
+  static inline fs::path scenario, reference;
   static inline bool referenceMade = false;
 };
 
@@ -404,25 +394,21 @@ TEST_F(Cli, ATrainingRunStopsCleanlyOnSigintWithWhatItRan) {
 class TrainingResume : public Cli {
  protected:
   static void SetUpTestSuite() {
-    shared = freshSuiteFolder("gnplab_training_resume_");
     for (const std::string csv : {"true", "false"}) {
-      const fs::path scenario = shared / ("training_csv_" + csv + ".yaml");
-      std::ofstream(scenario) << shortTrainingText(100, "box2d", csv);
-      const fs::path reference = shared / ("reference_csv_" + csv);
-      const Result r = runGnplab("run " + scenario.string() + " --out " + reference.string() + " --checkpoint-steps 0 --quiet");
-      referencesMade &= r.status == 0 && !fs::exists(checkpointPathFor(reference)) && !fs::exists(checkpointFilesFor(reference));
-      if (r.status != 0) std::cerr << r.output;
+      const ReferenceRun made = sharedReferenceRun("training_csv_" + csv, shortTrainingText(100, "box2d", csv), "--checkpoint-steps 0");
+      references[csv] = made;
+      referencesMade &= made.result.status == 0 && !fs::exists(checkpointPathFor(made.out)) && !fs::exists(checkpointFilesFor(made.out));
+      if (made.result.status != 0) std::cerr << made.result.output;
     }
   }
-  static void TearDownTestSuite() { fs::remove_all(shared); }
   void SetUp() override {
     Cli::SetUp();
     ASSERT_TRUE(referencesMade) << "an uninterrupted reference run failed";
   }
   static std::vector<std::string> runArgs(const fs::path& out, const std::string& csv = "true") {
-    return {"run", (shared / ("training_csv_" + csv + ".yaml")).string(), "--out", out.string(), "--checkpoint-steps", "5000"};
+    return {"run", references[csv].scenario.string(), "--out", out.string(), "--checkpoint-steps", "5000"};
   }
-  static fs::path reference(const std::string& csv = "true") { return shared / ("reference_csv_" + csv); }
+  static fs::path reference(const std::string& csv = "true") { return references[csv].out; }
   /// Resume `out`, then check it against the reference and that nothing of the checkpoint is left.
   void expectResumedToReference(const fs::path& out, const std::string& csv = "true") {
     const Result r = runGnplab("run --resume " + out.string() + " --quiet");
@@ -431,7 +417,7 @@ class TrainingResume : public Cli {
     EXPECT_FALSE(fs::exists(checkpointPathFor(out))) << "a completed run removes its checkpoint";
     EXPECT_FALSE(fs::exists(checkpointFilesFor(out))) << "and the checkpoint's files";
   }
-  static inline fs::path shared;
+  static inline std::map<std::string, ReferenceRun> references;
   static inline bool referencesMade = true;
 };
 

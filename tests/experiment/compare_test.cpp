@@ -28,8 +28,12 @@ void addTests(Scenario& s) {
 TEST(Compare, AKinematicReplayReproducesItsRecordingExactlyAndBox2DStartsTheSame) {
   const Scenario s = loadScenario(kScenarios + "fig3_6_fuzzy_pursuit.yaml");  // a rolling ball
   const RunResult recorded = runScenario(s);
-  const CompareResult c = compareReplay(s, recorded.episodes.front().trace, "trace", CompareConfig{});
+  const CompareResult c = compareReplay(s, recorded.episodes.front().trace, "my_trace", CompareConfig{});
   ASSERT_TRUE(c.recording.has_value());
+  for (const RunResult& run : c.runs) {  // the replay runs the trace's own environment, on both backends
+    ASSERT_EQ(run.episodes.size(), 1u);
+    EXPECT_EQ(run.episodes.front().environment, "my_trace");
+  }
   EXPECT_EQ(c.fromRecording[0].steps, 601);
   EXPECT_EQ(c.fromRecording[0].robotMaxCm, 0.0);  // the start state (ball velocity too) and every command
   ASSERT_EQ(c.deviations.size(), 1u);

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +85,36 @@ inline std::string readFile(const fs::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// An uninterrupted reference run that the tests of a suite compare their runs with, made once
+/// for all the test processes of a build (ctest runs each test in a process of its own) and kept
+/// in BUILD/test-references/: the scenario text is written to NAME-KEY.yaml and run into NAME-KEY/,
+/// KEY a digest of the text, the arguments and the gnplab executable's size and time (a rebuilt
+/// gnplab makes new references). Two processes that start it at once both run it; gnplab's own
+/// output folder makes that safe.
+struct ReferenceRun {
+  fs::path scenario, out;
+  Result result;  ///< status 0 and no output when an earlier process made it
+};
+inline ReferenceRun sharedReferenceRun(const std::string& name, const std::string& scenarioText, const std::string& args) {
+  std::uint64_t key = 1469598103934665603ull;  // FNV-1a
+  std::error_code ec;
+  const fs::path exe(GNPLAB_EXE);
+  const std::string identity = scenarioText + '\n' + args + '\n' + std::to_string(fs::file_size(exe, ec)) + ' ' +
+                               std::to_string(fs::last_write_time(exe, ec).time_since_epoch().count());
+  for (const unsigned char c : identity) key = (key ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(key));
+  const fs::path folder = exe.parent_path() / "test-references";
+  fs::create_directories(folder);
+  ReferenceRun run{folder / (name + "-" + hex + ".yaml"), folder / (name + "-" + hex), Result{0, ""}};
+  if (fs::exists(run.out / "summary.json")) return run;
+  const fs::path temporary = folder / ("." + name + "-" + hex + ".yaml." + std::to_string(::getpid()));
+  std::ofstream(temporary, std::ios::binary) << scenarioText;
+  fs::rename(temporary, run.scenario);  // the same text whoever writes it
+  run.result = runGnplab("run " + run.scenario.string() + " --out " + run.out.string() + " " + args + " --quiet");
+  return run;
 }
 
 /// Whether this gnplab writes an output file of that name: without pictures, no PNG and none of the

@@ -1,11 +1,8 @@
 #include "tools/experiment/calibration_run.hpp"
 
 #include <cmath>
-#include <cstdio>
 
-#include "sim/csv.hpp"
 #include "tools/experiment/run.hpp"
-#include "tools/scenario/atomic_file.hpp"
 
 namespace gnplab {
 

@@ -14,7 +14,14 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Scenario onBackend(const Scenario& scenario, Backend backend) { return withOverrides(scenario, {.backend = backend}); }
+/// The scenario on another backend. A field assigned, not withOverrides: the copy may hold a task
+/// changed in memory (a replay's environment) that its resolved YAML does not describe; it is
+/// run here only, never written or checkpointed.
+Scenario onBackend(const Scenario& scenario, Backend backend) {
+  Scenario s = scenario;
+  s.world.backend = backend;
+  return s;
+}
 
 std::string name(Backend b) { return std::string(backendName(b)); }
 

@@ -115,7 +115,7 @@ void train(FolderRun& out, OutputFolder& folder, const RunRecording& recording, 
   removeCheckpoint(folder.target(), true);  // the run is complete: nothing to resume
 }
 
-/// The run itself, once the folder is this run's (`lock` held) and its scenario read.
+/// The run itself, once the folder is this run's (its FolderLock held by the caller) and its scenario read.
 FolderRun runLocked(Scenario scenario, const fs::path& out, RunObserver& observer, const FolderRunOptions& options,
                     Checkpoint* checkpoint) {
   FolderRun run;

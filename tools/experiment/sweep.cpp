@@ -1,21 +1,12 @@
 #include "tools/experiment/sweep.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <iostream>
 #include <limits>
-#include <nlohmann/json.hpp>
 
 #include "evolution/batch.hpp"
-#include "sim/number_text.hpp"
-#include "sim/csv.hpp"
-#include "tools/scenario/atomic_file.hpp"
-#include "tools/scenario/version.hpp"
 #include "tools/experiment/evolution_run.hpp"
 
 namespace gnplab {
@@ -136,10 +127,11 @@ SweepResult runSweep(const SweepConfig& options) {
         out.wallTimeS = r.wallTimeS;
         out.trainingWallTimeS = run.trainingWallTimeS;
         out.trainingSteps = run.trainingSteps;
-        const long finished = ++done;
         if (options.onRunDone) {
 #pragma omp critical(gnplab_progress)
-          options.onRunDone(finished, n);
+          options.onRunDone(++done, n);  // counted and reported in one step: the calls come in order
+        } else {
+          ++done;
         }
       },
       [&](std::size_t i) {

@@ -29,8 +29,8 @@ struct SweepConfig {
   /// Asked before each run, between generations and every 256 steps: true ends the sweep
   /// (runSweep throws RunStopped once the runs under way have stopped).
   std::function<bool()> stopRequested;
-  /// Called after each run (from the worker thread that ran it, one call at a time): runs
-  /// finished so far, of how many.
+  /// Called after each run (from the worker thread that ran it, one call at a time, in order):
+  /// runs finished so far, of how many. It must not throw (it runs inside the parallel loop).
   std::function<void(long finished, long total)> onRunDone;
 };
 

@@ -112,12 +112,6 @@ int interruptedStatus() { return 128 + StopSignals::signal(); }
 int report(const FolderRun& r, bool quiet) {
   const char* target = r.target.c_str();
   const char* signal = StopSignals::signalName(StopSignals::signal());
-  if (r.outcome == FolderRun::Outcome::Uncommitted) {
-    std::fprintf(stderr, "gnplab: interrupted by %s %s: %s was left as it was; %s\n", signal, r.stoppedWhile.c_str(), target,
-                 r.resumable ? ("go on with: gnplab run --resume " + r.target.string() + " (it runs what was stopped again)").c_str()
-                             : "the run had finished its work but not its outputs: run it again for them");
-    return interruptedStatus();
-  }
   if (r.evolution && !quiet) {
     for (std::size_t i = 0; i < std::min<std::size_t>(r.evolution->faults.size(), 3); ++i) {
       const evolution::EvaluationFault& f = r.evolution->faults[i];
@@ -131,6 +125,12 @@ int report(const FolderRun& r, bool quiet) {
     std::cerr << "gnplab: error: cannot draw the pictures: " << r.pictureError << "\n"
               << "gnplab: the numeric outputs were written to " << r.target.string() << '\n';
     status = kExitFailure;
+  }
+  if (r.outcome == FolderRun::Outcome::Uncommitted) {
+    std::fprintf(stderr, "gnplab: interrupted by %s %s: %s was left as it was; %s\n", signal, r.stoppedWhile.c_str(), target,
+                 r.resumable ? ("go on with: gnplab run --resume " + r.target.string() + " (it runs what was stopped again)").c_str()
+                             : "the run had finished its work but not its outputs: run it again for them");
+    return interruptedStatus();
   }
   if (r.outcome == FolderRun::Outcome::Interrupted) {
     if (r.evolution && r.interruptedInLastGeneration) {

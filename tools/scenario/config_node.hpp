@@ -36,8 +36,6 @@ class ConfigNode;
 /// both required; anything else is a located error naming `what` ("Q-table").
 void requireFileFormat(const ConfigNode& root, std::string_view format, long long version, std::string_view what);
 
-/// A mapping in a YAML document. Every key read is remembered as known; finish() rejects
-/// the rest. Absent optional keys take the caller's default.
 /// A key a reader asked for, as it asked: what docs/scenarios.md is checked against (the readers
 /// are the one table of every key, its type, range and default).
 struct KeyRead {
@@ -66,6 +64,8 @@ class KeyReadRecorder {
   KeyReadRecorder* m_previous;
 };
 
+/// A mapping in a YAML document. Every key read is remembered as known; finish() rejects
+/// the rest. Absent optional keys take the caller's default.
 class ConfigNode {
  public:
   /// Parse a file; throws ConfigError if it cannot be read or is not YAML, or is not a mapping.

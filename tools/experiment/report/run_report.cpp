@@ -1,17 +1,10 @@
 #include "tools/experiment/report/run_report.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <chrono>
 #include <cstdio>
-#include <cstring>
-#include <functional>
-#include <optional>
 #include <nlohmann/json.hpp>
-#include "render/trace_image.hpp"
 #include "sim/csv.hpp"
 #include "sim/number_text.hpp"
-#include "sim/random.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/q_table_file.hpp"
 #include "tools/scenario/version.hpp"

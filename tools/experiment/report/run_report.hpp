@@ -22,9 +22,8 @@ std::string windowsCsv(const RunResult& result);
 std::vector<std::filesystem::path> writeRunOutputs(const Scenario& scenario, const RunResult& result,
                                                    const std::filesystem::path& outDir);
 
-/// Whether this gnplab draws pictures (built with GNPLAB_WITH_RENDER, the default). Without, every
-/// picture writer throws PicturesNotBuilt and a run writes its numbers only.
-inline constexpr bool kPicturesBuilt = GNPLAB_WITH_RENDER;
+/// What every picture writer throws in a gnplab built without pictures (GNPLAB_WITH_RENDER=OFF):
+/// a run then writes its numbers only.
 struct PicturesNotBuilt : RenderError {
   PicturesNotBuilt() : RenderError("this gnplab was built without pictures (GNPLAB_WITH_RENDER=OFF)") {}
 };

@@ -1,17 +1,13 @@
 #include "tools/experiment/report/sweep_report.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <limits>
 #include "render/offscreen_context.hpp"
 #include "sim/number_text.hpp"
 #include "sim/csv.hpp"
 #include "tools/scenario/atomic_file.hpp"
-#include "tools/scenario/version.hpp"
 #include "tools/experiment/evolution_run.hpp"
 #include "tools/experiment/report/pictures.hpp"
 #include "render/contact_sheet.hpp"
