@@ -38,15 +38,15 @@ class LineLog {
 };
 
 /// Draw pictures after the numbers are written: a drawing failure keeps the numbers and is
-/// reported in run.pictureError (a gnplab built without pictures: run.picturesNotBuilt).
-void drawPictures(const std::function<std::vector<fs::path>()>& draw, std::vector<fs::path>& written, FolderRun& run) {
+/// reported in `error` (a gnplab built without pictures: `notBuilt`).
+void drawPictures(const std::function<std::vector<fs::path>()>& draw, std::vector<fs::path>& written, std::string& error, bool& notBuilt) {
   try {
     const auto pictures = draw();
     written.insert(written.end(), pictures.begin(), pictures.end());
   } catch (const PicturesNotBuilt&) {
-    run.picturesNotBuilt = true;
+    notBuilt = true;
   } catch (const RenderError& e) {
-    run.pictureError = e.what();
+    error = e.what();
   }
 }
 
@@ -77,7 +77,7 @@ void evolve(FolderRun& out, OutputFolder& folder, const RunRecording& recording,
   const EvolutionResult& result = *out.evolution;
   auto written = writeEvolutionOutputs(scenario, result, folder.staging());
   written.push_back(folder.staging() / "generations.csv");
-  drawPictures([&] { return writeEvolutionPictures(scenario, result, folder.staging()); }, written, out);
+  drawPictures([&] { return writeEvolutionPictures(scenario, result, folder.staging()); }, written, out.pictureError, out.picturesNotBuilt);
   if (!result.interrupted && observer.stopRequested()) throw RunStopped("while the pictures were drawn");
   out.written = folder.commit(written);
   if (result.interrupted) {
@@ -105,7 +105,7 @@ void train(FolderRun& out, OutputFolder& folder, const RunRecording& recording, 
   out.run = runScenario(scenario, recording, control);
   const RunResult& result = *out.run;
   auto written = writeRunOutputs(scenario, result, folder.staging());
-  drawPictures([&] { return writeRunPictures(scenario, result, folder.staging()); }, written, out);
+  drawPictures([&] { return writeRunPictures(scenario, result, folder.staging()); }, written, out.pictureError, out.picturesNotBuilt);
   if (!result.interrupted && observer.stopRequested()) throw RunStopped("while the pictures were drawn");
   out.written = folder.commit(written);
   if (result.interrupted) {
@@ -153,6 +153,18 @@ FolderRun runLocked(Scenario scenario, const fs::path& out, RunObserver& observe
 }
 
 }  // namespace
+
+FolderOutputs writeIntoFolder(const fs::path& out, const std::function<std::vector<fs::path>(const fs::path&)>& numbers,
+                              const std::function<std::vector<fs::path>(const fs::path&)>& pictures,
+                              const std::function<bool()>& stopRequested) {
+  OutputFolder folder(out);  // refuses a folder it may not replace before anything runs
+  FolderOutputs outputs;
+  std::vector<fs::path> written = numbers(folder.staging());
+  if (pictures) drawPictures([&] { return pictures(folder.staging()); }, written, outputs.pictureError, outputs.picturesNotBuilt);
+  if (stopRequested && stopRequested()) throw RunStopped("before the outputs were complete");  // never commit what a stop cut short
+  outputs.written = folder.commit(written);
+  return outputs;
+}
 
 FolderRun runIntoFolder(const Scenario& scenario, const fs::path& out, RunObserver& observer, const FolderRunOptions& options) {
   // One run at a time into the folder: a second run waits, so it never removes or resumes the

@@ -5,6 +5,7 @@
 /// a clean stop on request, and the resume of an interrupted run that ends exactly as the
 /// uninterrupted one would have. One writer at a time: a second run into DIR waits.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,5 +79,22 @@ FolderRun runIntoFolder(const Scenario& scenario, const std::filesystem::path& o
 /// be the scenario the run was started with (ConfigError otherwise).
 FolderRun resumeIntoFolder(const std::filesystem::path& out, RunObserver& observer, const FolderRunOptions& options = {},
                            std::optional<int> threads = std::nullopt, const std::string& scenarioPath = {});
+
+/// The outputs of an experiment other than a run (a sweep, a comparison, a calibration), written
+/// into a folder as a set: the same staging folder and atomic swap as runIntoFolder, without
+/// checkpoints.
+struct FolderOutputs {
+  std::vector<std::filesystem::path> written;  ///< the files now in the folder
+  std::string pictureError;       ///< the pictures could not be drawn (the numbers were written): why
+  bool picturesNotBuilt = false;  ///< no pictures: this gnplab is built without them
+};
+/// Check that `out` may be replaced (OutputRefused, before anything runs), then call
+/// `numbers(staging)` — it runs the experiment and writes its numeric outputs into the staging
+/// folder, returning their paths — and `pictures(staging)`, and put the folder in place. A stop
+/// (`stopRequested` true before the commit) commits nothing: RunStopped, the folder as it was.
+FolderOutputs writeIntoFolder(const std::filesystem::path& out,
+                              const std::function<std::vector<std::filesystem::path>(const std::filesystem::path&)>& numbers,
+                              const std::function<std::vector<std::filesystem::path>(const std::filesystem::path&)>& pictures = {},
+                              const std::function<bool()>& stopRequested = {});
 
 }  // namespace gnplab

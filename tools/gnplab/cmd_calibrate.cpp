@@ -6,7 +6,6 @@
 #include "tools/experiment/calibration_run.hpp"
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/stop_signals.hpp"
-#include "tools/scenario/output_folder.hpp"
 #include "tools/scenario/scenario.hpp"
 #include "tools/experiment/report/calibration_report.hpp"
 
@@ -32,13 +31,15 @@ int calibrate(const CalibrateOptions& o) {
     source = "the world of " + *o.scenario;
   }
   StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
-  OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
-  const CalibrationReport report = runCalibration(world, source, &StopSignals::requested);
-  std::vector<std::filesystem::path> written = writeCalibrationOutputs(report, folder.staging());
-  const int status =
-      drawPicturesAfterNumbers([&] { return writeCalibrationPictures(report, image, folder.staging()); }, o.out, written);
-  StopSignals::throwIfRequested();  // never commit what a stop cut short
-  written = folder.commit(written);
+  CalibrationReport report;
+  const FolderOutputs outputs = writeIntoFolder(
+      o.out,
+      [&](const std::filesystem::path& staging) {
+        report = runCalibration(world, source, &StopSignals::requested);
+        return writeCalibrationOutputs(report, staging);
+      },
+      [&](const std::filesystem::path& staging) { return writeCalibrationPictures(report, image, staging); }, &StopSignals::requested);
+  const int status = picturesStatus(outputs, o.out);
   if (!o.quiet) {
     for (std::size_t i = 0; i < report.cases.size(); ++i) {
       const CalibrationCase& c = report.cases[i];
@@ -46,7 +47,7 @@ int calibrate(const CalibrateOptions& o) {
       std::fprintf(stderr, "  %-12s kinematic %9.4g  box2d %9.4g  gap %6.3f  (tolerance %.2f)%s\n", c.name.c_str(), r.kinematicValue,
                    r.box2dValue, r.relativeGap(), c.tolerance, r.withinTolerance(c) ? "" : "  OUTSIDE");
     }
-    for (const auto& path : written) std::cout << path.string() << '\n';
+    for (const auto& path : outputs.written) std::cout << path.string() << '\n';
   }
   if (!report.allWithinTolerance() && status == kExitOk) {
     std::cerr << "gnplab: calibrate: Box2D is outside a case's tolerance (see calibration.md)\n";

@@ -9,7 +9,6 @@
 #include "tools/gnplab/stop_signals.hpp"
 #include "tools/experiment/compare.hpp"
 #include "tools/scenario/input_file.hpp"
-#include "tools/scenario/output_folder.hpp"
 #include "tools/experiment/report/compare_report.hpp"
 
 namespace gnplab::cli {
@@ -34,30 +33,32 @@ int compare(const CompareOptions& o) {
     for (const std::string& w : scenario.warnings) std::cerr << w << '\n';
   }
   StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
-  OutputFolder folder(o.out);  // refuses a folder it may not replace before anything runs
   CompareConfig config = o.config;
   config.stopRequested = &StopSignals::requested;
   CompareResult result;
-  if (recording) {
-    const std::string name = std::filesystem::path(*o.replay).stem().string();
-    try {
-      result = compareReplay(scenario, *recording, name, config);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(*o.replay + ": " + e.what());
-    }
-  } else {
-    const bool terminal = !o.quiet && ::isatty(2);
-    const int generations = scenario.evolution ? scenario.evolution->generation.generations : 0;
-    result = compareController(scenario, config, [&](const evolution::GenerationStats& g) {
-      if (terminal) std::fprintf(stderr, "\rgnplab compare: evolving on %s, generation %d/%d", std::string(backendName(scenario.world.backend)).c_str(),
-                                 g.generation, generations);
-    });
-    if (terminal && generations > 0) std::fprintf(stderr, "\n");
-  }
-  auto written = writeCompareOutputs(scenario, result, o.config, folder.staging());
-  const int status = drawPicturesAfterNumbers([&] { return writeComparePictures(scenario, result, folder.staging()); }, o.out, written);
-  StopSignals::throwIfRequested();  // never commit what a stop cut short
-  written = folder.commit(written);
+  const FolderOutputs outputs = writeIntoFolder(
+      o.out,
+      [&](const std::filesystem::path& staging) {
+        if (recording) {
+          const std::string name = std::filesystem::path(*o.replay).stem().string();
+          try {
+            result = compareReplay(scenario, *recording, name, config);
+          } catch (const std::invalid_argument& e) {
+            throw UsageError(*o.replay + ": " + e.what());
+          }
+        } else {
+          const bool terminal = !o.quiet && ::isatty(2);
+          const int generations = scenario.evolution ? scenario.evolution->generation.generations : 0;
+          result = compareController(scenario, config, [&](const evolution::GenerationStats& g) {
+            if (terminal) std::fprintf(stderr, "\rgnplab compare: evolving on %s, generation %d/%d", std::string(backendName(scenario.world.backend)).c_str(),
+                                       g.generation, generations);
+          });
+          if (terminal && generations > 0) std::fprintf(stderr, "\n");
+        }
+        return writeCompareOutputs(scenario, result, o.config, staging);
+      },
+      [&](const std::filesystem::path& staging) { return writeComparePictures(scenario, result, staging); }, &StopSignals::requested);
+  const int status = picturesStatus(outputs, o.out);
   if (!o.quiet) {
     std::cerr << "gnplab: " << result.basis << ":\n";
     for (std::size_t i = 0; i < result.summaries.size(); ++i) {
@@ -66,7 +67,7 @@ int compare(const CompareOptions& o) {
                    result.runs[0].episodes[i].environment.c_str(), d.robotRmsCm, d.robotMaxCm, d.ballRmsCm,
                    d.firstStepRobotApart < 0 ? "never" : std::to_string(d.firstStepRobotApart).c_str());
     }
-    for (const auto& path : written) std::cout << path.string() << '\n';
+    for (const auto& path : outputs.written) std::cout << path.string() << '\n';
   }
   return status;
 }

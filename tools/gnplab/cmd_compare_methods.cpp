@@ -5,8 +5,6 @@
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/stop_signals.hpp"
 #include "tools/experiment/methods.hpp"
-#include "tools/scenario/atomic_file.hpp"
-#include "tools/scenario/output_folder.hpp"
 #include "tools/experiment/report/methods_report.hpp"
 
 namespace gnplab::cli {
@@ -44,22 +42,20 @@ measures each on the held-out suite, and writes into DIR:
                                                                : std::vector<Backend>{*parseBackend(*o->backend)};
     SweepConfig config = methodsSweep(methods, o->config, o->testsFrom);
     StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
-    OutputFolder folder(o->out);  // refuses a folder it may not replace before anything runs
     config.stopRequested = &StopSignals::requested;
     if (!o->quiet) config.onRunDone = sweepProgress("gnplab compare-methods");
-    const SweepResult result = runSweep(config);
-    auto written = writeSweepOutputs(result, folder.staging());
-    const GroupTable table = methodsTable(methods, result);
-    writeFileAtomically(folder.staging() / "methods.md", table.markdown());
-    writeFileAtomically(folder.staging() / "methods.csv", table.csv());
-    written.push_back(folder.staging() / "methods.md");
-    written.push_back(folder.staging() / "methods.csv");
-    status = drawPicturesAfterNumbers([&] { return writeMethodsPictures(methods, result, folder.staging()); }, o->out, written);
-    StopSignals::throwIfRequested();  // never commit what a stop cut short
-    written = folder.commit(written);
+    SweepResult result;
+    const FolderOutputs outputs = writeIntoFolder(
+        o->out,
+        [&](const std::filesystem::path& staging) {
+          result = runSweep(config);
+          return writeMethodsOutputs(methods, result, staging);
+        },
+        [&](const std::filesystem::path& staging) { return writeMethodsPictures(methods, result, staging); }, &StopSignals::requested);
+    status = picturesStatus(outputs, o->out);
     if (!o->quiet) {
-      std::cout << table.markdown();
-      for (const auto& path : written) std::cout << path.string() << '\n';
+      std::cout << methodsTable(methods, result).markdown();
+      for (const auto& path : outputs.written) std::cout << path.string() << '\n';
     }
   });
 }

@@ -4,7 +4,7 @@
 #include "controllers/fuzzy/fll_export.hpp"
 #include "tools/gnplab/commands.hpp"
 #include "tools/scenario/atomic_file.hpp"
-#include "tools/scenario/output_folder.hpp"
+#include "tools/experiment/run_folder.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace gnplab::cli {
@@ -29,13 +29,15 @@ as a whole, as by gnplab run: it must be new, empty, or an earlier gnplab output
     const std::vector<const FuzzySystem*> systems = controller->fuzzySystems();
     if (systems.empty()) throw UsageError(o->scenario + ": the controller (" + scenario.controller.type + ") has no fuzzy systems");
     // DIR is replaced as a whole, as by gnplab run: new, empty or an earlier gnplab output.
-    OutputFolder folder(o->out);
-    std::vector<std::filesystem::path> written;
-    for (const FuzzySystem* system : systems) {
-      written.push_back(folder.staging() / (fllIdentifier(system->name()) + ".fll"));
-      writeFileAtomically(written.back(), toFll(*system));
-    }
-    for (const auto& path : folder.commit(written)) std::cout << path.string() << '\n';
+    const FolderOutputs outputs = writeIntoFolder(o->out, [&](const std::filesystem::path& staging) {
+      std::vector<std::filesystem::path> written;
+      for (const FuzzySystem* system : systems) {
+        written.push_back(staging / (fllIdentifier(system->name()) + ".fll"));
+        writeFileAtomically(written.back(), toFll(*system));
+      }
+      return written;
+    });
+    for (const auto& path : outputs.written) std::cout << path.string() << '\n';
     status = kExitOk;
   });
 }

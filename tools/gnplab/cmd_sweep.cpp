@@ -5,7 +5,6 @@
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/stop_signals.hpp"
 #include "tools/experiment/sweep.hpp"
-#include "tools/scenario/output_folder.hpp"
 #include "tools/experiment/report/sweep_report.hpp"
 
 namespace gnplab::cli {
@@ -64,16 +63,19 @@ scenario, backend and seed.)");
     if (o->testsFrom) o->config.testsFrom = loadScenario(*o->testsFrom, o->overrides);
     if (!o->quiet) o->config.onRunDone = sweepProgress("gnplab sweep");
     StopSignals stopSignals;  // before the staging folder exists: a stop from here on removes it (exit 128 + the signal)
-    OutputFolder folder(o->out);  // refuses a folder it may not replace before anything runs
     o->config.stopRequested = &StopSignals::requested;
-    const SweepResult result = runSweep(o->config);
-    auto written = writeSweepOutputs(result, folder.staging());
-    status = drawPicturesAfterNumbers([&] { return writeSweepPictures(result, folder.staging()); }, o->out, written);
-    StopSignals::throwIfRequested();  // never commit what a stop cut short
-    written = folder.commit(written);
+    SweepResult result;
+    const FolderOutputs outputs = writeIntoFolder(
+        o->out,
+        [&](const std::filesystem::path& staging) {
+          result = runSweep(o->config);
+          return writeSweepOutputs(result, staging);
+        },
+        [&](const std::filesystem::path& staging) { return writeSweepPictures(result, staging); }, &StopSignals::requested);
+    status = picturesStatus(outputs, o->out);
     if (!o->quiet) {
       std::cout << sweepTable(result);
-      for (const auto& path : written) std::cout << path.string() << '\n';
+      for (const auto& path : outputs.written) std::cout << path.string() << '\n';
     }
   });
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tools/experiment/run_folder.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace gnplab::cli {
@@ -52,9 +53,8 @@ void checkOutputPath(const std::filesystem::path& out, const std::vector<std::st
 /// where it looked.
 std::string shippedScenario(const std::string& name);
 
-/// Draw pictures after the numbers are written: a drawing failure is reported, keeps the
-/// numbers and gives exit status 1.
-int drawPicturesAfterNumbers(const std::function<std::vector<std::filesystem::path>()>& draw,
-                             const std::filesystem::path& out, std::vector<std::filesystem::path>& written);
+/// Say what became of a folder's pictures: a drawing failure is reported (the numbers are in
+/// `out`) and gives exit status 1; pictures not built are said, status 0.
+int picturesStatus(const FolderOutputs& outputs, const std::filesystem::path& out);
 
 }  // namespace gnplab::cli

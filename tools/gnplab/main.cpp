@@ -17,20 +17,14 @@
 
 namespace gnplab::cli {
 
-int drawPicturesAfterNumbers(const std::function<std::vector<std::filesystem::path>()>& draw,
-                             const std::filesystem::path& out, std::vector<std::filesystem::path>& written) {
-  try {
-    const auto pictures = draw();
-    written.insert(written.end(), pictures.begin(), pictures.end());
-    return kExitOk;
-  } catch (const PicturesNotBuilt& e) {
-    std::cerr << "gnplab: no pictures: " << e.what() << "; the numeric outputs were written to " << out.string() << '\n';
-    return kExitOk;
-  } catch (const RenderError& e) {
-    std::cerr << "gnplab: error: cannot draw the pictures: " << e.what() << "\n"
-              << "gnplab: the numeric outputs were written to " << out.string() << '\n';
-    return kExitFailure;
+int picturesStatus(const FolderOutputs& outputs, const std::filesystem::path& out) {
+  if (outputs.picturesNotBuilt) {
+    std::cerr << "gnplab: no pictures: " << PicturesNotBuilt().what() << "; the numeric outputs were written to " << out.string() << '\n';
   }
+  if (outputs.pictureError.empty()) return kExitOk;
+  std::cerr << "gnplab: error: cannot draw the pictures: " << outputs.pictureError << "\n"
+            << "gnplab: the numeric outputs were written to " << out.string() << '\n';
+  return kExitFailure;
 }
 
 void checkOutputPath(const std::filesystem::path& out, const std::vector<std::string>& inputs, const char* option) {

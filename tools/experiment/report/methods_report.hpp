@@ -9,6 +9,9 @@
 
 namespace gnplab {
 
+/// sweep.csv and sweep.json (writeSweepOutputs), methods.md and methods.csv into outDir; returns the files.
+std::vector<std::filesystem::path> writeMethodsOutputs(const MethodsFile& methods, const SweepResult& result,
+                                                       const std::filesystem::path& outDir);
 /// methods.md and methods.csv: per method and backend the training cost (wall time on one
 /// thread, world steps) and every test metric's mean and sample sd over the seeds.
 GroupTable methodsTable(const MethodsFile& methods, const SweepResult& result);
