@@ -79,7 +79,7 @@ TEST_F(RunFolder, AnEvolutionStoppedByItsObserverResumesToTheUninterruptedOutput
   ASSERT_TRUE(complete.evolution.has_value());
   EXPECT_FALSE(fs::exists(checkpointPathFor(dir / "whole")));
   EXPECT_TRUE(fs::exists(dir / "whole" / "individual.yaml"));
-  for (const fs::path& f : complete.written) EXPECT_TRUE(fs::exists(f)) << f;
+  for (const fs::path& f : complete.outputs.written) EXPECT_TRUE(fs::exists(f)) << f;
 
   RecordingObserver stopping(2);
   const FolderRun stopped = runIntoFolder(scenario, dir / "parts", stopping, {.checkpointEvery = 0});

@@ -38,15 +38,15 @@ class LineLog {
 };
 
 /// Draw pictures after the numbers are written: a drawing failure keeps the numbers and is
-/// reported in `error` (a gnplab built without pictures: `notBuilt`).
-void drawPictures(const std::function<std::vector<fs::path>()>& draw, std::vector<fs::path>& written, std::string& error, bool& notBuilt) {
+/// reported in outputs.pictureError (a gnplab built without pictures: outputs.picturesNotBuilt).
+void drawPictures(const std::function<std::vector<fs::path>()>& draw, std::vector<fs::path>& written, FolderOutputs& outputs) {
   try {
     const auto pictures = draw();
     written.insert(written.end(), pictures.begin(), pictures.end());
   } catch (const PicturesNotBuilt&) {
-    notBuilt = true;
+    outputs.picturesNotBuilt = true;
   } catch (const RenderError& e) {
-    error = e.what();
+    outputs.pictureError = e.what();
   }
 }
 
@@ -77,9 +77,9 @@ void evolve(FolderRun& out, OutputFolder& folder, const RunRecording& recording,
   const EvolutionResult& result = *out.evolution;
   auto written = writeEvolutionOutputs(scenario, result, folder.staging());
   written.push_back(folder.staging() / "generations.csv");
-  drawPictures([&] { return writeEvolutionPictures(scenario, result, folder.staging()); }, written, out.pictureError, out.picturesNotBuilt);
+  drawPictures([&] { return writeEvolutionPictures(scenario, result, folder.staging()); }, written, out.outputs);
   if (!result.interrupted && observer.stopRequested()) throw RunStopped("while the pictures were drawn");
-  out.written = folder.commit(written);
+  out.outputs.written = folder.commit(written);
   if (result.interrupted) {
     out.outcome = FolderRun::Outcome::Interrupted;
     out.interruptedInLastGeneration = result.generations.size() == static_cast<std::size_t>(scenario.evolution->generation.generations);
@@ -105,9 +105,9 @@ void train(FolderRun& out, OutputFolder& folder, const RunRecording& recording, 
   out.run = runScenario(scenario, recording, control);
   const RunResult& result = *out.run;
   auto written = writeRunOutputs(scenario, result, folder.staging());
-  drawPictures([&] { return writeRunPictures(scenario, result, folder.staging()); }, written, out.pictureError, out.picturesNotBuilt);
+  drawPictures([&] { return writeRunPictures(scenario, result, folder.staging()); }, written, out.outputs);
   if (!result.interrupted && observer.stopRequested()) throw RunStopped("while the pictures were drawn");
-  out.written = folder.commit(written);
+  out.outputs.written = folder.commit(written);
   if (result.interrupted) {
     out.outcome = FolderRun::Outcome::Interrupted;
     return;
@@ -145,7 +145,7 @@ FolderRun runLocked(Scenario scenario, const fs::path& out, RunObserver& observe
   } catch (const RunStopped& e) {
     // Stopped while finishing: nothing is committed, so the folder keeps the earlier outputs.
     run.outcome = FolderRun::Outcome::Uncommitted;
-    run.written.clear();
+    run.outputs.written.clear();
     run.stoppedWhile = e.what();
     run.resumable = fs::exists(checkpointPathFor(folder.target()));
   }
@@ -160,7 +160,7 @@ FolderOutputs writeIntoFolder(const fs::path& out, const std::function<std::vect
   OutputFolder folder(out);  // refuses a folder it may not replace before anything runs
   FolderOutputs outputs;
   std::vector<fs::path> written = numbers(folder.staging());
-  if (pictures) drawPictures([&] { return pictures(folder.staging()); }, written, outputs.pictureError, outputs.picturesNotBuilt);
+  if (pictures) drawPictures([&] { return pictures(folder.staging()); }, written, outputs);
   if (stopRequested && stopRequested()) throw RunStopped("before the outputs were complete");  // never commit what a stop cut short
   outputs.written = folder.commit(written);
   return outputs;

@@ -48,6 +48,13 @@ struct FolderRunOptions {
   long checkpointSteps = kDefaultCheckpointSteps;  ///< a training run after the first episode past every N training steps (0: only when stopped)
 };
 
+/// What a folder of outputs holds once it is in place, and what became of its pictures.
+struct FolderOutputs {
+  std::vector<std::filesystem::path> written;  ///< the files now in the folder
+  std::string pictureError;       ///< the pictures could not be drawn (the numbers were written): why
+  bool picturesNotBuilt = false;  ///< no pictures: this gnplab is built without them (GNPLAB_WITH_RENDER=OFF)
+};
+
 /// How a run into a folder ended.
 struct FolderRun {
   enum class Outcome {
@@ -58,11 +65,9 @@ struct FolderRun {
   Outcome outcome = Outcome::Complete;
   Scenario scenario;                          ///< as it ran (a resume: the checkpoint's)
   std::filesystem::path target;               ///< the output folder, absolute
-  std::vector<std::filesystem::path> written;  ///< the files now in the folder (none when Uncommitted)
+  FolderOutputs outputs;                      ///< the files now in the folder (none when Uncommitted), the pictures
   std::optional<RunResult> run;               ///< a scenario that does not evolve
   std::optional<EvolutionResult> evolution;   ///< one that does
-  std::string pictureError;  ///< the pictures could not be drawn (the numbers were written): why
-  bool picturesNotBuilt = false;  ///< no pictures: this gnplab is built without them (GNPLAB_WITH_RENDER=OFF)
   std::string stoppedWhile;  ///< Uncommitted: what the stop cut short
   bool resumable = false;    ///< Uncommitted: a checkpoint is there to resume from
   bool interruptedInLastGeneration = false;  ///< Interrupted during an evolution's last generation: the run is complete
@@ -83,11 +88,6 @@ FolderRun resumeIntoFolder(const std::filesystem::path& out, RunObserver& observ
 /// The outputs of an experiment other than a run (a sweep, a comparison, a calibration), written
 /// into a folder as a set: the same staging folder and atomic swap as runIntoFolder, without
 /// checkpoints.
-struct FolderOutputs {
-  std::vector<std::filesystem::path> written;  ///< the files now in the folder
-  std::string pictureError;       ///< the pictures could not be drawn (the numbers were written): why
-  bool picturesNotBuilt = false;  ///< no pictures: this gnplab is built without them
-};
 /// Check that `out` may be replaced (OutputRefused, before anything runs), then call
 /// `numbers(staging)` — it runs the experiment and writes its numeric outputs into the staging
 /// folder, returning their paths — and `pictures(staging)`, and put the folder in place. A stop

@@ -39,7 +39,7 @@ int calibrate(const CalibrateOptions& o) {
         return writeCalibrationOutputs(report, staging);
       },
       [&](const std::filesystem::path& staging) { return writeCalibrationPictures(report, image, staging); }, &StopSignals::requested);
-  const int status = picturesStatus(outputs, o.out);
+  const int status = picturesStatus(outputs, o.out, o.quiet);
   if (!o.quiet) {
     for (std::size_t i = 0; i < report.cases.size(); ++i) {
       const CalibrationCase& c = report.cases[i];

@@ -58,7 +58,7 @@ int compare(const CompareOptions& o) {
         return writeCompareOutputs(scenario, result, o.config, staging);
       },
       [&](const std::filesystem::path& staging) { return writeComparePictures(scenario, result, staging); }, &StopSignals::requested);
-  const int status = picturesStatus(outputs, o.out);
+  const int status = picturesStatus(outputs, o.out, o.quiet);
   if (!o.quiet) {
     std::cerr << "gnplab: " << result.basis << ":\n";
     for (std::size_t i = 0; i < result.summaries.size(); ++i) {

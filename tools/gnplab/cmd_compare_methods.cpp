@@ -52,7 +52,7 @@ measures each on the held-out suite, and writes into DIR:
           return writeMethodsOutputs(methods, result, staging);
         },
         [&](const std::filesystem::path& staging) { return writeMethodsPictures(methods, result, staging); }, &StopSignals::requested);
-    status = picturesStatus(outputs, o->out);
+    status = picturesStatus(outputs, o->out, o->quiet);
     if (!o->quiet) {
       std::cout << methodsTable(methods, result).markdown();
       for (const auto& path : outputs.written) std::cout << path.string() << '\n';

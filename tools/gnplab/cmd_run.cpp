@@ -8,7 +8,6 @@
 #include <iostream>
 #include <optional>
 
-#include "tools/experiment/report/run_report.hpp"
 #include "tools/experiment/run_folder.hpp"
 #include "tools/gnplab/commands.hpp"
 #include "tools/gnplab/stop_signals.hpp"
@@ -30,10 +29,8 @@ struct RunOptions {
 /// the generations or per 10 s, whichever comes first, and the last.
 class PrintingObserver final : public RunObserver {
  public:
-  explicit PrintingObserver(bool quiet) : m_quiet(quiet), m_terminal(!quiet && ::isatty(2)) {}
-  ~PrintingObserver() override {
-    if (m_lineOpen) std::fprintf(stderr, "\n");
-  }
+  PrintingObserver(const std::filesystem::path& out, bool quiet) : m_quiet(quiet), m_terminal(!quiet && ::isatty(2)), m_out(out.string()) {}
+  ~PrintingObserver() override { endLine(); }  // an exception leaves no line open
 
   void waitingForFolder(long pid) override {
     if (m_quiet) return;
@@ -84,7 +81,6 @@ class PrintingObserver final : public RunObserver {
     if (m_lineOpen) std::fprintf(stderr, "\n");
     m_lineOpen = false;
   }
-  void setOut(const std::filesystem::path& out) { m_out = out.string(); }
 
  private:
   bool logDue(int generation) {
@@ -119,13 +115,7 @@ int report(const FolderRun& r, bool quiet) {
                    f.hillClimbing ? "hill-climbing candidate" : "individual", f.index, f.message.c_str());
     }
   }
-  int status = kExitOk;
-  if (r.picturesNotBuilt && !quiet) std::cerr << "gnplab: no pictures: " << PicturesNotBuilt().what() << "; the numbers are in " << target << '\n';
-  if (!r.pictureError.empty()) {
-    std::cerr << "gnplab: error: cannot draw the pictures: " << r.pictureError << "\n"
-              << "gnplab: the numeric outputs were written to " << r.target.string() << '\n';
-    status = kExitFailure;
-  }
+  const int status = picturesStatus(r.outputs, r.target, quiet);
   if (r.outcome == FolderRun::Outcome::Uncommitted) {
     std::fprintf(stderr, "gnplab: interrupted by %s %s: %s was left as it was; %s\n", signal, r.stoppedWhile.c_str(), target,
                  r.resumable ? ("go on with: gnplab run --resume " + r.target.string() + " (it runs what was stopped again)").c_str()
@@ -165,7 +155,7 @@ int report(const FolderRun& r, bool quiet) {
     }
     std::fprintf(stderr, "\n");
   }
-  for (const auto& path : r.written) std::cout << path.string() << '\n';
+  for (const auto& path : r.outputs.written) std::cout << path.string() << '\n';
   return status;
 }
 
@@ -175,8 +165,7 @@ int run(const RunOptions& o) {
   if (o.resume.empty() && o.scenario.empty()) throw UsageError("name a scenario file, or --resume DIR to go on with an interrupted run");
   if (out.empty()) throw UsageError("--out DIR is required");
   if (!o.scenario.empty()) checkOutputPath(out, {o.scenario});
-  PrintingObserver observer(o.quiet);
-  observer.setOut(out);
+  PrintingObserver observer(out, o.quiet);
   FolderRun result;
   if (!o.resume.empty()) {
     const ScenarioOverrides& v = o.overrides;

@@ -72,7 +72,7 @@ scenario, backend and seed.)");
           return writeSweepOutputs(result, staging);
         },
         [&](const std::filesystem::path& staging) { return writeSweepPictures(result, staging); }, &StopSignals::requested);
-    status = picturesStatus(outputs, o->out);
+    status = picturesStatus(outputs, o->out, o->quiet);
     if (!o->quiet) {
       std::cout << sweepTable(result);
       for (const auto& path : outputs.written) std::cout << path.string() << '\n';

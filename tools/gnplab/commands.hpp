@@ -54,7 +54,7 @@ void checkOutputPath(const std::filesystem::path& out, const std::vector<std::st
 std::string shippedScenario(const std::string& name);
 
 /// Say what became of a folder's pictures: a drawing failure is reported (the numbers are in
-/// `out`) and gives exit status 1; pictures not built are said, status 0.
-int picturesStatus(const FolderOutputs& outputs, const std::filesystem::path& out);
+/// `out`) and gives exit status 1; pictures not built are said (unless `quiet`), status 0.
+int picturesStatus(const FolderOutputs& outputs, const std::filesystem::path& out, bool quiet);
 
 }  // namespace gnplab::cli

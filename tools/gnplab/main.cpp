@@ -17,8 +17,8 @@
 
 namespace gnplab::cli {
 
-int picturesStatus(const FolderOutputs& outputs, const std::filesystem::path& out) {
-  if (outputs.picturesNotBuilt) {
+int picturesStatus(const FolderOutputs& outputs, const std::filesystem::path& out, bool quiet) {
+  if (outputs.picturesNotBuilt && !quiet) {
     std::cerr << "gnplab: no pictures: " << PicturesNotBuilt().what() << "; the numeric outputs were written to " << out.string() << '\n';
   }
   if (outputs.pictureError.empty()) return kExitOk;

@@ -1,15 +1,9 @@
 #include "tools/experiment/report/calibration_report.hpp"
 
-#include <cmath>
-#include <cstdio>
 #include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"
-#include "sim/csv.hpp"
-#include "tools/experiment/report/pictures.hpp"
-#include "tools/experiment/run.hpp"
-#include "tools/scenario/atomic_file.hpp"
-#include "tools/experiment/report/summary_json.hpp"
 #include "render/trace_image.hpp"
+#include "tools/experiment/report/pictures.hpp"
 
 namespace gnplab {
 

@@ -2,10 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+
 #include "sim/csv.hpp"
-#include "tools/experiment/run.hpp"
 #include "tools/scenario/atomic_file.hpp"
-#include "tools/experiment/report/summary_json.hpp"
 
 namespace gnplab {
 

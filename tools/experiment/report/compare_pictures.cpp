@@ -3,11 +3,7 @@
 #include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/trace_image.hpp"
-#include "sim/angles.hpp"
-#include "sim/csv.hpp"
-#include "sim/number_text.hpp"
 #include "tools/experiment/report/pictures.hpp"
-#include "tools/scenario/atomic_file.hpp"
 
 namespace gnplab {
 

@@ -1,9 +1,10 @@
 #include "tools/experiment/report/compare_report.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
-#include "sim/angles.hpp"
+
 #include "sim/csv.hpp"
-#include "sim/number_text.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/experiment/report/summary_json.hpp"
 

@@ -1,17 +1,11 @@
 #include "tools/experiment/report/evolution_report.hpp"
 
-#include <algorithm>
-#include <chrono>
-#include <limits>
 #include "controllers/gnp/dot.hpp"
 #include "render/graph_image.hpp"
 #include "render/offscreen_context.hpp"
-#include "sim/csv.hpp"
-#include "sim/number_text.hpp"
 #include "tools/experiment/report/pictures.hpp"
-#include "tools/scenario/atomic_file.hpp"
-#include "tools/scenario/gnp_individual_file.hpp"
 #include "tools/experiment/report/run_report.hpp"
+#include "tools/scenario/atomic_file.hpp"
 
 namespace gnplab {
 

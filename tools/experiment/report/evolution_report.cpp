@@ -1,16 +1,15 @@
 #include "tools/experiment/report/evolution_report.hpp"
 
-#include <algorithm>
-#include <chrono>
-#include <limits>
+#include <cmath>
 #include <nlohmann/json.hpp>
+
 #include "controllers/gnp/dot.hpp"
 #include "sim/csv.hpp"
 #include "sim/number_text.hpp"
-#include "tools/scenario/atomic_file.hpp"
-#include "tools/scenario/gnp_individual_file.hpp"
 #include "tools/experiment/report/run_report.hpp"
 #include "tools/experiment/report/summary_json.hpp"
+#include "tools/scenario/atomic_file.hpp"
+#include "tools/scenario/gnp_individual_file.hpp"
 
 namespace gnplab {
 

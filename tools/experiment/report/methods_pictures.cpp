@@ -1,11 +1,10 @@
 #include "tools/experiment/report/methods_report.hpp"
 
 #include <algorithm>
+
 #include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"
-#include "sim/csv.hpp"
 #include "tools/experiment/report/pictures.hpp"
-#include "render/trace_image.hpp"
 
 namespace gnplab {
 

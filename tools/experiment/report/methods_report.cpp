@@ -1,9 +1,7 @@
 #include "tools/experiment/report/methods_report.hpp"
 
-#include <algorithm>
 #include "sim/csv.hpp"
 #include "tools/scenario/atomic_file.hpp"
-#include "tools/experiment/report/summary_json.hpp"
 
 namespace gnplab {
 

@@ -1,17 +1,11 @@
 #include "tools/experiment/report/sweep_report.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <limits>
+
 #include "render/offscreen_context.hpp"
-#include "sim/number_text.hpp"
-#include "sim/csv.hpp"
-#include "tools/scenario/atomic_file.hpp"
-#include "tools/experiment/evolution_run.hpp"
 #include "tools/experiment/report/pictures.hpp"
-#include "render/contact_sheet.hpp"
-#include "render/trace_image.hpp"
+#include "tools/scenario/atomic_file.hpp"
 
 namespace gnplab {
 

@@ -1,19 +1,14 @@
 #include "tools/experiment/report/sweep_report.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include "sim/number_text.hpp"
+
 #include "sim/csv.hpp"
 #include "tools/scenario/atomic_file.hpp"
 #include "tools/scenario/version.hpp"
-#include "tools/experiment/evolution_run.hpp"
-#include "tools/experiment/report/summary_json.hpp"
 
 namespace gnplab {
 
