@@ -488,9 +488,11 @@ TEST_F(Cli, AStopDuringTheHeldOutTestsEndsTheRunAndTheResumeRunsOnlyTheTests) {
   ASSERT_EQ(runGnplab("run " + scenario.string() + " --out " + reference.string() + " --quiet", 600).status, 0);
   const fs::path out = dir / "o";
   const pid_t pid = spawnGnplab({"run", scenario.string(), "--out", out.string()}, dir / "o.log");
-  // The 1000 training steps take a few milliseconds, the tests' 400 000 steps about 0.9 s (ten
-  // times that under the sanitizers): 0.2 s in, the run is in its tests.
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // The checkpoint of both training episodes is written before the tests begin, and the tests'
+  // 400 000 steps take about 0.9 s (ten times that under the sanitizers): once it is there, the
+  // run is in its tests. (A fixed wait of 0.2 s could land before the process had installed its
+  // signal handlers on a loaded machine.)
+  ASSERT_TRUE(waitForCheckpoint(checkpointPathFor(out), 2, "training_episodes_done")) << readFile(dir / "o.log");
   ::kill(pid, SIGTERM);
   EXPECT_EQ(waitGnplab(pid), 128 + SIGTERM) << readFile(dir / "o.log");
   EXPECT_NE(readFile(dir / "o.log").find("interrupted by SIGTERM during the held-out test"), std::string::npos) << readFile(dir / "o.log");
