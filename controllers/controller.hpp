@@ -58,6 +58,9 @@ class Controller {
   /// each part's name ("P7 turn_left").
   virtual int partCount() const { return 0; }
   virtual int partInCharge() const { return -1; }
+  /// Whether the last step passed with no part acting (a GNP judgment cycle that hit its
+  /// limit): the node log files it as its own kind, not as the part in charge's.
+  virtual bool stepPassed() const { return false; }
   virtual std::string partName(int /*part*/) const { return {}; }
   /// The fuzzy systems it evaluates (for export to fuzzylite); none by default.
   virtual std::vector<const FuzzySystem*> fuzzySystems() const { return {}; }

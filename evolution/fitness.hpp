@@ -41,9 +41,10 @@ struct FitnessConfig {
   double reachDistanceCm = kReachDistanceCm; ///< reached: the ball centre within this distance
 };
 
-/// thesis chapter 5, Pseudo code 13, per step in which a processing node acted (in the execution-time
-/// model a node in charge acts on each of its steps; a step that passed because a judgment
-/// cycle hit max_judgments scores nothing): `before` and `after` are the observations around it.
+/// thesis chapter 5, Pseudo code 13, per step: `before` and `after` are the observations around it.
+/// Every step is scored, those that passed in a judgment cycle (max_judgments) too: the robot
+/// moves in them, so a step left unscored would let an individual sit against a wall unpunished
+/// (in Appendix B's code such steps score nothing, but there the robot stands still in them).
 ///  1. within 20 cm of the nearest wall and heading away from it (|angle| ≥ 90°): 20 + ball
 ///     reward; within 20 cm heading towards it: nothing; further away: the ball reward;
 ///  2. + 6 at the speed table's speed for the distance;
@@ -79,13 +80,12 @@ class FitnessAccumulator {
     m_steps = 0;
     m_sum = 0.0;
   }
-  /// After a step; `processingActed`: a processing node acted in it (Pseudo code 13 scores
-  /// only such steps; ball_pursuit_speed counts every step).
-  void add(const Observation& after, bool processingActed = true) {
+  /// After a step.
+  void add(const Observation& after) {
     ++m_steps;
     if (isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, m_config.speedTolerance)) ++m_speedSteps;
     if (m_reachedAt < 0 && after.ballDistanceCm <= m_config.reachDistanceCm) m_reachedAt = m_steps;
-    if (m_config.kind == FitnessKind::WallsPursuitSpeed && processingActed) {
+    if (m_config.kind == FitnessKind::WallsPursuitSpeed) {
       m_sum += wallsPursuitStepFitness(m_previous, after, m_config.speedTolerance);
     }
     m_previous = after;

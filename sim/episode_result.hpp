@@ -23,6 +23,9 @@ struct EpisodeResult {
   /// A controller made of parts: per part, the steps it was in charge with the robot near no
   /// wall ([0]) or within metrics.in_charge_near_wall_cm of Wall k ([k]); empty for other controllers.
   std::vector<std::array<long, 1 + kWallCount>> partStepsByWall;
+  /// Steps that passed with no part acting (a GNP judgment cycle that hit max_judgments), by
+  /// wall as partStepsByWall; they are no part's.
+  std::array<long, 1 + kWallCount> passedStepsByWall{};
 };
 
 }  // namespace gnplab

@@ -69,6 +69,17 @@ gnplab_test_executable(gnplab_golden_tests golden golden/golden_test.cpp)
 # runs against an installed package (not in sanitizer builds: their flags are not the package's).
 add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 set_tests_properties(layers PROPERTIES LABELS unit)
+# The chapter 5 fitness recomputed from the traces and node logs of an evolution without hill
+# climbing (seed 3: its chosen individual spends steps in judgment cycles), by a script that
+# shares no code with gnplab; every kind of step the node log names must occur.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND TARGET gnplab)
+  add_test(NAME ch5_fitness_recomputed
+           COMMAND ${CMAKE_COMMAND} -DGNPLAB=$<TARGET_FILE:gnplab> -DPYTHON=${Python3_EXECUTABLE}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ch5_fitness_recomputed
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_ch5_fitness.cmake)
+  set_tests_properties(ch5_fitness_recomputed PROPERTIES LABELS behaviour)
+endif()
 if(GNPLAB_INSTALL AND NOT GNPLAB_SANITIZE AND NOT GNPLAB_FUZZ AND NOT GNPLAB_TSAN)
   add_test(NAME package.consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/package-test

@@ -14,6 +14,7 @@ PACKAGES=(
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libpng-dev libosmesa6-dev libstb-dev
   libgtest-dev libbenchmark-dev libfuzzylite-dev libcli11-dev nlohmann-json3-dev
   libgraphviz-dev
+  python3
 )
 
 missing=()

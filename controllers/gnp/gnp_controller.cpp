@@ -143,7 +143,6 @@ void GnpController::process(int node, int sub, const Observation& o) {
     }
   }
   m_inCharge = node;
-  m_acted = true;
 }
 
 int GnpController::step(const Observation& o) {
@@ -174,7 +173,7 @@ WheelCommand GnpController::act(const Observation& o) {
     m_command = toWheels(Drive{0.0, m_drive.speed}, m_wheelSeparationCm);
   }
   m_drive.turnDeg = 0.0;
-  m_acted = false;
+  m_passed = false;
   const TimeConfig& time = m_library->time();
   const auto& nodes = m_library->nodes();
   if (time.model == TimeModel::Budget) {
@@ -196,7 +195,12 @@ WheelCommand GnpController::act(const Observation& o) {
         break;
       }
       if (judgments == time.maxJudgments) {  // the step passes with the previous command
-        if (time.judgmentCycle == JudgmentCycle::StraightOn) m_command = toWheels(Drive{0.0, m_drive.speed}, m_wheelSeparationCm);
+        switch (time.judgmentCycle) {
+          case JudgmentCycle::RepeatCommand: break;
+          case JudgmentCycle::StraightOn: m_command = toWheels(Drive{0.0, m_drive.speed}, m_wheelSeparationCm); break;
+          case JudgmentCycle::StandStill: m_command = WheelCommand{}; break;
+        }
+        m_passed = true;
         return m_command;
       }
       ++judgments;

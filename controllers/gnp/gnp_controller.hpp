@@ -54,10 +54,9 @@ class GnpController final : public Controller {
   const NodeLibrary& library() const { return *m_library; }
   /// The node that set the last command (the node log); −1 before the first step.
   int nodeInCharge() const { return m_inCharge; }
-  /// Whether a processing node acted in the last step (not so when a judgment cycle hit
-  /// max_judgments and the step passed with the previous command): Pseudo code 13 scores only
-  /// the steps in which one did.
-  bool processingActed() const { return m_acted; }
+  /// Whether the last step passed because a judgment cycle hit max_judgments (no processing
+  /// node acted; the robot moved as time.judgment_cycle says).
+  bool stepPassed() const override { return m_passed; }
   /// Node transitions made so far in this episode (the benchmark counts them).
   long transitions() const { return m_transitions; }
   /// Held-out testing: the embedded controllers switch to their test policies.
@@ -99,7 +98,7 @@ class GnpController final : public Controller {
   WheelCommand m_command;
   long m_transitions = 0;
   double m_targetHeadingDeg = 0.0;  ///< AvoidWall: the heading chosen when the node took charge
-  bool m_acted = false;             ///< a processing node acted in the last step
+  bool m_passed = false;            ///< the last step passed in a judgment cycle
   bool m_recordUse = false;
   std::vector<std::uint8_t> m_used;
 };

@@ -88,12 +88,15 @@ inline constexpr std::array<EnumName<TimeModel>, 2> kTimeModelNames{
     {{TimeModel::Budget, "budget"}, {TimeModel::ExecutionTime, "execution_time"}}};
 
 /// What a step does when a judgment-only cycle hits max_judgments (ExecutionTime) [ours].
+/// Whatever it does, the step is scored as any other (Pseudo code 13 scores every step).
 enum class JudgmentCycle {
   RepeatCommand,  ///< the step passes with the previous command (thesis §2.3, §3.4)
   StraightOn,     ///< the same speed without its turn: a cycle cannot spin the robot in place for ever
+  StandStill,     ///< both wheels at 0: the robot waits while judgments run (Appendix B's code)
 };
-inline constexpr std::array<EnumName<JudgmentCycle>, 2> kJudgmentCycleNames{
-    {{JudgmentCycle::RepeatCommand, "repeat_command"}, {JudgmentCycle::StraightOn, "straight_on"}}};
+inline constexpr std::array<EnumName<JudgmentCycle>, 3> kJudgmentCycleNames{{{JudgmentCycle::RepeatCommand, "repeat_command"},
+                                                                              {JudgmentCycle::StraightOn, "straight_on"},
+                                                                              {JudgmentCycle::StandStill, "stand_still"}}};
 
 struct TimeConfig {
   TimeModel model = TimeModel::Budget;

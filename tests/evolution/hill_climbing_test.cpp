@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "controllers/gnp/gnp_controller.hpp"
 #include "evolution/gnp_evolution.hpp"
 #include "tools/scenario/scenario.hpp"
 
@@ -65,8 +66,62 @@ TEST(WallsPursuitFitness, EachTermOfPseudoCode13) {
   f.add(at(60, 0, 0, 78, 2.0));
   f.add(at(10, 30, 0, 79, 1.5));
   EXPECT_DOUBLE_EQ(f.fitness(), 14.0 + (-50.0 - 15.0) + 500.0 - 790.0);
-  f.add(at(10, 30, 0, 80, 1.5), false);
-  EXPECT_DOUBLE_EQ(f.fitness(), 14.0 + (-50.0 - 15.0) + 500.0 - 800.0) << "a step no processing node acted in scores nothing";
+  f.add(at(10, 30, 0, 80, 1.5));
+  EXPECT_DOUBLE_EQ(f.fitness(), 14.0 + 2 * (-50.0 - 15.0) + 500.0 - 800.0) << "every step is scored";
+}
+
+// A judgment cycle that carries the robot into Wall 1 and keeps it there scores what a processing
+// node commanding the same motion scores: every step pays Pseudo code 13's −50 near the wall.
+// (When the steps of a judgment cycle went unscored, evolution parked individuals at walls so.)
+TEST(WallsPursuitFitness, AJudgmentCycleDrivingIntoAWallScoresNoMoreThanAProcessingNodeDoingTheSame) {
+  const Scenario s = parseScenario(R"(version: 2
+name: into_wall1
+world: {backend: kinematic}
+controller:
+  type: gnp
+  time: {model: execution_time, max_judgments: 8, judgment_cycle: straight_on}
+  judgments:
+    - {name: ball_angle, input: ball_angle_deg, thresholds: [0], nodes: 1}
+  processing:
+    - {name: fast, speed: 2.0, nodes: 1}
+task:
+  environments:
+    - {name: at_wall1, robot: {x: 110, y: 120, speed: 2, heading_deg: 90}, ball: {x: 110, y: 40}, steps: 100}
+)",
+                                   "into_wall1.yaml");
+  const gnp::NodeLibrary& library = *s.controller.gnp->library;
+  ASSERT_EQ(library.size(), 3);  // 0 start, 1 ball_angle, 2 fast
+  const auto wired = [&](int afterFast) {
+    gnp::Individual ind;
+    ind.connections.assign(static_cast<std::size_t>(library.connectionCount()), 1);
+    ind.connections[static_cast<std::size_t>(library.connectionOffset(0, 0))] = 2;           // start → fast
+    ind.connections[static_cast<std::size_t>(library.connectionOffset(2, 0))] = afterFast;  // fast → …
+    ind.q.assign(static_cast<std::size_t>(library.size() * library.subNodes()), 0.0);
+    return ind;
+  };
+  gnp::Individual cycle = wired(1);  // … the judgment, whose branches lead back to itself: a cycle
+  gnp::Individual node = wired(2);   // … itself: the node commands every step
+  FitnessConfig fitness;
+  fitness.kind = FitnessKind::WallsPursuitSpeed;
+  GnpEvaluator evaluator(Problem{s.world, s.task, fitness}, *s.controller.gnp, 1);
+  const double byCycle = evaluator.evaluateOne(cycle, 1, 0, 0);
+  const double byNode = evaluator.evaluateOne(node, 1, 0, 1);
+  EXPECT_LE(byCycle, byNode);
+  EXPECT_EQ(byCycle, byNode) << "the same motion, the same score";
+  // 100 steps, about 65 of them against the wall (−50, and −15 or nothing for the ball behind):
+  // far below what the end alone (500 − 10 · 140) pays.
+  EXPECT_LT(byNode, 500.0 - 10.0 * 130.0 - 50.0 * 50);
+  // The cycle's steps did pass in the judgment cycle.
+  gnp::GnpConfig config = *s.controller.gnp;
+  config.individual = cycle;
+  gnp::GnpController controller(config);
+  controller.reset(1);
+  Observation o;
+  o.ballAngleDeg = 180;
+  controller.act(o);
+  EXPECT_FALSE(controller.stepPassed()) << "the first step is fast's";
+  controller.act(o);
+  EXPECT_TRUE(controller.stepPassed()) << "then the judgment cycle's";
 }
 
 TEST(HillClimbing, NeverLowersTheFitnessAndSkipsOnlyWhatCannotMatter) {

@@ -60,8 +60,13 @@ TEST(Checkpoint, AResumedEvolutionEndsAsTheUninterruptedOne) {
     EXPECT_EQ(resumed.tested[r].individual, whole.tested[r].individual);
   }
   // An interrupted run still re-tests and chooses among what it evolved.
-  EXPECT_FALSE(first.tested.empty());
-  EXPECT_EQ(first.tested.front().fitness, first.generations.back().top[static_cast<std::size_t>(first.tested.front().fitnessRank - 1)]);
+  ASSERT_FALSE(first.tested.empty());
+  for (const TestedIndividual& t : first.tested) {
+    EXPECT_LE(t.fitness, first.generations.back().best);
+    if (t.fitnessRank <= 3) {
+      EXPECT_EQ(t.fitness, first.generations.back().top[static_cast<std::size_t>(t.fitnessRank - 1)]);
+    }
+  }
 }
 
 // A stop asked during the last generation is one asked during the evolution: the run ends as an

@@ -170,7 +170,7 @@ TEST_F(GnpCli, AnEvolutionRunWritesItsNumbersPicturesAndIndividual) {
   const std::string generations = test::readFile(out / "generations.csv");
   EXPECT_EQ(std::count(generations.begin(), generations.end(), '\n'), 6) << generations;
   EXPECT_EQ(generations.substr(0, generations.find('\n')), std::string(kGenerationsCsvHeader));
-  EXPECT_NE(test::readFile(out / "nodes_start.csv").find("step,node,function\n1,"), std::string::npos);
+  EXPECT_NE(test::readFile(out / "nodes_start.csv").find("step,node,function,kind\n1,"), std::string::npos);
   EXPECT_NE(test::readFile(out / "tested_individuals.csv").find(",yes\n"), std::string::npos);
   if (test::kWithPictures) {
     EXPECT_GT(test::readPng(out / "individual.png").width, 100);

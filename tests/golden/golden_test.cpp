@@ -58,7 +58,7 @@ TEST(Golden, TheChaseBaselineTraceOnEachBackend) {
 
 TEST(Golden, AShortSeededEvolutionsBestFitnessOnOneAndTwoThreads) {
   if (!pinnedPlatform()) GTEST_SKIP() << "golden values are pinned for x86-64 with FMA and AVX2";
-  const double expected = 3502.4959800794923;
+  const double expected = 605.15362414041419;
   for (const int threads : {1, 2}) {
     const Scenario s = loadScenario(kFixtures + "ch5_short_evolution.yaml", {.threads = threads});
     const EvolutionResult r = runEvolution(s, RunRecording{.keepTraces = false, .traceFolder = {}}, {});

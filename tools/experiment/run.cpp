@@ -71,6 +71,7 @@ class CsvStream {
 struct PartRow {
   long step;
   int part;
+  bool passed;  ///< the step passed in a judgment cycle: the part is the one in charge before it
 };
 
 constexpr long kStopCheckSteps = 256;  ///< how often a long episode asks whether to stop (about 50 µs)
@@ -93,13 +94,13 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
   std::vector<std::string> partNames;
   if (!files.nodes.empty()) {
     for (int i = 0; i < controller.partCount(); ++i) partNames.push_back(csvField(controller.partName(i)));
-    nodes.emplace(files.nodes, "step,node,function", [&partNames](std::string& out, const PartRow& r) {
+    nodes.emplace(files.nodes, "step,node,function,kind", [&partNames](std::string& out, const PartRow& r) {
       out += std::to_string(r.step);
       out += ',';
       out += std::to_string(r.part);
       out += ',';
       if (r.part >= 0) out += partNames[static_cast<std::size_t>(r.part)];
-      out += '\n';
+      out += r.passed ? ",judgment_cycle\n" : r.part >= 0 ? ",processing\n" : ",\n";
     });
   }
   TraceRecorder trace(keepTrace ? env.steps : 0);
@@ -125,10 +126,11 @@ EpisodeResult runEpisodeOf(World& world, Controller& controller, const Environme
                          [&](const StepView& v) -> bool {
       record(v.state, v.command);
       metrics.add(v.after, v.state);
-      if (nodes) nodes->add({v.state.step, controller.partInCharge()});
-      if (const int part = controller.partInCharge(); part >= 0) {
-        const int wall = v.after.wallDistanceCm < scenario.metrics.inChargeNearWallCm ? wallNumber(v.after.nearestWall) : 0;
-        ++out.partStepsByWall[static_cast<std::size_t>(part)][static_cast<std::size_t>(wall)];
+      const bool passed = controller.stepPassed();
+      if (nodes) nodes->add({v.state.step, controller.partInCharge(), passed});
+      if (const int part = controller.partInCharge(); part >= 0 || passed) {
+        const auto wall = static_cast<std::size_t>(v.after.wallDistanceCm < scenario.metrics.inChargeNearWallCm ? wallNumber(v.after.nearestWall) : 0);
+        ++(passed ? out.passedStepsByWall : out.partStepsByWall[static_cast<std::size_t>(part)])[wall];
       }
       return !(stopRequested && v.state.step % kStopCheckSteps == 0 && stopRequested());
     });
@@ -266,6 +268,15 @@ std::vector<std::array<long, 1 + kWallCount>> RunResult::partStepsByWall(bool te
     for (std::size_t p = 0; p < e.partStepsByWall.size(); ++p) {
       for (std::size_t w = 0; w < sum[p].size(); ++w) sum[p][w] += e.partStepsByWall[p][w];
     }
+  }
+  return sum;
+}
+
+std::array<long, 1 + kWallCount> RunResult::passedStepsByWall(bool test) const {
+  std::array<long, 1 + kWallCount> sum{};
+  for (const EpisodeResult& e : episodes) {
+    if (e.test != test) continue;
+    for (std::size_t w = 0; w < sum.size(); ++w) sum[w] += e.passedStepsByWall[w];
   }
   return sum;
 }

@@ -38,6 +38,8 @@ struct RunResult {
   MetricValues meanLate() const { return mean(false, &EpisodeResult::late); }  ///< over the training episodes
   /// partStepsByWall summed over the test (or training) episodes; empty without parts.
   std::vector<std::array<long, 1 + kWallCount>> partStepsByWall(bool test) const;
+  /// EpisodeResult::passedStepsByWall summed likewise.
+  std::array<long, 1 + kWallCount> passedStepsByWall(bool test) const;
   /// The windows of the training episodes one after another, numbered by the step of the run
   /// (a learner's episodes continue one learning run: Figures 4.6 and 4.8 over all of them).
   std::vector<SpanMetrics> trainingWindows() const;
@@ -90,7 +92,9 @@ RunResult runScenario(const Scenario& scenario, const RunRecording& recording = 
 
 /// The same with a given controller (an evolved individual); `training` false runs only the
 /// test environments. A controller made of parts also gets a node log beside each trace
-/// (nodes.csv, nodes_ENV.csv, test_nodes_ENV.csv: step, node, function).
+/// (nodes.csv, nodes_ENV.csv, test_nodes_ENV.csv: step, node, function, kind — processing, or
+/// judgment_cycle for a step that passed when a judgment cycle hit max_judgments, its node and
+/// function those of the node in charge before it).
 RunResult runController(const Scenario& scenario, Controller& controller, const RunRecording& recording, bool training,
                         const TrainingControl& control = {});
 

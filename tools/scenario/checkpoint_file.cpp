@@ -180,6 +180,11 @@ TrainingProgress readTraining(const ConfigNode& root, const Scenario& scenario) 
       auto& counts = r.partStepsByWall.emplace_back();
       for (std::size_t k = 0; k < v.size(); ++k) counts[k] = readCountItem(v[k]);
     }
+    if (e.has("passed_steps_by_wall")) {  // absent: a checkpoint of a controller without parts
+      const std::vector<ConfigNode> v = e.sequence("passed_steps_by_wall");
+      if (v.size() != 1 + kWallCount) e.child("passed_steps_by_wall").failHere("expected " + std::to_string(1 + kWallCount) + " step counts");
+      for (std::size_t k = 0; k < v.size(); ++k) r.passedStepsByWall[k] = readCountItem(v[k]);
+    }
     t.pictureTraces.push_back(e.has("picture_trace") ? readFileName(e.child("picture_trace")) : std::string());
     r.trace.stride = static_cast<long>(e.integer("trace_stride", 1, 1, kMaxSteps));
     e.finish();
@@ -397,6 +402,10 @@ std::string trainingEpisodeYaml(const EpisodeResult& e, const std::string& pictu
     appendFlowSequence(out, std::vector<long>(e.partStepsByWall[p].begin(), e.partStepsByWall[p].end()));
   }
   out += ']';
+  if (!e.partStepsByWall.empty()) {
+    out += ", passed_steps_by_wall: ";
+    appendFlowSequence(out, std::vector<long>(e.passedStepsByWall.begin(), e.passedStepsByWall.end()));
+  }
   if (!pictureTrace.empty()) out += ", picture_trace: " + quoted(pictureTrace) + ", trace_stride: " + std::to_string(e.trace.stride);
   return out + "}\n";
 }

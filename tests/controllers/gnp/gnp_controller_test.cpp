@@ -101,14 +101,14 @@ TEST(GnpController, TheExecutionTimeModelKeepsAProcessingNodeInCharge) {
     EXPECT_NEAR(toDrive(c.act(ballAt(step == 0 ? -30 : 30)), 6.8).turnDeg, 10.0, 1e-9) << step;
   }
   EXPECT_NEAR(toDrive(c.act(ballAt(30)), 6.8).turnDeg, -10.0, 1e-9) << "then the graph judges again";
-  EXPECT_TRUE(c.processingActed());
+  EXPECT_FALSE(c.stepPassed());
   // A cycle of judgments only is cut after max_judgments: the step passes with the last command.
   const auto loop = smallLibrary(1, TimeConfig{TimeModel::ExecutionTime, 1, 3, 8, 5});
   GnpController l({loop, wire(*loop, {{0, {1}}, {1, {2, 2, 2}}, {2, {1, 1}}}), {}, 6.8});
   l.reset(1);
   const WheelCommand w = l.act(ballAt(0));
   EXPECT_EQ(l.transitions(), 5);
-  EXPECT_FALSE(l.processingActed()) << "no processing node acted in a step that passed";
+  EXPECT_TRUE(l.stepPassed()) << "no processing node acted in a step that passed";
   EXPECT_EQ(w.left, 0.0);
   EXPECT_EQ(w.right, 0.0);
   // Before any node has commanded, the step that passes carries on straight at the robot's speed.
@@ -118,16 +118,20 @@ TEST(GnpController, TheExecutionTimeModelKeepsAProcessingNodeInCharge) {
   const WheelCommand carryOn = l.act(moving);
   EXPECT_DOUBLE_EQ(carryOn.left, 1.2);
   EXPECT_DOUBLE_EQ(carryOn.right, 1.2);
-  // After a turn, a cycle repeats the turn (repeat_command) or carries straight on (straight_on).
-  for (JudgmentCycle cycle : {JudgmentCycle::RepeatCommand, JudgmentCycle::StraightOn}) {
+  // After a turn, a cycle repeats the turn (repeat_command), carries straight on (straight_on)
+  // or stops the robot (stand_still).
+  for (JudgmentCycle cycle : {JudgmentCycle::RepeatCommand, JudgmentCycle::StraightOn, JudgmentCycle::StandStill}) {
     const auto lib2 = smallLibrary(1, TimeConfig{TimeModel::ExecutionTime, 1, 3, 8, 5, cycle});
     // start → angle judgment: left → turn_left → distance judgment ⇄ angle judgment (a cycle once ahead)
     GnpController t({lib2, wire(*lib2, {{0, {1}}, {1, {3, 2, 2}}, {3, {2}}, {2, {1, 1}}}), {}, 6.8});
     t.reset(1);
     EXPECT_NEAR(toDrive(t.act(ballAt(-30)), 6.8).turnDeg, 10.0, 1e-9);
     const Drive next = toDrive(t.act(ballAt(0)), 6.8);  // ahead: distance ⇄ angle, a judgment cycle
-    EXPECT_FALSE(t.processingActed());
+    EXPECT_TRUE(t.stepPassed());
     EXPECT_NEAR(next.turnDeg, cycle == JudgmentCycle::RepeatCommand ? 10.0 : 0.0, 1e-9);
+    if (cycle == JudgmentCycle::StandStill) {
+      EXPECT_EQ(next.speed, 0.0);
+    }
   }
 }
 

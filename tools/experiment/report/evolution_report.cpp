@@ -1,6 +1,7 @@
 #include "tools/experiment/report/evolution_report.hpp"
 
 #include <cmath>
+#include <numeric>
 #include <nlohmann/json.hpp>
 
 #include "controllers/gnp/dot.hpp"
@@ -40,7 +41,12 @@ std::string nodesByWallCsv(const RunResult& run, const gnp::NodeLibrary& library
     }
     out += "\n";
   }
-  return out;
+  // The steps that passed in a judgment cycle (max_judgments), no node's.
+  out += "-1,judgment_cycle";
+  for (bool test : {true, false}) {
+    for (long steps : run.passedStepsByWall(test)) out.append(",").append(std::to_string(steps));
+  }
+  return out + "\n";
 }
 
 std::string testedIndividualsCsv(const EvolutionResult& result) {
@@ -127,6 +133,12 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
   }
   j["in_charge_near_walls"] = std::move(nearWalls);
   j["in_charge_near_wall_cm"] = scenario.metrics.inChargeNearWallCm;
+  // Steps that passed because a judgment cycle hit max_judgments (scored as any other step).
+  const auto passedSteps = [&](bool test) {
+    const auto passed = result.chosenRun.passedStepsByWall(test);
+    return std::accumulate(passed.begin(), passed.end(), 0L);
+  };
+  j["judgment_cycle_steps"] = {{"training", passedSteps(false)}, {"tests", passedSteps(true)}};
   j["metrics"] = metricsJson(result.chosenRun.meanTotal(false));
   j["test_metrics"] = metricsJson(result.chosenRun.meanTotal(true));
   j["episodes"] = episodesJson(scenario, result.chosenRun);  // the chosen individual's
