@@ -8,8 +8,19 @@
 #include <vector>
 
 #include "evolution/gnp_evaluator.hpp"
+#include "sim/enum_names.hpp"
 
 namespace gnplab::evolution {
+
+/// Which generations hill-climb, with hill_climbing.every = k (thesis chapter 5).
+enum class HillClimbSchedule {
+  ThesisCode,  ///< Appendix B's code: generation 1 and every k-th (1, 5, 10, … with k = 5)
+  ThesisText,  ///< §5.4's text: every k-th generation (10, 20, … with k = 10: the jump of Fig. 5.12 at 10)
+  FromFirst,   ///< [ours, gnplab's reading before]: 1, 1 + k, 1 + 2k, …
+};
+inline constexpr std::array<EnumName<HillClimbSchedule>, 3> kHillClimbScheduleNames{{{HillClimbSchedule::ThesisCode, "thesis_code"},
+                                                                                     {HillClimbSchedule::ThesisText, "thesis_text"},
+                                                                                     {HillClimbSchedule::FromFirst, "from_first"}}};
 
 struct EvolutionConfig {
   int generations = 100;
@@ -25,9 +36,10 @@ struct EvolutionConfig {
   /// Elites are evaluated again each generation (GNP-RL's values change as they learn); false
   /// keeps their fitness (thesis chapter 5: a greedy trained node makes them deterministic).
   bool reevaluateElites = true;
-  /// Hill climbing (thesis chapter 5, Pseudo code 14) on the fittest `hillClimbElites` at generation 1
-  /// and every `hillClimbEvery` generations after (the thesis's code: 5); 0 = never.
+  /// Hill climbing (thesis chapter 5, Pseudo code 14) on the fittest `hillClimbElites`, every
+  /// `hillClimbEvery` generations as hillClimbSchedule places them; 0 = never.
   int hillClimbEvery = 0;
+  HillClimbSchedule hillClimbSchedule = HillClimbSchedule::ThesisCode;
   int hillClimbElites = 3;
   /// [ours] climb the fittest of `hillClimbElites` different fitness values instead of the
   /// fittest `hillClimbElites` (which are often one elite and its clones): hillClimbTargets.
@@ -36,7 +48,15 @@ struct EvolutionConfig {
 
   int populationSize() const { return elites + mutants + crossovers; }
   /// Whether generation g (1-based) hill-climbs.
-  bool hillClimbs(int g) const { return hillClimbEvery > 0 && (g - 1) % hillClimbEvery == 0; }
+  bool hillClimbs(int g) const {
+    if (hillClimbEvery <= 0) return false;
+    switch (hillClimbSchedule) {
+      case HillClimbSchedule::ThesisCode: return g == 1 || g % hillClimbEvery == 0;
+      case HillClimbSchedule::ThesisText: return g % hillClimbEvery == 0;
+      case HillClimbSchedule::FromFirst: return (g - 1) % hillClimbEvery == 0;
+    }
+    return false;
+  }
 };
 
 /// One generation's fitness figures.

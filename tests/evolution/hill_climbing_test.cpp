@@ -177,7 +177,7 @@ TEST(HillClimbing, AnEvolutionClimbsItsElitesOnTheGenerationsItSays) {
   std::vector<GenerationStats> stats;
   while (!evolution.done()) stats.push_back(evolution.runGeneration());
   for (const GenerationStats& g : stats) {
-    EXPECT_EQ(g.hillClimbed, g.generation == 1 || g.generation == 6) << g.generation;
+    EXPECT_EQ(g.hillClimbed, g.generation == 1 || g.generation == 5) << g.generation << ": Appendix B's code climbs at 1, 5, 10, …";
     EXPECT_GE(g.top[0], g.top[1]);
     EXPECT_GE(g.top[1], g.top[2]);
   }
@@ -185,6 +185,24 @@ TEST(HillClimbing, AnEvolutionClimbsItsElitesOnTheGenerationsItSays) {
     EXPECT_GE(stats[k].best, stats[k - 1].best) << "kept elites keep their fitness: the best never falls";
   }
   EXPECT_GT(stats[0].hillClimbEvaluations, 0);
+}
+
+TEST(HillClimbing, EachScheduleClimbsTheGenerationsItsSourceSays) {
+  EvolutionConfig c;
+  c.hillClimbEvery = 5;
+  const auto climbed = [&](HillClimbSchedule schedule) {
+    c.hillClimbSchedule = schedule;
+    std::vector<int> out;
+    for (int g = 1; g <= 21; ++g) {
+      if (c.hillClimbs(g)) out.push_back(g);
+    }
+    return out;
+  };
+  EXPECT_EQ(climbed(HillClimbSchedule::ThesisCode), (std::vector<int>{1, 5, 10, 15, 20})) << "Appendix B's code";
+  EXPECT_EQ(climbed(HillClimbSchedule::ThesisText), (std::vector<int>{5, 10, 15, 20})) << "§5.4's text";
+  EXPECT_EQ(climbed(HillClimbSchedule::FromFirst), (std::vector<int>{1, 6, 11, 16, 21}));
+  c.hillClimbEvery = 0;
+  EXPECT_TRUE(climbed(HillClimbSchedule::ThesisCode).empty());
 }
 
 }  // namespace gnplab::evolution

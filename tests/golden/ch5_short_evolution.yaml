@@ -13,7 +13,7 @@
 # Training: the four environments of Appendix B, 200 steps each, fitness (Pseudo code 13) summed.
 # Evolution: population 200 = 3 elites + 77 mutants + 120 crossover children, tournament 5,
 # P_m 0.1, P_c 0.5, 200 generations; hill climbing (Pseudo code 14) on the 3 elites at
-# generation 1 and every 5 generations. The individual is chosen by measurement on held-out
+# generation 1 and every 5th generation (Appendix B's code: 1, 5, 10, …). The individual is chosen by measurement on held-out
 # tests: random starts and the ball near each wall at other places than in training.
 version: 2
 name: ch5_gnp_fuzzy_rl

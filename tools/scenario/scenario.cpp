@@ -288,6 +288,7 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
   if (n.has("hill_climbing")) {
     const ConfigNode h = n.map("hill_climbing");
     g.hillClimbEvery = static_cast<int>(h.integer("every", 5, 0, 1'000'000));
+    g.hillClimbSchedule = h.choice("schedule", g.hillClimbSchedule, evolution::kHillClimbScheduleNames);
     g.hillClimbElites = static_cast<int>(h.integer("elites", g.hillClimbElites, 1, g.populationSize()));
     g.hillClimbSkipUnused = h.flag("skip_unused", g.hillClimbSkipUnused);
     g.hillClimbDistinct = h.flag("distinct", g.hillClimbDistinct);
