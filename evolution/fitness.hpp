@@ -37,6 +37,12 @@ struct FitnessConfig {
   double speedStepWeight = 1.0;
   double closerCmWeight = 1.0;
   double stepsLeftWeight = 1.0;
+  /// walls_pursuit_speed, §5.3.3's variants: false drops rules 3 and 4 (the −50 near a wall and
+  /// the −15 for moving away from the ball; without them "the robots just turn around"), and
+  /// avoidanceReward is paid on each step a wall-avoidance node commands within 20 cm of a wall
+  /// (rewarding the avoidance action; 0 = not).
+  bool penalties = true;
+  double avoidanceReward = 0.0;
   double speedTolerance = 0.25;             ///< as metrics.speed_tolerance
   double reachDistanceCm = kReachDistanceCm; ///< reached: the ball centre within this distance
 };
@@ -50,7 +56,8 @@ struct FitnessConfig {
 ///  2. + 6 at the speed table's speed for the distance;
 ///  3. − 50 within 15 cm of the nearest wall;
 ///  4. − 15 when the robot moved away from the ball.
-inline double wallsPursuitStepFitness(const Observation& before, const Observation& after, double speedTolerance) {
+inline double wallsPursuitStepFitness(const Observation& before, const Observation& after, double speedTolerance,
+                                      bool penalties = true) {
   double f = 0.0;
   if (after.wallDistanceCm < 20.0) {
     if (std::abs(after.wallAngleDeg) >= 90.0) f += 20.0 + fuzzyBallReward(after.ballAngleDeg);
@@ -58,6 +65,7 @@ inline double wallsPursuitStepFitness(const Observation& before, const Observati
     f += fuzzyBallReward(after.ballAngleDeg);
   }
   if (isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, speedTolerance)) f += 6.0;
+  if (!penalties) return f;
   if (after.wallDistanceCm < 15.0) f -= 50.0;
   if (after.ballDistanceCm > before.ballDistanceCm) f -= 15.0;
   return f;
@@ -80,13 +88,14 @@ class FitnessAccumulator {
     m_steps = 0;
     m_sum = 0.0;
   }
-  /// After a step.
-  void add(const Observation& after) {
+  /// After a step; `avoidanceActed`: a wall-avoidance node commanded it (FitnessConfig::avoidanceReward).
+  void add(const Observation& after, bool avoidanceActed = false) {
     ++m_steps;
     if (isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, m_config.speedTolerance)) ++m_speedSteps;
     if (m_reachedAt < 0 && after.ballDistanceCm <= m_config.reachDistanceCm) m_reachedAt = m_steps;
     if (m_config.kind == FitnessKind::WallsPursuitSpeed) {
-      m_sum += wallsPursuitStepFitness(m_previous, after, m_config.speedTolerance);
+      m_sum += wallsPursuitStepFitness(m_previous, after, m_config.speedTolerance, m_config.penalties);
+      if (avoidanceActed && after.wallDistanceCm < 20.0) m_sum += m_config.avoidanceReward;
     }
     m_previous = after;
     m_lastDistance = after.ballDistanceCm;

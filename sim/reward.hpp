@@ -14,12 +14,14 @@ enum class RewardKind {
   BallPursuit, ///< thesis Pseudo code 7 (Pseudo code 7, Appendix A)
   GnpBallPursuit, ///< thesis §2.4, §3.4 (Pseudo code 8): GNP-RL's reward in §3.4
   WallAvoidancePursuit, ///< thesis chapter 4 (Pseudo code 9): ball pursuit away from walls, turning away near one
+  WallAvoidancePursuitAsWritten,  ///< Pseudo code 9 as its text joins the pursuit branch: far *and* heading away
 };
 
-inline constexpr std::array<EnumName<RewardKind>, 4> kRewardNames{{{RewardKind::None, "none"},
+inline constexpr std::array<EnumName<RewardKind>, 5> kRewardNames{{{RewardKind::None, "none"},
                                                                    {RewardKind::BallPursuit, "ball_pursuit"},
                                                                    {RewardKind::GnpBallPursuit, "gnp_ball_pursuit"},
-                                                                   {RewardKind::WallAvoidancePursuit, "wall_avoidance_pursuit"}}};
+                                                                   {RewardKind::WallAvoidancePursuit, "wall_avoidance_pursuit"},
+                                                                   {RewardKind::WallAvoidancePursuitAsWritten, "wall_avoidance_pursuit_as_written"}}};
 
 /// Pseudo code 9's "near a wall": closer than this to the nearest wall, cm (thesis chapter 4).
 inline constexpr double kWallNearCm = 15.0;
@@ -50,9 +52,12 @@ constexpr double gnpBallPursuitReward(const Observation& before, const Observati
 /// wall (≥ kWallNearCm) or heading away from it (|angle from wall| ≥ 90°), the ball-pursuit
 /// reward of §3.1; near it and heading towards it, r = 30·(1 − |old|/|new|) when the |angle
 /// from that wall| grew but stays below 90°, 10 when it reached 90° or more (turned away), else 0.
-constexpr double wallAvoidancePursuitReward(const Observation& before, const Observation& after) {
+/// `asWritten`: the pursuit branch needs far *and* heading away, as the thesis's text has it; every
+/// other state (near, or heading towards the nearest wall) takes the wall branch.
+constexpr double wallAvoidancePursuitReward(const Observation& before, const Observation& after, bool asWritten = false) {
   const double oldAbs = before.wallAngleDeg < 0 ? -before.wallAngleDeg : before.wallAngleDeg;
-  if (before.wallDistanceCm >= kWallNearCm || oldAbs >= 90.0) return ballPursuitReward(before.ballAngleDeg, after.ballAngleDeg);
+  const bool far = before.wallDistanceCm >= kWallNearCm, away = oldAbs >= 90.0;
+  if (asWritten ? far && away : far || away) return ballPursuitReward(before.ballAngleDeg, after.ballAngleDeg);
   const double next = after.wallAngle(before.nearestWall);  // the same wall, after the step
   const double newAbs = next < 0 ? -next : next;
   if (newAbs >= 90.0) return 10.0;
@@ -69,12 +74,13 @@ struct RewardFunction {
       case RewardKind::BallPursuit: return ballPursuitReward(before.ballAngleDeg, after.ballAngleDeg);
       case RewardKind::GnpBallPursuit: return gnpBallPursuitReward(before, after);
       case RewardKind::WallAvoidancePursuit: return wallAvoidancePursuitReward(before, after);
+      case RewardKind::WallAvoidancePursuitAsWritten: return wallAvoidancePursuitReward(before, after, true);
     }
     return 0.0;
   }
 };
 
-/// "none", "ball_pursuit", "gnp_ball_pursuit", "wall_avoidance_pursuit".
+/// "none", "ball_pursuit", "gnp_ball_pursuit", "wall_avoidance_pursuit", "wall_avoidance_pursuit_as_written".
 constexpr std::string_view rewardName(RewardKind kind) { return enumName(kRewardNames, kind); }
 
 }  // namespace gnplab

@@ -15,7 +15,9 @@ With --expect-kinds, a folder whose node logs lack a listed kind of step fails t
 it to make sure every kind was recomputed).
 
 The field is 220 x 180 cm (Wall 1 top, 2 right, 3 bottom, 4 left); the speed tolerance is read
-from scenario.resolved.yaml (metrics.speed_tolerance, 0.25 by default).
+from scenario.resolved.yaml (metrics.speed_tolerance, 0.25 by default), and so are the §5.3.3
+variants (evolution.fitness.penalties, avoidance_reward: paid on a step an avoid_wall node
+commands within 20 cm of a wall).
 """
 import csv
 import json
@@ -65,8 +67,8 @@ def table_speed(distance):
     return 0.5 if distance < 10 else 1.0 if distance < 20 else 1.5 if distance < 50 else 2.0
 
 
-def step_fitness(before, after, tolerance):
-    """Pseudo code 13, one step."""
+def step_fitness(before, after, tolerance, penalties=True):
+    """Pseudo code 13, one step (penalties=False: without rules 3 and 4, a §5.3.3 variant)."""
     f = 0.0
     if after["wall_distance"] < 20:
         if abs(after["wall_angle"]) >= 90:
@@ -75,6 +77,8 @@ def step_fitness(before, after, tolerance):
         f += ball_reward(after["ball_angle"])
     if abs(after["speed"] - table_speed(after["ball_distance"])) <= tolerance:
         f += 6
+    if not penalties:
+        return f
     if after["wall_distance"] < 15:
         f -= 50
     if after["ball_distance"] > before["ball_distance"]:
@@ -87,6 +91,9 @@ def check(folder, expected_kinds):
     resolved = (folder / "scenario.resolved.yaml").read_text()
     match = re.search(r"^\s*speed_tolerance:\s*([0-9.eE+-]+)", resolved, re.M)
     tolerance = float(match.group(1)) if match else 0.25
+    penalties = not re.search(r"^\s*penalties:\s*false", resolved, re.M)
+    match = re.search(r"^\s*avoidance_reward:\s*([0-9.eE+-]+)", resolved, re.M)
+    avoidance_reward = float(match.group(1)) if match else 0.0
     training = [e["environment"] for e in summary["episodes"] if not e["test"]]
     total, by_kind, steps_by_kind = 0.0, {}, {}
     for env in training:
@@ -94,11 +101,13 @@ def check(folder, expected_kinds):
         with open(folder / name) as f:
             rows = [observe(r) for r in csv.DictReader(f)]
         with open(folder / name.replace("trace", "nodes")) as f:
-            kinds = {int(r["step"]): r["kind"] for r in csv.DictReader(f)}
+            log = {int(r["step"]): r for r in csv.DictReader(f)}
         episode = 0.0
         for step in range(1, len(rows)):
-            f = step_fitness(rows[step - 1], rows[step], tolerance)
-            kind = kinds[step]
+            f = step_fitness(rows[step - 1], rows[step], tolerance, penalties)
+            kind = log[step]["kind"]
+            if kind == "processing" and "avoid_wall" in log[step]["function"] and rows[step]["wall_distance"] < 20:
+                f += avoidance_reward
             by_kind[kind] = by_kind.get(kind, 0.0) + f
             steps_by_kind[kind] = steps_by_kind.get(kind, 0) + 1
             episode += f

@@ -57,6 +57,11 @@ class GnpController final : public Controller {
   /// Whether the last step passed because a judgment cycle hit max_judgments (no processing
   /// node acted; the robot moved as time.judgment_cycle says).
   bool stepPassed() const override { return m_passed; }
+  /// Whether a wall-avoidance node commanded the last step (a fitness may reward it, §5.3.3).
+  bool avoidanceActed() const {
+    return !m_passed && m_inCharge >= 0 &&
+           m_library->processing()[m_library->function(m_inCharge, m_chargeSub)].kind == ActionKind::AvoidWall;
+  }
   /// Node transitions made so far in this episode (the benchmark counts them).
   long transitions() const { return m_transitions; }
   /// Held-out testing: the embedded controllers switch to their test policies.

@@ -210,9 +210,20 @@ TEST(ChapterFiveScenarios, TheMainJobAndTheVariantsAreTheChapterFiveScenario) {
     return all.substr(at, all.find('\n', at) - at);
   };
   EXPECT_EQ(hillClimbing("default.yaml"), hillClimbing("ch5_gnp_fuzzy_rl_wide_hill_climbing.yaml"));
-  for (const char* variant : {"ch5_gnp_fuzzy_rl_no_hill_climbing.yaml", "ch5_gnp_fuzzy_rl_wide_hill_climbing.yaml"}) {
+  for (const char* variant : {"ch5_gnp_fuzzy_rl_no_hill_climbing.yaml", "ch5_gnp_fuzzy_rl_wide_hill_climbing.yaml",
+                              "ch5_gnp_fuzzy_rl_text_schedule.yaml"}) {
     EXPECT_EQ(settings(variant, {"name:", "  hill_climbing:"}), settings("ch5_gnp_fuzzy_rl.yaml", {"name:", "  hill_climbing:"})) << variant;
   }
+  for (const char* variant : {"ch5_gnp_fuzzy_rl_no_penalties.yaml", "ch5_gnp_fuzzy_rl_avoidance_reward.yaml"}) {
+    EXPECT_EQ(settings(variant, {"name:", "  fitness:"}), settings("ch5_gnp_fuzzy_rl.yaml", {"name:", "  fitness:"})) << variant;
+  }
+  std::string oneOfEach = settings("ch5_gnp_fuzzy_rl_one_of_each.yaml", {"name:"});
+  for (std::size_t at; (at = oneOfEach.find("nodes: 1")) != std::string::npos;) oneOfEach.replace(at, 8, "nodes: 2");
+  EXPECT_EQ(oneOfEach, ch5) << "one node of each type, else the same";
+  EXPECT_EQ(loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl_one_of_each.yaml").controller.gnp->library->size(), 1 + 2 + 6);
+  const Scenario text = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl_text_schedule.yaml");
+  EXPECT_FALSE(text.evolution->generation.hillClimbs(1));
+  EXPECT_TRUE(text.evolution->generation.hillClimbs(10)) << "§5.4's text: the first hill climbing at generation 10";
   EXPECT_EQ(settings("ch5_gnp_fuzzy_rl_eight_environments.yaml", {"name:", "    - {name: wall1b", "    - {name: wall2b", "    - {name: wall3b",
                                                                   "    - {name: wall4b"}),
             ch5);

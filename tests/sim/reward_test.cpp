@@ -64,6 +64,19 @@ TEST(WallAvoidancePursuitReward, EachBranchOfPseudoCode9) {
   after.wallAnglesDeg[static_cast<int>(Wall::Top)] = -60;
   EXPECT_DOUBLE_EQ(wallAvoidancePursuitReward(before, after), 30.0 * (1.0 - 20.0 / 60.0));
   EXPECT_EQ(parseEnum(kRewardNames, "wall_avoidance_pursuit"), RewardKind::WallAvoidancePursuit);
+  // As the text has it, pursuit needs far *and* heading away: near and heading away, turning
+  // further away pays the wall branch's +10; in the open heading towards the wall, too.
+  const RewardFunction asWritten{parseEnum(kRewardNames, "wall_avoidance_pursuit_as_written").value()};
+  before.nearestWall = after.nearestWall = Wall::Top;
+  set(before, 10, 120);
+  set(after, 9, 100);
+  EXPECT_DOUBLE_EQ(asWritten(before, after), 10.0) << "near, heading away";
+  set(before, 40, 10);
+  set(after, 39, 5);
+  EXPECT_DOUBLE_EQ(asWritten(before, after), 0.0) << "far, heading towards: turning into it earns nothing";
+  set(before, 40, 120);
+  set(after, 39, 100);
+  EXPECT_DOUBLE_EQ(asWritten(before, after), 15.0) << "far and heading away: pursuit";
 }
 
 }  // namespace gnplab

@@ -302,6 +302,14 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
       if (f.has(key)) f.fail(key, "only ball_pursuit_speed takes weights: walls_pursuit_speed is Pseudo code 13's numbers");
     }
   }
+  if (e.fitness.kind != evolution::FitnessKind::WallsPursuitSpeed) {
+    for (const char* key : {"penalties", "avoidance_reward"}) {
+      if (f.has(key)) f.fail(key, "only walls_pursuit_speed takes it (the §5.3.3 variants of Pseudo code 13)");
+    }
+  } else {
+    e.fitness.penalties = f.flag("penalties", e.fitness.penalties);
+    e.fitness.avoidanceReward = f.number("avoidance_reward", e.fitness.avoidanceReward, -kHuge, kHuge);
+  }
   if (e.fitness.kind == evolution::FitnessKind::BallPursuitSpeed) {
     e.fitness.speedStepWeight = f.number("speed_step_weight", e.fitness.speedStepWeight, -kHuge, kHuge);
     e.fitness.closerCmWeight = f.number("closer_cm_weight", e.fitness.closerCmWeight, -kHuge, kHuge);
