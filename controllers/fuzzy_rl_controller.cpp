@@ -17,7 +17,8 @@ TdLearner makeLearner(const FuzzyRlConfig& p, const FuzzyStateSpace& space) {
 
 FuzzyRlController::FuzzyRlController(FuzzyRlConfig params)
     : m_params(std::move(params)), m_space(m_params.state, m_params.stateAnd),
-      m_visits(static_cast<std::size_t>(m_space.size()), 0), m_learner(makeLearner(m_params, m_space)), m_policy(m_params.policy) {}
+      m_visits(static_cast<std::size_t>(m_space.size()), 0), m_learner(makeLearner(m_params, m_space)), m_policy(m_params.policy),
+      m_learning(m_params.learn) {}
 
 void FuzzyRlController::reset(std::uint64_t seed) {
   m_rng.reseed(deriveSeed(seed, {0x66727ULL}));  // the controller's own stream of the run seed
@@ -42,7 +43,7 @@ WheelCommand FuzzyRlController::act(const Observation& raw) {
   const Observation observation = withStickyWall(raw, true);
   FuzzyStateSpace::Degrees degrees{};
   const int s = m_space.fuzzify(observation, degrees);
-  if (m_params.learn) ++m_visits[static_cast<std::size_t>(s)];
+  if (m_learning) ++m_visits[static_cast<std::size_t>(s)];
   if (!m_chosen || s != m_state) {
     m_state = s;
     m_action = selectAction(m_learner.row(s), m_policy, m_rng);
@@ -84,7 +85,7 @@ std::vector<Artefact> FuzzyRlController::artefacts() const {
 }
 
 void FuzzyRlController::learn(const Transition& t) {
-  if (!m_params.learn) return;
+  if (!m_learning) return;
   FuzzyStateSpace::Degrees degrees{};
   const int next = m_space.fuzzify(withStickyWall(t.after, false), degrees);
   const int nextAction = t.terminated ? 0 : selectAction(m_learner.row(next), m_policy, m_rng);

@@ -37,6 +37,9 @@ struct FuzzyRlConfig {
   PolicyConfig policy;                                      ///< ε-greedy with ε = 0.1 by default
   std::optional<PolicyConfig> testPolicy;                   ///< the policy in held-out tests; none: `policy`
   bool learn = true;                                        ///< update the table from rewards
+  /// Learn online in held-out tests even when `learn` is off (a trained node frozen while a GNP
+  /// evolves learns on in its tests, thesis §5.3.2); the rewards come from task.test_reward.
+  bool testLearn = false;
   std::optional<std::vector<double>> initialTable;          ///< a trained table to start from
   double wheelSeparationCm = 6.8;
   /// [ours] The "nearest wall" the wall inputs read stays the same until another wall is this
@@ -55,7 +58,10 @@ class FuzzyRlController final : public Controller {
   void reset(std::uint64_t seed) override;
   WheelCommand act(const Observation& observation) override;
   void learn(const Transition& transition) override;
-  void setTesting(bool testing) override { m_policy = testing && m_params.testPolicy ? *m_params.testPolicy : m_params.policy; }
+  void setTesting(bool testing) override {
+    m_policy = testing && m_params.testPolicy ? *m_params.testPolicy : m_params.policy;
+    m_learning = m_params.learn || (testing && m_params.testLearn);
+  }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<FuzzyRlController>(*this); }
   std::string_view name() const override { return "fuzzy_rl"; }
   /// The Q-table, when the controller learns.
@@ -85,6 +91,7 @@ class FuzzyRlController final : public Controller {
   PolicyConfig m_policy;    ///< the policy in use: params().policy, or its test policy in tests
   int m_state = 0;          ///< the main state of the pending step
   int m_action = 0;         ///< its action
+  bool m_learning = true;   ///< learn() updates the table: `learn`, or `test_learn` in tests
   bool m_chosen = false;    ///< learn() already chose the action for the next act()
   double m_lastTurn = 0.0;
 };

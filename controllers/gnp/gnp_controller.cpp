@@ -219,6 +219,12 @@ void GnpController::learn(const Transition& t) {
     m_pendingReward = 0.0;
     m_lastNode = -1;
   }
+  // The step a controller node commanded is its experience: it learns from it if it learns
+  // (a trained Fuzzy-RL node with test_learn, in the tests; thesis §5.3.2).
+  if (!m_passed && m_inCharge >= 0) {
+    const std::size_t f = m_library->function(m_inCharge, m_chargeSub);
+    if (m_library->processing()[f].kind == ActionKind::Controller) m_controllers[f]->learn(t);
+  }
 }
 
 }  // namespace gnplab::gnp

@@ -217,6 +217,7 @@ TEST(ChapterFiveScenarios, TheMainJobAndTheVariantsAreTheChapterFiveScenario) {
   for (const char* variant : {"ch5_gnp_fuzzy_rl_no_penalties.yaml", "ch5_gnp_fuzzy_rl_avoidance_reward.yaml"}) {
     EXPECT_EQ(settings(variant, {"name:", "  fitness:"}), settings("ch5_gnp_fuzzy_rl.yaml", {"name:", "  fitness:"})) << variant;
   }
+  EXPECT_EQ(settings("ch5_gnp_fuzzy_rl_online_learning.yaml", {"name:", "        test_learn:", "  reward:", "  test_reward:"}), ch5);
   std::string oneOfEach = settings("ch5_gnp_fuzzy_rl_one_of_each.yaml", {"name:"});
   for (std::size_t at; (at = oneOfEach.find("nodes: 1")) != std::string::npos;) oneOfEach.replace(at, 8, "nodes: 2");
   EXPECT_EQ(oneOfEach, ch5) << "one node of each type, else the same";
@@ -242,4 +243,44 @@ TEST(ChapterFiveScenarios, TheMainJobAndTheVariantsAreTheChapterFiveScenario) {
   for (const Environment& e : with.task.testEnvironments) EXPECT_EQ(e.start.robotSpeed, 1.5) << e.name << ": moving, as in training";
 }
 
+}  // namespace gnplab
+
+namespace gnplab {
+namespace {
+
+// The trained pursuit node, frozen while the GNP evolves, learns online in the held-out tests
+// only where the scenario says so (test_learn, with the reward delivered in tests): the
+// evolution's fitness is the frozen scenario's, the tests' trajectories are not.
+TEST(ChapterFiveScenarios, ThePursuitNodeLearnsOnlineInTheTestsOnlyWhereTheScenarioSaysSo) {
+  const Scenario frozen = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl.yaml");
+  const Scenario online = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl_online_learning.yaml");
+  const gnp::NodeLibrary& library = *frozen.controller.gnp->library;
+  ASSERT_EQ(library.functionName(15, 0), "fuzzy_rl_pursuit");
+  gnp::Individual pursuer;  // the pursuit node in charge of every step
+  pursuer.connections.assign(static_cast<std::size_t>(library.connectionCount()), 15);
+  pursuer.q.assign(static_cast<std::size_t>(library.size() * library.subNodes()), 0.0);
+  const auto testEnds = [&](const Scenario& s) {
+    gnp::GnpConfig config = *s.controller.gnp;
+    config.individual = pursuer;
+    gnp::GnpController controller(config);
+    const RunResult r = runController(s, controller, RunRecording{.keepTraces = true, .traceFolder = {}}, false);
+    std::vector<std::pair<double, double>> ends;
+    for (const EpisodeResult& e : r.episodes) ends.emplace_back(e.trace.rows.back().robotX, e.trace.rows.back().robotY);
+    return ends;
+  };
+  const auto frozenEnds = testEnds(frozen), onlineEnds = testEnds(online);
+  ASSERT_EQ(frozenEnds.size(), 10u);
+  ASSERT_EQ(onlineEnds.size(), 10u);
+  int differ = 0;
+  for (std::size_t i = 0; i < frozenEnds.size(); ++i) differ += frozenEnds[i] != onlineEnds[i];
+  EXPECT_GE(differ, 5) << "the node learning in the tests steers otherwise";
+  const auto fitness = [&](const Scenario& s) {
+    evolution::GnpEvaluator evaluator(evolution::Problem{s.world, s.task, s.evolution->fitness}, *s.controller.gnp, 1);
+    gnp::Individual ind = pursuer;
+    return evaluator.evaluateOne(ind, 1, 0, 0);
+  };
+  EXPECT_EQ(fitness(frozen), fitness(online)) << "frozen while evolving";
+}
+
+}  // namespace
 }  // namespace gnplab

@@ -111,6 +111,7 @@ ControllerConfig readFuzzyRl(const ConfigNode& n, const ControllerContext& ctx) 
     p.testPolicy = test;
   }
   p.learn = n.flag("learn", p.learn);
+  p.testLearn = n.flag("test_learn", p.testLearn);
   if (n.has("q_table")) {
     const std::filesystem::path file = n.text("q_table", "");
     const std::string path = (file.is_absolute() ? file : std::filesystem::path(ctx.sourcePath).parent_path() / file).string();
