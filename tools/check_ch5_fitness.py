@@ -89,10 +89,10 @@ def step_fitness(before, after, tolerance, penalties=True):
 def check(folder, expected_kinds):
     summary = json.loads((folder / "summary.json").read_text())
     resolved = (folder / "scenario.resolved.yaml").read_text()
-    match = re.search(r"^\s*speed_tolerance:\s*([0-9.eE+-]+)", resolved, re.M)
+    match = re.search(r"\bspeed_tolerance:\s*([0-9.eE+-]+)", resolved)
     tolerance = float(match.group(1)) if match else 0.25
-    penalties = not re.search(r"^\s*penalties:\s*false", resolved, re.M)
-    match = re.search(r"^\s*avoidance_reward:\s*([0-9.eE+-]+)", resolved, re.M)
+    penalties = not re.search(r"\bpenalties:\s*false\b", resolved)
+    match = re.search(r"\bavoidance_reward:\s*([0-9.eE+-]+)", resolved)
     avoidance_reward = float(match.group(1)) if match else 0.0
     training = [e["environment"] for e in summary["episodes"] if not e["test"]]
     total, by_kind, steps_by_kind = 0.0, {}, {}
