@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <fstream>
 
 #include "sim/episode.hpp"
 #include "tools/experiment/run.hpp"
@@ -227,6 +229,19 @@ Scenario chapterFour(const char* file, std::size_t episodes, std::uint64_t seed)
   return s;
 }
 
+/// A scenario file's settings: comments and its name line left out, `reward` read as `as`.
+std::string scenarioSettings(const std::string& file, const std::string& reward) {
+  std::ifstream in(std::string(GNPLAB_SOURCE_DIR "/scenarios/") + file);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t first = line.find_first_not_of(' ');
+    if (first == std::string::npos || line[first] == '#' || line.rfind("name:", 0) == 0) continue;
+    if (const std::size_t at = line.find(reward); at != std::string::npos) line.replace(at, reward.size(), "REWARD");
+    out += line + "\n";
+  }
+  return out;
+}
+
 /// The mean of a metric over windows [from, to) of a run's training.
 double meanOver(const std::vector<SpanMetrics>& windows, std::size_t from, std::size_t to, std::size_t metric) {
   double sum = 0.0;
@@ -277,6 +292,37 @@ TEST(FuzzyRlWalls, TheBandRunKeepsOffTheWallsBetterThanPursuitAlone) {
   EXPECT_LT(walls[contact], 0.5 * pursuit[contact]);
   EXPECT_LT(walls[close], pursuit[close]);
   EXPECT_LT(walls[kBallAngleMetric], 45.0) << "and still pursues the ball";
+}
+
+// Figure 4.8's falling close-to-wall count in the band run comes with Pseudo code 9 as its text
+// reads (pursuit only far *and* heading away): the count falls during training, as in the
+// thesis, while pursuit is given up. gnplab's reading (far *or* heading away) keeps pursuing a
+// ball that lives in the band, and with it the count, high. 300 episodes, three seeds.
+TEST(FuzzyRlWalls, TheBandRunAsTheTextReadsLearnsToKeepOffTheWallsAndGivesUpPursuit) {
+  EXPECT_EQ(scenarioSettings("ch4_fuzzy_rl_walls_band_as_written.yaml", "wall_avoidance_pursuit_as_written"),
+            scenarioSettings("ch4_fuzzy_rl_walls_band.yaml", "wall_avoidance_pursuit"))
+      << "the band run but for the reward";
+  const std::size_t close = metricIndex("wall_close_steps");
+  const auto curve = [&](const char* file) {
+    std::array<double, 4> out{};  // close-to-wall first 20, last 20; |angle from ball| first 20, last 20
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      Scenario s = chapterFour(file, 300, seed);
+      s.task.testEnvironments.clear();
+      const std::vector<SpanMetrics> w = runScenario(s, RunRecording{.keepTraces = false, .traceFolder = {}}).trainingWindows();
+      out[0] += meanOver(w, 0, 20, close) / 3;
+      out[1] += meanOver(w, 280, 300, close) / 3;
+      out[2] += meanOver(w, 0, 20, kBallAngleMetric) / 3;
+      out[3] += meanOver(w, 280, 300, kBallAngleMetric) / 3;
+    }
+    std::printf("%s: close-to-wall %.1f -> %.1f, |angle from ball| %.1f -> %.1f deg\n", file, out[0], out[1], out[2], out[3]);
+    return out;
+  };
+  const auto text = curve("ch4_fuzzy_rl_walls_band_as_written.yaml");
+  const auto ours = curve("ch4_fuzzy_rl_walls_band.yaml");
+  EXPECT_LT(text[1], 0.25 * text[0]) << "the text's reading: the count falls (Fig. 4.8)";
+  EXPECT_GT(ours[1], 0.75 * ours[0]) << "gnplab's: it stays high, the ball being in the band";
+  EXPECT_GT(text[3], 60.0) << "the text's reading gives up pursuit";
+  EXPECT_LT(ours[3], 0.75 * ours[2]) << "gnplab's pursues better as it learns";
 }
 
 }  // namespace gnplab
