@@ -121,8 +121,8 @@ TEST(FuzzyRl, SameSeedSameRunOtherSeedOtherRun) {
 TEST(FuzzyRl, LearnsBallPursuitAndBeatsRlWithFuzzifiedInput) {
   // The thesis (Fig. 3.11, 3.13): the windowed mean |angle| drops sharply, then Fuzzy-RL holds
   // about 5° and RL with fuzzified input about 15°. Five seeds of 3000 steps on the kinematic
-  // model with its geometric contacts (a spinning robot bats the ball away, so some seeds learn
-  // slower); measured: late 2b 1.9–22.4° (mean 11.5°), late 2a 16.6–40.8° (mean 26.2°), the
+  // model (a robot turning 25° at once orbits the ball, so some seeds learn slower: see the
+  // next test); measured: late 2b 1.9–22.4° (mean 11.5°), late 2a 16.6–40.8° (mean 26.2°), the
   // same controller not learning 93–108°.
   double lateFuzzyRl = 0.0, lateFuzzified = 0.0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -236,7 +236,7 @@ std::string scenarioSettings(const std::string& file, const std::string& reward)
   for (std::string line; std::getline(in, line);) {
     const std::size_t first = line.find_first_not_of(' ');
     if (first == std::string::npos || line[first] == '#' || line.rfind("name:", 0) == 0) continue;
-    if (const std::size_t at = line.find(reward); at != std::string::npos) line.replace(at, reward.size(), "REWARD");
+    if (const std::size_t at = reward.empty() ? std::string::npos : line.find(reward); at != std::string::npos) line.replace(at, reward.size(), "REWARD");
     out += line + "\n";
   }
   return out;
@@ -323,6 +323,29 @@ TEST(FuzzyRlWalls, TheBandRunAsTheTextReadsLearnsToKeepOffTheWallsAndGivesUpPurs
   EXPECT_GT(ours[1], 0.75 * ours[0]) << "gnplab's: it stays high, the ball being in the band";
   EXPECT_GT(text[3], 60.0) << "the text's reading gives up pursuit";
   EXPECT_LT(ours[3], 0.75 * ours[2]) << "gnplab's pursues better as it learns";
+}
+
+// Why 2b on the kinematic model learns within the thesis's 500 steps (Figs. 3.11/3.13) in only
+// some seeds: its 25° actions turn the robot at once, and close to the ball it orbits it. With
+// Box2D's drive limits on the same model (a turn builds up over steps) it learns in time in
+// nearly every seed. Learned: a mean |angle from ball| below 20° over steps 501–1000; 10 seeds.
+TEST(FuzzyRl, TheKinematicModelsInstantTurnsAreWhatSlowsLearningInSomeSeeds) {
+  const auto learnedBy1000 = [](const char* file) {
+    int learned = 0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      Scenario s = loadScenario(std::string(GNPLAB_SOURCE_DIR "/scenarios/") + file);
+      s.seed = seed;
+      const std::vector<SpanMetrics> w = runScenario(s, RunRecording{.keepTraces = false, .traceFolder = {}}).trainingWindows();
+      double angle = 0.0;
+      for (std::size_t k = 10; k < 20; ++k) angle += kSpanMetrics[kBallAngleMetric].value(w[k]) / 10;  // steps 501–1000
+      learned += angle < 20.0;
+    }
+    return learned;
+  };
+  const int plain = learnedBy1000("sec3_3_fuzzy_rl.yaml"), limited = learnedBy1000("sec3_3_fuzzy_rl_drive_limits.yaml");
+  std::printf("learned within 1000 steps: %d of 10 seeds, with drive limits %d\n", plain, limited);
+  EXPECT_GE(limited, 8);
+  EXPECT_GT(limited, plain);
 }
 
 }  // namespace gnplab
