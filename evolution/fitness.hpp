@@ -43,6 +43,9 @@ struct FitnessConfig {
   /// (rewarding the avoidance action; 0 = not).
   bool penalties = true;
   double avoidanceReward = 0.0;
+  /// false: a step that passed in a judgment cycle scores nothing, as in Appendix B's code (where
+  /// the robot stands still in it); only with judgment_cycle: stand_still (the scenario checks).
+  bool scoreJudgmentCycles = true;
   double speedTolerance = 0.25;             ///< as metrics.speed_tolerance
   double reachDistanceCm = kReachDistanceCm; ///< reached: the ball centre within this distance
 };
@@ -88,12 +91,13 @@ class FitnessAccumulator {
     m_steps = 0;
     m_sum = 0.0;
   }
-  /// After a step; `avoidanceActed`: a wall-avoidance node commanded it (FitnessConfig::avoidanceReward).
-  void add(const Observation& after, bool avoidanceActed = false) {
+  /// After a step; `avoidanceActed`: a wall-avoidance node commanded it (FitnessConfig::avoidanceReward);
+  /// `passed`: it passed in a judgment cycle (FitnessConfig::scoreJudgmentCycles).
+  void add(const Observation& after, bool avoidanceActed = false, bool passed = false) {
     ++m_steps;
     if (isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, m_config.speedTolerance)) ++m_speedSteps;
     if (m_reachedAt < 0 && after.ballDistanceCm <= m_config.reachDistanceCm) m_reachedAt = m_steps;
-    if (m_config.kind == FitnessKind::WallsPursuitSpeed) {
+    if (m_config.kind == FitnessKind::WallsPursuitSpeed && (m_config.scoreJudgmentCycles || !passed)) {
       m_sum += wallsPursuitStepFitness(m_previous, after, m_config.speedTolerance, m_config.penalties);
       if (avoidanceActed && after.wallDistanceCm < 20.0) m_sum += m_config.avoidanceReward;
     }

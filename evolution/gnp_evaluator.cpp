@@ -31,7 +31,7 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
     try {
       end = runEpisode(*w.world, w.controller, env.steps, m_problem.task.reward, m_problem.task.termination,
                        m_problem.task.ballPlacement.forEpisode(false), placement,
-                       [&](const StepView& v) { fitness.add(v.after, w.controller.avoidanceActed()); });
+                       [&](const StepView& v) { fitness.add(v.after, w.controller.avoidanceActed(), w.controller.stepPassed()); });
     } catch (const PhysicsFault& fault) {
       w.steps += fault.step();
       throw PhysicsFault(fault.step(), "environment '" + env.name + "': " + fault.what());

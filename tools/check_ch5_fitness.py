@@ -17,7 +17,7 @@ it to make sure every kind was recomputed).
 The field is 220 x 180 cm (Wall 1 top, 2 right, 3 bottom, 4 left); the speed tolerance is read
 from scenario.resolved.yaml (metrics.speed_tolerance, 0.25 by default), and so are the §5.3.3
 variants (evolution.fitness.penalties, avoidance_reward: paid on a step an avoid_wall node
-commands within 20 cm of a wall).
+commands within 20 cm of a wall) and score_judgment_cycles.
 """
 import csv
 import json
@@ -94,6 +94,7 @@ def check(folder, expected_kinds):
     penalties = not re.search(r"\bpenalties:\s*false\b", resolved)
     match = re.search(r"\bavoidance_reward:\s*([0-9.eE+-]+)", resolved)
     avoidance_reward = float(match.group(1)) if match else 0.0
+    score_cycles = not re.search(r"\bscore_judgment_cycles:\s*false\b", resolved)
     training = [e["environment"] for e in summary["episodes"] if not e["test"]]
     total, by_kind, steps_by_kind = 0.0, {}, {}
     for env in training:
@@ -106,6 +107,8 @@ def check(folder, expected_kinds):
         for step in range(1, len(rows)):
             f = step_fitness(rows[step - 1], rows[step], tolerance, penalties)
             kind = log[step]["kind"]
+            if kind == "judgment_cycle" and not score_cycles:
+                f = 0.0  # Appendix B's code: a step spent in judgments scores nothing
             if kind == "processing" and "avoid_wall" in log[step]["function"] and rows[step]["wall_distance"] < 20:
                 f += avoidance_reward
             by_kind[kind] = by_kind.get(kind, 0.0) + f

@@ -124,6 +124,56 @@ task:
   EXPECT_TRUE(controller.stepPassed()) << "then the judgment cycle's";
 }
 
+// Appendix B's reading, measured as an option: the robot stands still in a step spent in
+// judgments and the step scores nothing. Unscored steps are refused for a robot that moves in them.
+TEST(WallsPursuitFitness, UnscoredJudgmentCyclesOnlyForARobotThatStandsStillInThem) {
+  const std::string text = R"(version: 2
+name: cycle
+world: {backend: kinematic}
+controller:
+  type: gnp
+  time: {model: execution_time, max_judgments: 8, judgment_cycle: CYCLE}
+  judgments:
+    - {name: ball_angle, input: ball_angle_deg, thresholds: [0], nodes: 1}
+  processing:
+    - {name: fast, speed: 2.0, nodes: 1}
+task:
+  environments:
+    - {name: open, robot: {x: 110, y: 90, speed: 2, heading_deg: 0}, ball: {x: 150, y: 90}, steps: 50}
+  test_environments:
+    - {name: test, robot: {x: 110, y: 90, speed: 2, heading_deg: 0}, ball: {x: 150, y: 90}, steps: 50}
+evolution:
+  generations: 1
+  fitness: {name: walls_pursuit_speed, score_judgment_cycles: false}
+)";
+  const auto with = [&](const std::string& cycle) {
+    std::string t = text;
+    t.replace(t.find("CYCLE"), 5, cycle);
+    return t;
+  };
+  try {
+    parseScenario(with("straight_on"), "cycle.yaml");
+    ADD_FAILURE() << "unscored cycles of a moving robot were accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("score_judgment_cycles"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stand_still"), std::string::npos) << e.what();
+  }
+  const Scenario s = parseScenario(with("stand_still"), "cycle.yaml");
+  const gnp::NodeLibrary& library = *s.controller.gnp->library;
+  gnp::Individual cycle;  // start → fast → the judgment, a cycle: one step of fast, then standing
+  cycle.connections.assign(static_cast<std::size_t>(library.connectionCount()), 1);
+  cycle.connections[static_cast<std::size_t>(library.connectionOffset(0, 0))] = 2;
+  cycle.q.assign(static_cast<std::size_t>(library.size() * library.subNodes()), 0.0);
+  GnpEvaluator unscored(Problem{s.world, s.task, s.evolution->fitness}, *s.controller.gnp, 1);
+  FitnessConfig scoredConfig = s.evolution->fitness;
+  scoredConfig.scoreJudgmentCycles = true;
+  GnpEvaluator scored(Problem{s.world, s.task, scoredConfig}, *s.controller.gnp, 1);
+  const double u = unscored.evaluateOne(cycle, 1, 0, 0), all = scored.evaluateOne(cycle, 1, 0, 0);
+  // After fast's step the robot stands 38 cm short of the ball, facing it: scored, each of the 49
+  // standing steps earns the ball reward 8 (no speed reward, no penalty); unscored, none does.
+  EXPECT_NEAR(all - u, 49 * 8.0, 1e-9) << "the 49 standing steps, each the ball reward of facing it";
+}
+
 TEST(HillClimbing, NeverLowersTheFitnessAndSkipsOnlyWhatCannotMatter) {
   const Scenario& s = chapterFive();
   const gnp::NodeLibrary& library = *s.controller.gnp->library;

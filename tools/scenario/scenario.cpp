@@ -303,11 +303,17 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
     }
   }
   if (e.fitness.kind != evolution::FitnessKind::WallsPursuitSpeed) {
-    for (const char* key : {"penalties", "avoidance_reward"}) {
+    for (const char* key : {"penalties", "avoidance_reward", "score_judgment_cycles"}) {
       if (f.has(key)) f.fail(key, "only walls_pursuit_speed takes it (the §5.3.3 variants of Pseudo code 13)");
     }
   } else {
     e.fitness.penalties = f.flag("penalties", e.fitness.penalties);
+    e.fitness.scoreJudgmentCycles = f.flag("score_judgment_cycles", e.fitness.scoreJudgmentCycles);
+    // A robot that moves in a judgment cycle must be scored there, or evolution parks it at a wall.
+    if (!e.fitness.scoreJudgmentCycles && s.controller.gnp && s.controller.gnp->library->time().judgmentCycle != gnp::JudgmentCycle::StandStill) {
+      f.fail("score_judgment_cycles", "false needs controller.time.judgment_cycle: stand_still (Appendix B's code: the robot stands "
+                                      "still in a step spent in judgments); a robot that moves in such a step must be scored there");
+    }
     e.fitness.avoidanceReward = f.number("avoidance_reward", e.fitness.avoidanceReward, -kHuge, kHuge);
   }
   if (e.fitness.kind == evolution::FitnessKind::BallPursuitSpeed) {
