@@ -16,7 +16,7 @@ namespace gnplab::evolution {
 enum class HillClimbSchedule {
   ThesisCode,  ///< Appendix B's code: generation 1 and every k-th (1, 5, 10, … with k = 5)
   ThesisText,  ///< §5.4's text: every k-th generation (10, 20, … with k = 10: the jump of Fig. 5.12 at 10)
-  FromFirst,   ///< [ours, gnplab's reading before]: 1, 1 + k, 1 + 2k, …
+  FromFirst,   ///< [ours]: 1, 1 + k, 1 + 2k, … (1, 6, 11, … with k = 5)
 };
 inline constexpr std::array<EnumName<HillClimbSchedule>, 3> kHillClimbScheduleNames{{{HillClimbSchedule::ThesisCode, "thesis_code"},
                                                                                      {HillClimbSchedule::ThesisText, "thesis_text"},

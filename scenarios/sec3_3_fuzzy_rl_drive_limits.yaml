@@ -1,7 +1,7 @@
 # scenarios/sec3_3_fuzzy_rl.yaml (Algorithm 2b, §3.3.3) on the kinematic model with Box2D's
 # drive limits. On the plain kinematic model a 25°/step action turns the robot at once; close
 # to the ball it then orbits it, and in some seeds learning takes thousands of steps instead of
-# the thesis's 500 (Figures 3.11/3.13). With the limits it learns within 500 steps in 9 seeds of
+# the thesis's 500 (Figures 3.11/3.13). With the limits it learns within 1000 steps in 9 seeds of
 # 10 (docs/results.md, §3.3). Everything else is the same (a test keeps it so).
 version: 1
 name: sec3_3_fuzzy_rl_drive_limits

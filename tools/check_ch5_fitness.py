@@ -14,10 +14,13 @@ each episode's end, and compares the sum with the fitness the program reports fo
 With --expect-kinds, a folder whose node logs lack a listed kind of step fails too (a test uses
 it to make sure every kind was recomputed).
 
-The field is 220 x 180 cm (Wall 1 top, 2 right, 3 bottom, 4 left); the speed tolerance is read
-from scenario.resolved.yaml (metrics.speed_tolerance, 0.25 by default), and so are the §5.3.3
-variants (evolution.fitness.penalties, avoidance_reward: paid on a step an avoid_wall node
-commands within 20 cm of a wall) and score_judgment_cycles.
+Wall 1 is the top of the field, 2 the right, 3 the bottom, 4 the left. Read from
+scenario.resolved.yaml: the field's size, the speed tolerance, the §5.3.3 variants
+(evolution.fitness.penalties; avoidance_reward, paid on a step a node with `avoid_wall` commands
+within 20 cm of a wall) and score_judgment_cycles. It also checks that the node logs hold as many
+judgment_cycle steps as summary.json counts. The fitness is the individual's over its training
+environments, so the check needs an individual that runs the same way each time (the chapter 5
+scenarios' greedy pursuit node; a learning or ε-greedy one differs from run to run).
 """
 import csv
 import json
@@ -26,7 +29,6 @@ import re
 import sys
 from pathlib import Path
 
-WIDTH, HEIGHT = 220.0, 180.0
 WALL_DIRECTION = {1: 90.0, 2: 0.0, 3: 270.0, 4: 180.0}  # outward normal of each wall, degrees
 
 
@@ -40,15 +42,15 @@ def angle180(a):
     return a
 
 
-def observe(row):
+def observe(row, width, height):
     x, y, heading = float(row["robot_x"]), float(row["robot_y"]), float(row["heading_deg"])
     bx, by = float(row["ball_x"]), float(row["ball_y"])
-    walls = {1: HEIGHT - y, 2: WIDTH - x, 3: y, 4: x}
+    walls = {1: height - y, 2: width - x, 3: y, 4: x}
     nearest = min(walls, key=lambda w: (walls[w], w))  # ties: the lower-numbered wall
     return {
         "wall_distance": walls[nearest],
         "wall_angle": angle180(heading - WALL_DIRECTION[nearest]),
-        "ball_distance": math.hypot(bx - x, by - y),
+        "ball_distance": math.sqrt((bx - x) * (bx - x) + (by - y) * (by - y)),
         "ball_angle": angle180(heading - math.degrees(math.atan2(by - y, bx - x))),
         "speed": float(row["speed"]),
     }
@@ -95,13 +97,16 @@ def check(folder, expected_kinds):
     match = re.search(r"\bavoidance_reward:\s*([0-9.eE+-]+)", resolved)
     avoidance_reward = float(match.group(1)) if match else 0.0
     score_cycles = not re.search(r"\bscore_judgment_cycles:\s*false\b", resolved)
+    width = float(re.search(r"\bwidth_cm:\s*([0-9.eE+-]+)", resolved).group(1))
+    height = float(re.search(r"\bheight_cm:\s*([0-9.eE+-]+)", resolved).group(1))
+    avoiders = set(re.findall(r"\{name: ([^,}]+), avoid_wall:", resolved))
     training = [e["environment"] for e in summary["episodes"] if not e["test"]]
     total, by_kind, steps_by_kind = 0.0, {}, {}
     for env in training:
         name = "trace.csv" if len(summary["episodes"]) == 1 else f"trace_{env}.csv"
         with open(folder / name) as f:
-            rows = [observe(r) for r in csv.DictReader(f)]
-        with open(folder / name.replace("trace", "nodes")) as f:
+            rows = [observe(r, width, height) for r in csv.DictReader(f)]
+        with open(folder / name.replace("trace", "nodes", 1)) as f:
             log = {int(r["step"]): r for r in csv.DictReader(f)}
         episode = 0.0
         for step in range(1, len(rows)):
@@ -109,7 +114,8 @@ def check(folder, expected_kinds):
             kind = log[step]["kind"]
             if kind == "judgment_cycle" and not score_cycles:
                 f = 0.0  # Appendix B's code: a step spent in judgments scores nothing
-            if kind == "processing" and "avoid_wall" in log[step]["function"] and rows[step]["wall_distance"] < 20:
+            function = log[step]["function"].split(" ", 1)[-1]  # "P7 avoid_wall1" → "avoid_wall1"
+            if kind == "processing" and function in avoiders and rows[step]["wall_distance"] < 20:
                 f += avoidance_reward
             by_kind[kind] = by_kind.get(kind, 0.0) + f
             steps_by_kind[kind] = steps_by_kind.get(kind, 0) + 1
@@ -126,7 +132,11 @@ def check(folder, expected_kinds):
     missing = [k for k in expected_kinds if k not in steps_by_kind]
     if missing:
         print(f"  no step of kind {', '.join(missing)}")
-    return same and not missing
+    counted = summary["judgment_cycle_steps"]["training"]
+    logged = steps_by_kind.get("judgment_cycle", 0)
+    if counted != logged:
+        print(f"  summary.json counts {counted} judgment_cycle steps in training, the node logs {logged}")
+    return same and not missing and counted == logged
 
 
 def main(argv):

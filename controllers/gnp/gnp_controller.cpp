@@ -32,7 +32,7 @@ GnpController::GnpController(GnpConfig config)
 
 GnpController::GnpController(const GnpController& other)
     : Controller(other), m_library(other.m_library), m_individual(other.m_individual), m_learning(other.m_learning),
-      m_wheelSeparationCm(other.m_wheelSeparationCm) {
+      m_wheelSeparationCm(other.m_wheelSeparationCm), m_testing(other.m_testing) {
   for (const auto& c : other.m_controllers) m_controllers.push_back(c ? c->clone() : nullptr);
 }
 
@@ -50,6 +50,7 @@ void GnpController::restoreLearnedState(const LearnedState& state) {
 }
 
 void GnpController::setTesting(bool testing) {
+  m_testing = testing;
   for (const auto& c : m_controllers) {
     if (c) c->setTesting(testing);
   }
@@ -62,6 +63,7 @@ void GnpController::reset(std::uint64_t seed) {
   }
   m_current = connection(0, 0, 0);  // the start node only points at the first node
   m_inCharge = -1;
+  m_actedFunction = -1;
   m_remaining = 0;
   m_lastNode = -1;
   m_pendingReward = 0.0;
@@ -143,6 +145,7 @@ void GnpController::process(int node, int sub, const Observation& o) {
     }
   }
   m_inCharge = node;
+  m_actedFunction = static_cast<int>(f);
 }
 
 int GnpController::step(const Observation& o) {
@@ -173,7 +176,7 @@ WheelCommand GnpController::act(const Observation& o) {
     m_command = toWheels(Drive{0.0, m_drive.speed}, m_wheelSeparationCm);
   }
   m_drive.turnDeg = 0.0;
-  m_passed = false;
+  m_actedFunction = -1;
   const TimeConfig& time = m_library->time();
   const auto& nodes = m_library->nodes();
   if (time.model == TimeModel::Budget) {
@@ -200,7 +203,6 @@ WheelCommand GnpController::act(const Observation& o) {
           case JudgmentCycle::StraightOn: m_command = toWheels(Drive{0.0, m_drive.speed}, m_wheelSeparationCm); break;
           case JudgmentCycle::StandStill: m_command = WheelCommand{}; break;
         }
-        m_passed = true;
         return m_command;
       }
       ++judgments;
@@ -219,10 +221,11 @@ void GnpController::learn(const Transition& t) {
     m_pendingReward = 0.0;
     m_lastNode = -1;
   }
-  // The step a controller node commanded is its experience: it learns from it if it learns
-  // (a trained Fuzzy-RL node with test_learn, in the tests; thesis §5.3.2).
-  if (!m_passed && m_inCharge >= 0) {
-    const std::size_t f = m_library->function(m_inCharge, m_chargeSub);
+  // In the held-out tests, the step a controller node commanded is its experience (a trained
+  // Fuzzy-RL node with test_learn learns online, thesis §5.3.2). While the GNP evolves the
+  // embedded controllers learn nothing: each workspace's controller runs many individuals.
+  if (m_testing && m_actedFunction >= 0) {
+    const auto f = static_cast<std::size_t>(m_actedFunction);
     if (m_library->processing()[f].kind == ActionKind::Controller) m_controllers[f]->learn(t);
   }
 }

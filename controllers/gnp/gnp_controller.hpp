@@ -40,7 +40,8 @@ class GnpController final : public Controller {
   void learn(const Transition& transition) override;
   std::unique_ptr<Controller> clone() const override { return std::make_unique<GnpController>(*this); }
   std::string_view name() const override { return "gnp"; }
-  /// GNP-RL learns its individual's Q values (thesis §2.4, §3.4); the embedded controllers learn nothing.
+  /// GNP-RL learns its individual's Q values (thesis §2.4, §3.4); the embedded controllers learn
+  /// only in held-out tests, where one asks to (a Fuzzy-RL node's test_learn), and that is not kept.
   LearnedState learnedState() const override { return {m_individual.q, {}}; }
   void restoreLearnedState(const LearnedState& state) override;
   int partCount() const override { return m_library->size(); }
@@ -54,13 +55,13 @@ class GnpController final : public Controller {
   const NodeLibrary& library() const { return *m_library; }
   /// The node that set the last command (the node log); −1 before the first step.
   int nodeInCharge() const { return m_inCharge; }
-  /// Whether the last step passed because a judgment cycle hit max_judgments (no processing
-  /// node acted; the robot moved as time.judgment_cycle says).
-  bool stepPassed() const override { return m_passed; }
-  /// Whether a wall-avoidance node commanded the last step (a fitness may reward it, §5.3.3).
+  /// Whether no processing node acted in the last step: in the execution-time model a judgment
+  /// cycle hit max_judgments (the robot moved as time.judgment_cycle says), in the budget model
+  /// the step's budget went on judgments (the robot went straight on).
+  bool stepPassed() const override { return m_actedFunction < 0; }
+  /// Whether a wall-avoidance node acted in the last step (a fitness may reward it, §5.3.3).
   bool avoidanceActed() const {
-    return !m_passed && m_inCharge >= 0 &&
-           m_library->processing()[m_library->function(m_inCharge, m_chargeSub)].kind == ActionKind::AvoidWall;
+    return m_actedFunction >= 0 && m_library->processing()[static_cast<std::size_t>(m_actedFunction)].kind == ActionKind::AvoidWall;
   }
   /// Node transitions made so far in this episode (the benchmark counts them).
   long transitions() const { return m_transitions; }
@@ -103,7 +104,8 @@ class GnpController final : public Controller {
   WheelCommand m_command;
   long m_transitions = 0;
   double m_targetHeadingDeg = 0.0;  ///< AvoidWall: the heading chosen when the node took charge
-  bool m_passed = false;            ///< the last step passed in a judgment cycle
+  int m_actedFunction = -1;         ///< the processing function that acted last in this step; −1: none (the step passed)
+  bool m_testing = false;           ///< held-out tests: the embedded controllers may learn online
   bool m_recordUse = false;
   std::vector<std::uint8_t> m_used;
 };

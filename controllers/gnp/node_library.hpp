@@ -88,7 +88,8 @@ inline constexpr std::array<EnumName<TimeModel>, 2> kTimeModelNames{
     {{TimeModel::Budget, "budget"}, {TimeModel::ExecutionTime, "execution_time"}}};
 
 /// What a step does when a judgment-only cycle hits max_judgments (ExecutionTime) [ours].
-/// Whatever it does, the step is scored as any other (Pseudo code 13 scores every step).
+/// Whatever it does, Pseudo code 13 scores the step as any other, unless the scenario asks for
+/// Appendix B's unscored standing steps (evolution.fitness.score_judgment_cycles with StandStill).
 enum class JudgmentCycle {
   RepeatCommand,  ///< the step passes with the previous command (thesis §2.3, §3.4)
   StraightOn,     ///< the same speed without its turn: a cycle cannot spin the robot in place for ever

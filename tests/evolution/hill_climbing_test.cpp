@@ -68,6 +68,15 @@ TEST(WallsPursuitFitness, EachTermOfPseudoCode13) {
   EXPECT_DOUBLE_EQ(f.fitness(), 14.0 + (-50.0 - 15.0) + 500.0 - 790.0);
   f.add(at(10, 30, 0, 80, 1.5));
   EXPECT_DOUBLE_EQ(f.fitness(), 14.0 + 2 * (-50.0 - 15.0) + 500.0 - 800.0) << "every step is scored";
+  // §5.3.3's variants: without rules 3 and 4, and paying for an avoidance node's step near a wall.
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(10, 30, 0, 80, 1.0), tol, false), 0.0) << "no −50, no −15";
+  c.avoidanceReward = 20.0;
+  FitnessAccumulator a(c);
+  a.begin(before, 3);
+  a.add(at(18, 120, 90, 78, 1.0), true);   // near, an avoidance node: 20 + 0 (rule 1) + 20
+  a.add(at(25, 120, 90, 78, 1.0), true);   // an avoidance node, but 25 cm from the wall: 0 (ball reward at 90°)
+  a.add(at(18, 120, 90, 78, 1.0), false);  // near, no avoidance node: 20
+  EXPECT_DOUBLE_EQ(a.fitness(), 40.0 + 0.0 + 20.0 + 500.0 - 780.0);
 }
 
 // A judgment cycle that carries the robot into Wall 1 and keeps it there scores what a processing

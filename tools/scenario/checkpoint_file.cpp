@@ -497,6 +497,11 @@ std::string checkpointYaml(const Checkpoint& c, std::span<const std::string> epi
 
 Checkpoint readCheckpoint(const std::string& path, Scenario* scenarioRead) {
   const ConfigNode root = ConfigNode::loadFile(path);
+  if (root.has("version") && root.text("format", "") == "gnplab-checkpoint" && root.integer("version", 0, 0, 1000) == 1) {
+    root.fail("version", "a checkpoint of an earlier gnplab (version 1), whose chapter 5 fitness left the steps of judgment cycles "
+                         "unscored and whose hill climbing ran at generations 1, 6, 11, ...: it would resume under other rules, so "
+                         "it cannot be resumed; run the scenario again");
+  }
   requireFileFormat(root, "gnplab-checkpoint", kCheckpointFormatVersion, "checkpoint");
   (void)root.text("gnplab", "");
   Checkpoint c;

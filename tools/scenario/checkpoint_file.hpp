@@ -25,7 +25,9 @@ namespace gnplab {
 
 struct Scenario;
 
-inline constexpr int kCheckpointFormatVersion = 1;
+/// 2: every chapter 5 step scored, hill climbing on Appendix B's schedule; a version 1 checkpoint
+/// would resume under other rules than it ran, so it is refused.
+inline constexpr int kCheckpointFormatVersion = 2;
 
 /// Where a training run (a scenario without `evolution`) stands after some training episodes.
 struct TrainingProgress {

@@ -310,9 +310,12 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
     e.fitness.penalties = f.flag("penalties", e.fitness.penalties);
     e.fitness.scoreJudgmentCycles = f.flag("score_judgment_cycles", e.fitness.scoreJudgmentCycles);
     // A robot that moves in a judgment cycle must be scored there, or evolution parks it at a wall.
-    if (!e.fitness.scoreJudgmentCycles && s.controller.gnp && s.controller.gnp->library->time().judgmentCycle != gnp::JudgmentCycle::StandStill) {
-      f.fail("score_judgment_cycles", "false needs controller.time.judgment_cycle: stand_still (Appendix B's code: the robot stands "
-                                      "still in a step spent in judgments); a robot that moves in such a step must be scored there");
+    if (const gnp::TimeConfig* time = s.controller.gnp ? &s.controller.gnp->library->time() : nullptr;
+        !e.fitness.scoreJudgmentCycles && time &&
+        (time->model != gnp::TimeModel::ExecutionTime || time->judgmentCycle != gnp::JudgmentCycle::StandStill)) {
+      f.fail("score_judgment_cycles", "false needs controller.time: {model: execution_time, judgment_cycle: stand_still} (Appendix B's "
+                                      "code: the robot stands still in a step spent in judgments); a robot that moves in such a step "
+                                      "must be scored there");
     }
     e.fitness.avoidanceReward = f.number("avoidance_reward", e.fitness.avoidanceReward, -kHuge, kHuge);
   }

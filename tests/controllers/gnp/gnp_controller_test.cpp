@@ -92,6 +92,19 @@ TEST(GnpController, TheBudgetModelRunsNodesUntilTheBudgetAndCarriesOn) {
   EXPECT_EQ(t.transitions(), 5);
 }
 
+TEST(GnpController, AStepOfTheBudgetModelSpentOnJudgmentsPasses) {
+  const auto lib = smallLibrary(1);  // budget 8: J(1) + P(3) + J(1) + P(3)
+  GnpController judging({lib, wire(*lib, {{0, {1}}, {1, {2, 2, 2}}, {2, {1, 1}}}), {}, 6.8});  // angle ⇄ distance
+  judging.reset(1);
+  judging.act(ballAt(0));
+  EXPECT_TRUE(judging.stepPassed()) << "8 judgments, no processing node";
+  EXPECT_FALSE(judging.avoidanceActed());
+  GnpController turning({lib, wire(*lib, {{0, {1}}, {1, {3, 3, 3}}, {3, {1}}}), {}, 6.8});
+  turning.reset(1);
+  turning.act(ballAt(0));
+  EXPECT_FALSE(turning.stepPassed());
+}
+
 TEST(GnpController, TheExecutionTimeModelKeepsAProcessingNodeInCharge) {
   const TimeConfig time{TimeModel::ExecutionTime, 1, 3, 8, 8};
   const auto lib = smallLibrary(1, time, 3);

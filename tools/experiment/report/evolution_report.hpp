@@ -14,7 +14,8 @@ namespace gnplab {
 std::string individualTitle(const Scenario& scenario, const TestedIndividual& t);
 
 /// nodes_by_wall.csv: per node, the steps it was in charge with the robot near no wall and
-/// within metrics.wall_close_cm of each wall, in the held-out tests and in training.
+/// within metrics.in_charge_near_wall_cm of each wall, in the held-out tests and in training; a
+/// last row (node −1, judgment_cycle) counts the steps in which no node acted.
 std::string nodesByWallCsv(const RunResult& run, const gnp::NodeLibrary& library);
 /// Table 3.5's file: the re-tested individuals, ranked.
 std::string testedIndividualsCsv(const EvolutionResult& result);

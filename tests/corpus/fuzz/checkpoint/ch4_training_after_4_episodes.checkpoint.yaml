@@ -1,5 +1,5 @@
 format: gnplab-checkpoint
-version: 1
+version: 2
 gnplab: 0.1.0
 scenario_source: small.yaml
 scenario: |

@@ -1,5 +1,5 @@
 format: gnplab-q-table
-version: 1
+version: 2
 algorithm: sarsa_lambda
 state_, 0, 0, 0, 0, 0]
   - [0, 0, 0, 0, 0, 0, 0]
