@@ -41,7 +41,7 @@ std::string nodesByWallCsv(const RunResult& run, const gnp::NodeLibrary& library
     }
     out += "\n";
   }
-  // The steps that passed in a judgment cycle (max_judgments), no node's.
+  // The steps in which no processing node acted (a judgment cycle): no node's.
   out += "-1,judgment_cycle";
   for (bool test : {true, false}) {
     for (long steps : run.passedStepsByWall(test)) out.append(",").append(std::to_string(steps));
@@ -133,7 +133,7 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
   }
   j["in_charge_near_walls"] = std::move(nearWalls);
   j["in_charge_near_wall_cm"] = scenario.metrics.inChargeNearWallCm;
-  // Steps that passed because a judgment cycle hit max_judgments (scored as any other step).
+  // Steps in which no processing node acted (a judgment cycle; scored as the fitness says).
   const auto passedSteps = [&](bool test) {
     const auto passed = result.chosenRun.passedStepsByWall(test);
     return std::accumulate(passed.begin(), passed.end(), 0L);
