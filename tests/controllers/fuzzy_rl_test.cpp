@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
-#include <fstream>
 
 #include "sim/episode.hpp"
 #include "tools/experiment/run.hpp"
@@ -229,19 +228,6 @@ Scenario chapterFour(const char* file, std::size_t episodes, std::uint64_t seed)
   return s;
 }
 
-/// A scenario file's settings: comments and its name line left out, `reward` read as `as`.
-std::string scenarioSettings(const std::string& file, const std::string& reward) {
-  std::ifstream in(std::string(GNPLAB_SOURCE_DIR "/scenarios/") + file);
-  std::string out;
-  for (std::string line; std::getline(in, line);) {
-    const std::size_t first = line.find_first_not_of(' ');
-    if (first == std::string::npos || line[first] == '#' || line.rfind("name:", 0) == 0) continue;
-    if (const std::size_t at = reward.empty() ? std::string::npos : line.find(reward); at != std::string::npos) line.replace(at, reward.size(), "REWARD");
-    out += line + "\n";
-  }
-  return out;
-}
-
 /// The mean of a metric over windows [from, to) of a run's training.
 double meanOver(const std::vector<SpanMetrics>& windows, std::size_t from, std::size_t to, std::size_t metric) {
   double sum = 0.0;
@@ -299,8 +285,8 @@ TEST(FuzzyRlWalls, TheBandRunKeepsOffTheWallsBetterThanPursuitAlone) {
 // thesis, while pursuit is given up. gnplab's reading (far *or* heading away) keeps pursuing a
 // ball that lives in the band, and with it the count, high. 300 episodes, three seeds.
 TEST(FuzzyRlWalls, TheBandRunAsTheTextReadsLearnsToKeepOffTheWallsAndGivesUpPursuit) {
-  EXPECT_EQ(scenarioSettings("ch4_fuzzy_rl_walls_band_as_written.yaml", "wall_avoidance_pursuit_as_written"),
-            scenarioSettings("ch4_fuzzy_rl_walls_band.yaml", "wall_avoidance_pursuit"))
+  EXPECT_EQ(test::scenarioSettings("ch4_fuzzy_rl_walls_band_as_written.yaml", {"name:", "  reward:"}),
+            test::scenarioSettings("ch4_fuzzy_rl_walls_band.yaml", {"name:", "  reward:"}))
       << "the band run but for the reward";
   const std::size_t close = metricIndex("wall_close_steps");
   const auto curve = [&](const char* file) {
@@ -342,6 +328,9 @@ TEST(FuzzyRl, TheKinematicModelsInstantTurnsAreWhatSlowsLearningInSomeSeeds) {
     }
     return learned;
   };
+  EXPECT_EQ(test::scenarioSettings("sec3_3_fuzzy_rl_drive_limits.yaml", {"name:", "  kinematic:"}),
+            test::scenarioSettings("sec3_3_fuzzy_rl.yaml", {"name:"}))
+      << "2b's scenario but for the drive limits";
   const int plain = learnedBy1000("sec3_3_fuzzy_rl.yaml"), limited = learnedBy1000("sec3_3_fuzzy_rl_drive_limits.yaml");
   std::printf("learned within 1000 steps: %d of 10 seeds, with drive limits %d\n", plain, limited);
   EXPECT_GE(limited, 8);

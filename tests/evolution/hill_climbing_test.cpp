@@ -32,6 +32,36 @@ Observation at(double wallDistance, double wallAngle, double ballAngle, double b
   return o;
 }
 
+/// A GNP scenario of one judgment (ball_angle, two branches) and one processing node (fast: 2
+/// cm/step, no turn) in the execution-time model, a step spent in judgments moving as `cycle`
+/// says; `rest`: the task and what follows it. Node ids: 0 start, 1 ball_angle, 2 fast.
+Scenario oneJudgmentOneNode(const std::string& cycle, const std::string& rest) {
+  return parseScenario(R"(version: 2
+name: one_judgment_one_node
+world: {backend: kinematic}
+controller:
+  type: gnp
+  time: {model: execution_time, max_judgments: 8, judgment_cycle: )" +
+                           cycle + R"(}
+  judgments:
+    - {name: ball_angle, input: ball_angle_deg, thresholds: [0], nodes: 1}
+  processing:
+    - {name: fast, speed: 2.0, nodes: 1}
+)" + rest,
+                       "one_judgment_one_node.yaml");
+}
+
+/// start → fast → `afterFast`; the judgment's branches lead back to itself (with afterFast = 1:
+/// one step of fast, then a judgment cycle for ever).
+gnp::Individual fastThen(const gnp::NodeLibrary& library, int afterFast) {
+  gnp::Individual ind;
+  ind.connections.assign(static_cast<std::size_t>(library.connectionCount()), 1);
+  ind.connections[static_cast<std::size_t>(library.connectionOffset(0, 0))] = 2;
+  ind.connections[static_cast<std::size_t>(library.connectionOffset(2, 0))] = afterFast;
+  ind.q.assign(static_cast<std::size_t>(library.size() * library.subNodes()), 0.0);
+  return ind;
+}
+
 }  // namespace
 
 TEST(WallsPursuitFitness, TheBallRewardOfTable5_1) {
@@ -83,33 +113,14 @@ TEST(WallsPursuitFitness, EachTermOfPseudoCode13) {
 // node commanding the same motion scores: every step pays Pseudo code 13's −50 near the wall.
 // (When the steps of a judgment cycle went unscored, evolution parked individuals at walls so.)
 TEST(WallsPursuitFitness, AJudgmentCycleDrivingIntoAWallScoresNoMoreThanAProcessingNodeDoingTheSame) {
-  const Scenario s = parseScenario(R"(version: 2
-name: into_wall1
-world: {backend: kinematic}
-controller:
-  type: gnp
-  time: {model: execution_time, max_judgments: 8, judgment_cycle: straight_on}
-  judgments:
-    - {name: ball_angle, input: ball_angle_deg, thresholds: [0], nodes: 1}
-  processing:
-    - {name: fast, speed: 2.0, nodes: 1}
-task:
+  const Scenario s = oneJudgmentOneNode("straight_on", R"(task:
   environments:
     - {name: at_wall1, robot: {x: 110, y: 120, speed: 2, heading_deg: 90}, ball: {x: 110, y: 40}, steps: 100}
-)",
-                                   "into_wall1.yaml");
+)");
   const gnp::NodeLibrary& library = *s.controller.gnp->library;
   ASSERT_EQ(library.size(), 3);  // 0 start, 1 ball_angle, 2 fast
-  const auto wired = [&](int afterFast) {
-    gnp::Individual ind;
-    ind.connections.assign(static_cast<std::size_t>(library.connectionCount()), 1);
-    ind.connections[static_cast<std::size_t>(library.connectionOffset(0, 0))] = 2;           // start → fast
-    ind.connections[static_cast<std::size_t>(library.connectionOffset(2, 0))] = afterFast;  // fast → …
-    ind.q.assign(static_cast<std::size_t>(library.size() * library.subNodes()), 0.0);
-    return ind;
-  };
-  gnp::Individual cycle = wired(1);  // … the judgment, whose branches lead back to itself: a cycle
-  gnp::Individual node = wired(2);   // … itself: the node commands every step
+  gnp::Individual cycle = fastThen(library, 1);  // … the judgment, whose branches lead back to itself: a cycle
+  gnp::Individual node = fastThen(library, 2);   // … itself: the node commands every step
   FitnessConfig fitness;
   fitness.kind = FitnessKind::WallsPursuitSpeed;
   GnpEvaluator evaluator(Problem{s.world, s.task, fitness}, *s.controller.gnp, 1);
@@ -136,17 +147,7 @@ task:
 // Appendix B's reading, measured as an option: the robot stands still in a step spent in
 // judgments and the step scores nothing. Unscored steps are refused for a robot that moves in them.
 TEST(WallsPursuitFitness, UnscoredJudgmentCyclesOnlyForARobotThatStandsStillInThem) {
-  const std::string text = R"(version: 2
-name: cycle
-world: {backend: kinematic}
-controller:
-  type: gnp
-  time: {model: execution_time, max_judgments: 8, judgment_cycle: CYCLE}
-  judgments:
-    - {name: ball_angle, input: ball_angle_deg, thresholds: [0], nodes: 1}
-  processing:
-    - {name: fast, speed: 2.0, nodes: 1}
-task:
+  const std::string rest = R"(task:
   environments:
     - {name: open, robot: {x: 110, y: 90, speed: 2, heading_deg: 0}, ball: {x: 150, y: 90}, steps: 50}
   test_environments:
@@ -155,24 +156,15 @@ evolution:
   generations: 1
   fitness: {name: walls_pursuit_speed, score_judgment_cycles: false}
 )";
-  const auto with = [&](const std::string& cycle) {
-    std::string t = text;
-    t.replace(t.find("CYCLE"), 5, cycle);
-    return t;
-  };
   try {
-    parseScenario(with("straight_on"), "cycle.yaml");
+    oneJudgmentOneNode("straight_on", rest);
     ADD_FAILURE() << "unscored cycles of a moving robot were accepted";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("score_judgment_cycles"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("stand_still"), std::string::npos) << e.what();
   }
-  const Scenario s = parseScenario(with("stand_still"), "cycle.yaml");
-  const gnp::NodeLibrary& library = *s.controller.gnp->library;
-  gnp::Individual cycle;  // start → fast → the judgment, a cycle: one step of fast, then standing
-  cycle.connections.assign(static_cast<std::size_t>(library.connectionCount()), 1);
-  cycle.connections[static_cast<std::size_t>(library.connectionOffset(0, 0))] = 2;
-  cycle.q.assign(static_cast<std::size_t>(library.size() * library.subNodes()), 0.0);
+  const Scenario s = oneJudgmentOneNode("stand_still", rest);
+  gnp::Individual cycle = fastThen(*s.controller.gnp->library, 1);  // one step of fast, then standing
   GnpEvaluator unscored(Problem{s.world, s.task, s.evolution->fitness}, *s.controller.gnp, 1);
   FitnessConfig scoredConfig = s.evolution->fitness;
   scoredConfig.scoreJudgmentCycles = true;

@@ -4,9 +4,9 @@
 
 #include <fstream>
 #include <numeric>
-#include <sstream>
 
 #include "tests/support/cli_support.hpp"
+#include "tests/support/scenario_support.hpp"
 #include "tools/experiment/report/evolution_report.hpp"
 #include "tools/experiment/evolution_run.hpp"
 #include "tools/scenario/gnp_individual_file.hpp"
@@ -190,18 +190,7 @@ TEST(ChapterFiveScenarios, TheMainJobAndTheVariantsAreTheChapterFiveScenario) {
   // hill climbing; the variants differ from ch5_gnp_fuzzy_rl.yaml only in hill climbing or in
   // the extra training environments. Compare
   // the files' settings (comments and the differing lines aside).
-  const auto settings = [](const std::string& file, std::vector<std::string> skip) {
-    std::string out;
-    std::istringstream in(test::readFile(std::string(GNPLAB_SOURCE_DIR "/scenarios/") + file));
-    for (std::string line; std::getline(in, line);) {
-      const std::size_t first = line.find_first_not_of(' ');
-      if (first == std::string::npos || line[first] == '#') continue;
-      bool skipped = false;
-      for (const std::string& s : skip) skipped = skipped || line.rfind(s, 0) == 0;
-      if (!skipped) out += line + "\n";
-    }
-    return out;
-  };
+  const auto settings = [](const std::string& file, const std::vector<std::string>& skip) { return test::scenarioSettings(file, skip); };
   const std::string ch5 = settings("ch5_gnp_fuzzy_rl.yaml", {"name:"});
   EXPECT_EQ(settings("default.yaml", {"name:", "  hill_climbing:"}), settings("ch5_gnp_fuzzy_rl_eight_environments.yaml", {"name:", "  hill_climbing:"}));
   const auto hillClimbing = [&](const std::string& file) {

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim/metrics.hpp"
 #include "tools/scenario/scenario.hpp"
@@ -32,6 +34,22 @@ inline bool sameMetrics(const MetricValues& a, const MetricValues& b) {
     if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
   }
   return true;
+}
+
+/// A shipped scenario file's settings, to compare a variant with the scenario it varies: its
+/// lines without comments, blank lines and the lines that start with one of `skip`.
+inline std::string scenarioSettings(const std::string& file, const std::vector<std::string>& skip) {
+  std::ifstream in(std::string(GNPLAB_SOURCE_DIR "/scenarios/") + file);
+  if (!in) throw std::runtime_error("cannot read scenarios/" + file);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t first = line.find_first_not_of(' ');
+    if (first == std::string::npos || line[first] == '#') continue;
+    bool skipped = false;
+    for (const std::string& s : skip) skipped = skipped || line.rfind(s, 0) == 0;
+    if (!skipped) out += line + "\n";
+  }
+  return out;
 }
 
 }  // namespace gnplab::test
