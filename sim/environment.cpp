@@ -40,20 +40,21 @@ Eigen::Vector2d randomBallPositionInWallBand(const Field& f, double bandCm, cons
   return p;
 }
 
-std::vector<Environment> randomEnvironments(const Field& field, int count, std::uint64_t seed, long steps, std::string_view prefix) {
+StartState randomStartState(const Field& field, Rng& rng) {
   constexpr double kMinSeparationCm = 20.0;
   const double robotMargin = field.robotHalfCm() * 1.4142135623730951;  // any heading fits
+  StartState start;
+  start.robotPosition = {rng.uniform(robotMargin, field.widthCm - robotMargin), rng.uniform(robotMargin, field.heightCm - robotMargin)};
+  start.robotHeadingDeg = rng.uniform(0.0, 360.0);
+  start.ballPosition = randomBallPosition(field, start.robotPosition, kMinSeparationCm, rng);
+  return start;
+}
+
+std::vector<Environment> randomEnvironments(const Field& field, int count, std::uint64_t seed, long steps, std::string_view prefix) {
   std::vector<Environment> out;
   for (int i = 0; i < count; ++i) {
     Rng rng(deriveSeed(seed, {0x656e76ULL, static_cast<std::uint64_t>(i)}));
-    Environment e;
-    e.name = std::string(prefix) + std::to_string(i + 1);
-    e.steps = steps;
-    e.start.robotPosition = {rng.uniform(robotMargin, field.widthCm - robotMargin),
-                             rng.uniform(robotMargin, field.heightCm - robotMargin)};
-    e.start.robotHeadingDeg = rng.uniform(0.0, 360.0);
-    e.start.ballPosition = randomBallPosition(field, e.start.robotPosition, kMinSeparationCm, rng);
-    out.push_back(std::move(e));
+    out.push_back({std::string(prefix) + std::to_string(i + 1), randomStartState(field, rng), steps});
   }
   return out;
 }

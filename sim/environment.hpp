@@ -17,9 +17,14 @@ struct Environment {
   long steps = 1000;  ///< the episode's step limit
 };
 
-/// `count` start states drawn from `seed`: robot anywhere on the pitch with its square inside,
-/// any heading, at rest; the ball at rest anywhere inside, at least 20 cm from the robot. Names
-/// are PREFIX1, PREFIX2, … (random1, random2, …); the same seed always gives the same environments.
+class Rng;
+
+/// A start state drawn from `rng`: robot anywhere on the pitch with its square inside, any
+/// heading, at rest; the ball at rest anywhere inside, at least 20 cm from the robot.
+StartState randomStartState(const Field& field, Rng& rng);
+
+/// `count` start states drawn from `seed` by randomStartState. Names are PREFIX1, PREFIX2, …
+/// (random1, random2, …); the same seed always gives the same environments.
 std::vector<Environment> randomEnvironments(const Field& field, int count, std::uint64_t seed, long steps,
                                             std::string_view prefix = "random");
 

@@ -44,6 +44,7 @@ gnplab_test_executable(gnplab_unit_tests unit
   scenario/scenario_docs_test.cpp
   scenario/scenario_test.cpp
   scenario/yaml_limits_test.cpp
+  experiment/step_env_test.cpp
 )
 if(GNPLAB_WITH_RENDER)
   target_sources(gnplab_unit_tests PRIVATE render/heat_map_test.cpp render/plot_test.cpp render/png_test.cpp render/trace_image_test.cpp)

@@ -1,6 +1,7 @@
 # The layer-include check (ctest: layers): every #include "..." of the project's own headers goes
 # down the layers, never up (docs/architecture.md):
 #   sim <- controllers <- evolution <- tools/scenario <- tools/experiment <- tools/gnplab
+#                                                        tools/experiment <- python (the Python module)
 #   sim <- render <- tools/scenario
 # The repository-root include path cannot enforce this; this test can.
 #   cmake -DSOURCE_DIR=... -P check_layers.cmake
@@ -12,10 +13,11 @@ set(allowed_render sim render)
 set(allowed_tools/scenario sim controllers evolution render tools/scenario)
 set(allowed_tools/experiment sim controllers evolution render tools/scenario tools/experiment)
 set(allowed_tools/gnplab sim controllers evolution render tools/scenario tools/experiment tools/gnplab)
+set(allowed_python sim controllers evolution render tools/scenario tools/experiment python)
 
 set(violations "")
 set(checked 0)
-foreach(layer sim controllers evolution render tools/scenario tools/experiment tools/gnplab)
+foreach(layer sim controllers evolution render tools/scenario tools/experiment tools/gnplab python)
   file(GLOB_RECURSE files ${SOURCE_DIR}/${layer}/*.hpp ${SOURCE_DIR}/${layer}/*.cpp)
   foreach(file IN LISTS files)
     math(EXPR checked "${checked} + 1")

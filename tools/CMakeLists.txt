@@ -40,6 +40,7 @@ add_library(gnplab_experiment
   experiment/report/sweep_report.cpp
   experiment/run.cpp
   experiment/run_folder.cpp
+  experiment/step_env.cpp
   experiment/sweep.cpp
   experiment/training_checkpoint.cpp
 )

@@ -15,6 +15,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev libfuzzylite-dev libcli11-dev nlohmann-json3-dev
   libgraphviz-dev
   python3
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

@@ -257,6 +257,7 @@ RunResult runController(const Scenario& scenario, Controller& controller, const 
   runAll(scenario.task.testEnvironments, true);
   result.wallTimeS = elapsed();
   result.artefacts = controller.artefacts();
+  result.learned = controller.learnedState();
   return result;
 }
 

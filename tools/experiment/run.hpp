@@ -25,6 +25,7 @@ struct RunStopped : std::runtime_error {
 struct RunResult {
   std::vector<EpisodeResult> episodes;  ///< the environments in order, then the test environments
   std::vector<Artefact> artefacts;      ///< what the controller learned (after every episode)
+  LearnedState learned;                 ///< the same as the controller keeps it: a fresh one restored with it acts as this one ended
   std::vector<std::filesystem::path> traceFiles;  ///< the trace CSV files streamed during the run
   double wallTimeS = 0.0;               ///< time of the episodes themselves, s
   double trainingWallTimeS = 0.0;       ///< the part of it spent on the training (non-test) episodes

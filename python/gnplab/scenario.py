@@ -1,0 +1,31 @@
+"""Scenarios from Python: a file, a dict with a scenario file's keys, or one already loaded."""
+import json
+import os
+from collections.abc import Mapping
+
+from . import _gnplab
+
+__all__ = ["Scenario", "load_scenario"]
+
+Scenario = _gnplab.Scenario
+
+
+def load_scenario(scenario, *, seed=None, backend=None, steps=None, threads=None):
+    """Read and validate a scenario. ``scenario``: a path, a dict with the keys of a scenario file
+    (docs/scenarios.md; its relative paths are read from the current folder), or a
+    :class:`Scenario` (returned as is without overrides). ``seed``, ``backend``, ``steps`` and
+    ``threads`` override the file as ``gnplab run``'s options do. A bad scenario raises
+    :class:`gnplab.ScenarioError` with its file, line, column and key."""
+    if isinstance(scenario, Scenario):
+        if seed is None and backend is None and steps is None and threads is None:
+            return scenario
+        return scenario.with_overrides(seed=seed, backend=backend, steps=steps, threads=threads)
+    if isinstance(scenario, Mapping):
+        try:
+            text = json.dumps(scenario, indent=1)  # JSON is YAML: the same reader checks it
+        except TypeError as e:
+            raise TypeError(f"a scenario dict holds plain numbers, strings, lists and dicts: {e}") from None
+        return _gnplab._parse_scenario(text, "<scenario dict>", seed, backend, steps, threads)
+    if not isinstance(scenario, (str, os.PathLike)):
+        raise TypeError(f"a scenario is a path, a dict or a gnplab.Scenario, not {type(scenario).__name__}")
+    return _gnplab._load_scenario(os.fspath(scenario), seed, backend, steps, threads)
