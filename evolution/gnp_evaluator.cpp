@@ -11,8 +11,31 @@ GnpEvaluator::GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int
   Rng rng(0);
   gnp::GnpConfig config = prototype;
   config.individual = gnp::randomIndividual(*prototype.library, rng);
-  for (int t = 0; t < resolveThreads(threads); ++t) m_workspaces.push_back({worldMaker(m_problem.world), gnp::GnpController(config), 0});
-  for (Workspace& w : m_workspaces) w.controller.recordConnectionUse(true);  // a flag per transition: free
+  // Each thread builds the workspace it steps, so that its world and controller come from that
+  // thread's own allocator arena: built one after the other by one thread, the two workspaces of a
+  // 2-thread run shared cache lines that both threads write every step, and the main job took 34 s
+  // instead of 27 s (docs/results.md, Benchmarks).
+  const auto n = static_cast<std::size_t>(resolveThreads(threads));
+  const auto build = [&] {
+    auto w = std::make_unique<Workspace>(Workspace{worldMaker(m_problem.world), gnp::GnpController(config), 0});
+    w->controller.recordConnectionUse(true);  // a flag per transition: free
+    return w;
+  };
+  m_workspaces.resize(n);
+  std::vector<std::string> errors(n);  // an exception must not leave the parallel region
+#pragma omp parallel num_threads(static_cast<int>(n))
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    try {
+      m_workspaces[t] = build();
+    } catch (const std::exception& e) {
+      errors[t] = e.what();
+    }
+  }
+  for (std::size_t t = 0; t < n; ++t) {
+    if (!errors[t].empty()) throw std::runtime_error(errors[t]);
+    if (!m_workspaces[t]) m_workspaces[t] = build();  // OpenMP gave fewer threads than asked
+  }
 }
 
 double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation,
@@ -70,7 +93,7 @@ void GnpEvaluator::evaluate(std::vector<gnp::Individual>& population, std::vecto
       population.size(), threads(),
       [&](std::size_t i, int thread) {
         if (known != nullptr && (*known)[i]) return;
-        fitness[i] = guardedRun(m_workspaces[static_cast<std::size_t>(thread)], population[i], runSeed, generation, i, i);
+        fitness[i] = guardedRun(*m_workspaces[static_cast<std::size_t>(thread)], population[i], runSeed, generation, i, i);
       },
       [&](std::size_t i) { return "generation " + std::to_string(generation) + ", individual " + std::to_string(i); });
   collectFaults(generation, false);
@@ -85,7 +108,7 @@ void GnpEvaluator::evaluateAlike(std::vector<gnp::Individual>& candidates, std::
   parallelBatch(
       candidates.size(), threads(),
       [&](std::size_t i, int thread) {
-        Workspace& w = m_workspaces[static_cast<std::size_t>(thread)];
+        Workspace& w = *m_workspaces[static_cast<std::size_t>(thread)];
         fitness[i] = guardedRun(w, candidates[i], runSeed, generation, index, i);
         used[i].assign(w.controller.connectionsUsed().begin(), w.controller.connectionsUsed().end());
       },
@@ -94,12 +117,12 @@ void GnpEvaluator::evaluateAlike(std::vector<gnp::Individual>& candidates, std::
 }
 
 double GnpEvaluator::evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index) {
-  return run(m_workspaces.front(), individual, runSeed, generation, index);
+  return run(*m_workspaces.front(), individual, runSeed, generation, index);
 }
 
 long GnpEvaluator::worldSteps() const {
   long n = m_restoredSteps;
-  for (const Workspace& w : m_workspaces) n += w.steps;
+  for (const auto& w : m_workspaces) n += w->steps;
   return n;
 }
 

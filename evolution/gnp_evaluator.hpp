@@ -81,7 +81,7 @@ class GnpEvaluator {
   void collectFaults(std::uint64_t generation, bool hillClimbing);
 
   Problem m_problem;
-  std::vector<Workspace> m_workspaces;
+  std::vector<std::unique_ptr<Workspace>> m_workspaces;  ///< workspace t is thread t's, built by it
   long m_restoredSteps = 0;
   std::vector<std::string> m_jobFaults;  ///< per job of the current batch: its fault, or empty
   std::vector<EvaluationFault> m_faults;
