@@ -14,7 +14,7 @@ GnpEvaluator::GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int
   // Each thread builds the workspace it steps, so that its world and controller come from that
   // thread's own allocator arena: built one after the other by one thread, the two workspaces of a
   // 2-thread run shared cache lines that both threads write every step, and the main job took 34 s
-  // instead of 27 s (docs/results.md, Benchmarks).
+  // instead of 27 s (docs/results.md, Python).
   const auto n = static_cast<std::size_t>(resolveThreads(threads));
   const auto build = [&] {
     auto w = std::make_unique<Workspace>(Workspace{worldMaker(m_problem.world), gnp::GnpController(config), 0});

@@ -11,6 +11,7 @@
 #include "sim/episode.hpp"
 #include "evolution/gnp_evaluator.hpp"
 #include "sim/random.hpp"
+#include "tools/experiment/step_env.hpp"
 #include "tools/scenario/scenario.hpp"
 
 namespace {
@@ -162,6 +163,51 @@ void BM_GnpEvaluations(benchmark::State& state) {
   state.SetLabel("evaluations/s = items_per_second (4 environments x 200 steps)");
 }
 BENCHMARK(BM_GnpEvaluations);
+
+// The Python module's env step without Python: what python/benchmarks/bench_env.py subtracts to
+// get the cost of the binding. The chapter 5 scenario's task (200-step episodes, wheel actions),
+// one wheel pair throughout, a reset whenever an episode ends, the observation flattened as the
+// module hands it out.
+const Scenario& ch5(Backend backend) {
+  static const Scenario kinematic = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl.yaml");
+  static const Scenario box2d = loadScenario(GNPLAB_SOURCE_DIR "/scenarios/ch5_gnp_fuzzy_rl.yaml", {.backend = Backend::Box2D});
+  return backend == Backend::Kinematic ? kinematic : box2d;
+}
+
+void stepEnvSteps(benchmark::State& state, Backend backend) {
+  StepEnv env(ch5(backend), {});
+  env.seed(1);
+  env.reset();
+  std::array<float, kObservationSize> obs{};
+  for (auto _ : state) {
+    const StepOutcome o = env.step({1.0, 1.2});
+    flattenObservation(env.observation(), obs);
+    if (o.terminated || o.truncated) env.reset();
+    benchmark::DoNotOptimize(obs);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+void BM_StepEnvKinematic(benchmark::State& state) { stepEnvSteps(state, Backend::Kinematic); }
+void BM_StepEnvBox2D(benchmark::State& state) { stepEnvSteps(state, Backend::Box2D); }
+BENCHMARK(BM_StepEnvKinematic);
+BENCHMARK(BM_StepEnvBox2D);
+
+/// A batch of 64: time per env-step.
+void BM_StepEnvBatch64Kinematic(benchmark::State& state) {
+  constexpr std::size_t n = 64;
+  StepEnvBatch batch(ch5(Backend::Kinematic), {}, n);
+  std::vector<float> obs(n * kObservationSize);
+  std::vector<double> rewards(n), actions(2 * n);
+  std::unique_ptr<bool[]> terminated(new bool[n]), truncated(new bool[n]);
+  for (std::size_t i = 0; i < n; ++i) actions[2 * i] = 1.0, actions[2 * i + 1] = 1.2;
+  batch.reset({}, obs);
+  for (auto _ : state) {
+    batch.step(actions, obs, rewards, std::span(terminated.get(), n), std::span(truncated.get(), n));
+    benchmark::DoNotOptimize(obs.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(n));
+}
+BENCHMARK(BM_StepEnvBatch64Kinematic);
 
 }  // namespace
 
