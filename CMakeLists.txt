@@ -19,6 +19,9 @@ option(GNPLAB_WERROR "Treat compiler warnings as errors" OFF)
 option(GNPLAB_TSAN "Build with ThreadSanitizer (the parallel evaluator's race check)" OFF)
 option(GNPLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with AddressSanitizer and UBSan)" OFF)
 option(GNPLAB_WITH_PYTHON "Build the gnplab Python package (pybind11, numpy)" ${PROJECT_IS_TOP_LEVEL})
+# install() and gnplabConfig.cmake (find_package(gnplab) in another project): not for a project
+# that adds gnplab as a subdirectory, unless it asks.
+option(GNPLAB_INSTALL "Install gnplab's libraries, headers, command, CMake package and Python package" ${PROJECT_IS_TOP_LEVEL})
 
 # build/gnplab, build/gnplab_unit_tests, ... : every executable lands at the top of the build tree.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -81,9 +84,6 @@ add_library(gnplab_all INTERFACE)
 set_target_properties(gnplab_all PROPERTIES EXPORT_NAME gnplab)
 target_link_libraries(gnplab_all INTERFACE gnplab_experiment)
 add_library(gnplab::gnplab ALIAS gnplab_all)
-# install() and gnplabConfig.cmake (find_package(gnplab) in another project): not for a project
-# that adds gnplab as a subdirectory, unless it asks.
-option(GNPLAB_INSTALL "Install gnplab's libraries, headers, command and CMake package" ${PROJECT_IS_TOP_LEVEL})
 if(GNPLAB_INSTALL)
   include(GnplabPackage)
 endif()

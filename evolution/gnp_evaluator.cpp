@@ -1,5 +1,7 @@
 #include "evolution/gnp_evaluator.hpp"
 
+#include <exception>
+
 #include "evolution/batch.hpp"
 #include "sim/random.hpp"
 #include "sim/sensors.hpp"
@@ -12,7 +14,8 @@ GnpEvaluator::GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int
   gnp::GnpConfig config = prototype;
   config.individual = gnp::randomIndividual(*prototype.library, rng);
   // Each thread builds the workspace it steps, so that its world and controller come from that
-  // thread's own allocator arena: built one after the other by one thread, the two workspaces of a
+  // thread's own allocator arena (libgomp keeps thread t of a team on one pool thread, so the later
+  // batches step it there too; results never depend on it): built one after the other by one thread, the two workspaces of a
   // 2-thread run shared cache lines that both threads write every step, and the main job took 34 s
   // instead of 27 s (docs/results.md, Python).
   const auto n = static_cast<std::size_t>(resolveThreads(threads));
@@ -22,18 +25,18 @@ GnpEvaluator::GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int
     return w;
   };
   m_workspaces.resize(n);
-  std::vector<std::string> errors(n);  // an exception must not leave the parallel region
+  std::vector<std::exception_ptr> errors(n);  // an exception must not leave the parallel region
 #pragma omp parallel num_threads(static_cast<int>(n))
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     try {
       m_workspaces[t] = build();
-    } catch (const std::exception& e) {
-      errors[t] = e.what();
+    } catch (...) {
+      errors[t] = std::current_exception();
     }
   }
   for (std::size_t t = 0; t < n; ++t) {
-    if (!errors[t].empty()) throw std::runtime_error(errors[t]);
+    if (errors[t]) std::rethrow_exception(errors[t]);
     if (!m_workspaces[t]) m_workspaces[t] = build();  // OpenMP gave fewer threads than asked
   }
 }

@@ -32,7 +32,8 @@ if(GNPLAB_BUILD_TESTS)
     get_filename_component(name ${test} NAME_WE)
     add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)  # not python/: its gnplab/ has no _gnplab
-    set_tests_properties(python.${name} PROPERTIES LABELS python
+    # pytest exits with 5 when nothing ran (test_gymnasium.py without gymnasium): ctest says skipped.
+    set_tests_properties(python.${name} PROPERTIES LABELS python SKIP_RETURN_CODE 5
                          ENVIRONMENT "PYTHONPATH=${GNPLAB_PYTHON_DIR};GNPLAB_EXE=$<TARGET_FILE:gnplab>;GNPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()

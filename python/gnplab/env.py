@@ -17,12 +17,48 @@ __all__ = ["Env", "VectorEnv", "OBSERVATION_NAMES"]
 #: sign convention: negative = the target is to the left of the heading).
 OBSERVATION_NAMES = tuple(_gnplab.observation_names)
 
-_EnvBase = gymnasium.Env if gymnasium is not None else object
-_VectorBase = gymnasium.vector.VectorEnv if gymnasium is not None else object
 
 
-def _scenario_of(scenario, backend):
-    return load_scenario(scenario, backend=backend)
+class _StandInEnv:
+    """What gymnasium.Env gives an env, where Gymnasium cannot be imported: ``unwrapped``,
+    ``np_random`` (a numpy Generator, seeded by reset(seed=...)), ``with env:``."""
+
+    _np_random = None
+
+    def reset(self, *, seed=None, options=None):
+        if seed is not None or self._np_random is None:
+            self._np_random = np.random.default_rng(seed)
+
+    @property
+    def unwrapped(self):
+        return self
+
+    @property
+    def np_random(self):
+        if self._np_random is None:
+            self._np_random = np.random.default_rng()
+        return self._np_random
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *args):
+        self.close()
+        return False
+
+
+_EnvBase = gymnasium.Env if gymnasium is not None else _StandInEnv
+_VectorBase = gymnasium.vector.VectorEnv if gymnasium is not None else _StandInEnv
+# Gymnasium's vector wrappers read the autoreset mode as its enum.
+_NEXT_STEP = gymnasium.vector.AutoresetMode.NEXT_STEP if gymnasium is not None else "NextStep"
+
+
+def _steps_or_none(value):
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 1 <= value <= 100_000_000:
+        raise ValueError(f"max_episode_steps must be an integer from 1 to 100000000, not {value!r}")
+    return int(value)
 
 
 def _observation_space(core):
@@ -55,13 +91,12 @@ class Env(_EnvBase):
                  render_mode=None):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or 'rgb_array', not {render_mode!r}")
-        self.scenario = _scenario_of(scenario, backend)
+        self.scenario = load_scenario(scenario, backend=backend)
         self.render_mode = render_mode
-        self._core = _gnplab.StepEnv(self.scenario, environment or "", action, reward, max_episode_steps,
+        self._core = _gnplab.StepEnv(self.scenario, environment or "", action, reward, _steps_or_none(max_episode_steps),
                                      render_mode == "rgb_array")
         self.observation_space = _observation_space(self._core)
         self.action_space = _action_space(self._core)
-        self._closed = False
 
     @property
     def actions_deg(self):
@@ -80,10 +115,10 @@ class Env(_EnvBase):
     def reset(self, *, seed=None, options=None):
         """Start an episode; ``seed`` reseeds the env's generator (else it goes on drawing).
         ``options`` is accepted and unused. Returns (observation, info)."""
-        if gymnasium is not None:
-            super().reset(seed=seed)
         if seed is not None:
-            self._core.seed(seed)
+            self._core.seed(seed)  # checks it: a ValueError for anything but an integer 0 to 2**64 - 1
+            seed = int(seed)
+        super().reset(seed=seed)  # np_random, for code that reads it; gnplab draws from its own generator
         obs = self._core.reset()
         return obs, {"environment": self._core.start_name, "episode_steps": 0}
 
@@ -103,7 +138,6 @@ class Env(_EnvBase):
 
     def close(self):
         """Nothing to release that garbage collection does not; may be called any number of times."""
-        self._closed = True
 
     def __repr__(self):
         return f"<gnplab.Env {self.scenario.name} ({self.scenario.backend}, {self._core.action_kind} actions)>"
@@ -114,20 +148,21 @@ class VectorEnv(_VectorBase):
     released while C++ steps them. Autoreset is Gymnasium's next-step mode: the step after one
     that ended an env's episode resets that env (its action is ignored, reward 0, flags False).
     ``reset(seed=s)`` seeds env i with s + i (a list: one seed each). Other keywords as :class:`Env`.
+    One thread at a time may step a VectorEnv (another gets a RuntimeError): give each thread its own.
     """
 
-    metadata = {"render_modes": [], "autoreset_mode": "NextStep"}
+    metadata = {"render_modes": [], "autoreset_mode": _NEXT_STEP}
 
     def __init__(self, scenario, num_envs, *, backend=None, environment=None, reward=None, action=None,
                  max_episode_steps=None):
         if int(num_envs) < 1:
             raise ValueError("num_envs must be at least 1")
-        self.scenario = _scenario_of(scenario, backend)
+        self.scenario = load_scenario(scenario, backend=backend)
         self.num_envs = int(num_envs)
-        self._core = _gnplab.StepEnvBatch(self.scenario, self.num_envs, environment or "", action, reward, max_episode_steps)
-        one = _gnplab.StepEnv(self.scenario, environment or "", action, reward, max_episode_steps, False)
-        self.single_observation_space = _observation_space(one)
-        self.single_action_space = _action_space(one)
+        self._core = _gnplab.StepEnvBatch(self.scenario, self.num_envs, environment or "", action, reward,
+                                          _steps_or_none(max_episode_steps))
+        self.single_observation_space = _observation_space(self._core)
+        self.single_action_space = _action_space(self._core)
         n = self.num_envs
         self.observation_space = Box(np.tile(self.single_observation_space.low, (n, 1)),
                                      np.tile(self.single_observation_space.high, (n, 1)), dtype=np.float32)
@@ -141,7 +176,10 @@ class VectorEnv(_VectorBase):
 
     def reset(self, *, seed=None, options=None):
         """Reset every env; returns (observations (num_envs, 21), infos)."""
-        return self._core.reset(seed), {}
+        obs = self._core.reset(seed)
+        if isinstance(seed, (int, np.integer)):
+            self._np_random = np.random.default_rng(int(seed))
+        return obs, {}
 
     def step(self, actions):
         """Returns (observations, rewards, terminations, truncations, infos) as arrays of num_envs."""
@@ -156,4 +194,4 @@ class VectorEnv(_VectorBase):
 
 
 if gymnasium is not None:  # pragma: no cover
-    gymnasium.register(id="gnplab/Scenario-v0", entry_point="gnplab.env:Env")
+    gymnasium.register(id="gnplab/Scenario-v0", entry_point="gnplab.env:Env", vector_entry_point="gnplab.env:VectorEnv")

@@ -15,6 +15,10 @@ __all__ = ["run", "resume", "RunResult", "Episode", "read_trace", "load_individu
 
 Controller = _gnplab.Controller
 Individual = _gnplab.Individual
+_controller_from_scenario = _gnplab.Controller.from_scenario
+# A path or a dict too, as everywhere else.
+Controller.from_scenario = staticmethod(lambda scenario: _controller_from_scenario(load_scenario(scenario)))
+Controller.from_scenario.__doc__ = _controller_from_scenario.__doc__
 
 #: The columns of a trace (trace.csv): the state after each step and the wheel command of the step.
 TRACE_COLUMNS = ("step", "robot_x", "robot_y", "heading_deg", "speed", "left_wheel", "right_wheel", "ball_x", "ball_y")
@@ -71,7 +75,8 @@ class RunResult:
     run). ``controller``: the controller as the run ended (trained) or the chosen individual's.
     ``episodes``: the run's episodes (for an evolution, the chosen individual's). ``metrics``:
     {"training": ..., "test": ...} means. ``folder``: the output folder (None for a run without
-    ``out``). ``outcome``: "complete" or "interrupted".
+    ``out``). ``outcome``: "complete" (a run stopped from Python raises instead of
+    returning).
     """
 
     def __init__(self, d, folder, summary):
@@ -111,8 +116,11 @@ def run(scenario, out=None, *, seed=None, backend=None, threads=None, steps=None
     ``on_generation(stats)`` is called after every generation with its figures (generation,
     generations, best, mean, worst, top, elapsed_s, ...); an exception raised there (a
     KeyboardInterrupt too) stops the run cleanly, as a signal stops ``gnplab run``: the folder gets
-    a checkpoint and what was done, ``resume(out)`` goes on, and the exception propagates.
+    a checkpoint and what was done, ``resume(out)`` goes on, and the exception propagates (without
+    ``out`` there is nothing to resume: the temporary folder goes with the exception).
     """
+    if on_generation is not None and not callable(on_generation):
+        raise TypeError(f"on_generation must be callable, not {type(on_generation).__name__}")
     loaded = load_scenario(scenario, seed=seed, backend=backend, steps=steps, threads=threads)
     if out is not None:
         return _result(_gnplab._run(loaded, os.fspath(out), on_generation), pathlib.Path(out).resolve())
@@ -123,4 +131,8 @@ def run(scenario, out=None, *, seed=None, backend=None, threads=None, steps=None
 def resume(out, *, threads=None, on_generation=None):
     """Go on with the interrupted run whose folder is ``out`` (``gnplab run --resume``); it ends
     exactly as the uninterrupted run would have."""
+    if on_generation is not None and not callable(on_generation):
+        raise TypeError(f"on_generation must be callable, not {type(on_generation).__name__}")
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or not 0 <= threads <= 256):
+        raise ValueError(f"threads must be an integer from 0 to 256, not {threads!r}")
     return _result(_gnplab._resume(os.fspath(out), threads, on_generation), pathlib.Path(out).resolve())

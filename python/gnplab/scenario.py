@@ -3,11 +3,22 @@ import json
 import os
 from collections.abc import Mapping
 
+import numpy as np
+
 from . import _gnplab
 
 __all__ = ["Scenario", "load_scenario"]
 
 Scenario = _gnplab.Scenario
+
+
+def _integer(name, value, low, high):
+    """An option as gnplab run takes it: None, or an integer in [low, high] (a ValueError otherwise)."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not low <= value <= high:
+        raise ValueError(f"{name} must be an integer from {low} to {high}, not {value!r}")
+    return int(value)
 
 
 def load_scenario(scenario, *, seed=None, backend=None, steps=None, threads=None):
@@ -16,6 +27,11 @@ def load_scenario(scenario, *, seed=None, backend=None, steps=None, threads=None
     :class:`Scenario` (returned as is without overrides). ``seed``, ``backend``, ``steps`` and
     ``threads`` override the file as ``gnplab run``'s options do. A bad scenario raises
     :class:`gnplab.ScenarioError` with its file, line, column and key."""
+    seed = _integer("seed", seed, 0, 2**63 - 1)
+    steps = _integer("steps", steps, 1, 100_000_000)
+    threads = _integer("threads", threads, 0, 256)
+    if backend is not None and backend not in ("kinematic", "box2d"):
+        raise ValueError(f"backend must be 'kinematic' or 'box2d', not {backend!r}")
     if isinstance(scenario, Scenario):
         if seed is None and backend is None and steps is None and threads is None:
             return scenario

@@ -32,9 +32,9 @@ class Space:
         return self._np_random
 
     def seed(self, seed=None):
-        """Seed the space's generator (None: from the operating system); returns [seed]."""
+        """Seed the space's generator (None: from the operating system); returns the seed."""
         self._np_random = np.random.default_rng(seed)
-        return [seed]
+        return seed
 
     def __contains__(self, x):
         return self.contains(x)

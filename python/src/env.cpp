@@ -1,5 +1,6 @@
 /// gnplab._gnplab: the step-at-a-time envs (tools/experiment/step_env.hpp) and their pictures.
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 
@@ -68,14 +69,21 @@ std::uint64_t seedOf(const py::handle& seed) {
   return index.cast<std::uint64_t>();
 }
 
+/// "(3,)", "(2, 2)": an array's shape as numpy writes it.
+std::string shapeText(const py::array& a) {
+  std::string shape = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
+  return shape + (a.ndim() == 1 ? ",)" : ")");
+}
+
 /// One env's action from Python: the wheel pair (any sequence or array of two numbers) or a
 /// steering index (an int, a numpy integer or a one-element integer array).
 StepOutcome stepFromPython(StepEnv& env, const py::handle& action) {
   if (env.actionKind() == ActionKind::Steering) {
     if (py::isinstance<py::array>(action)) {
       const auto a = py::reinterpret_borrow<py::array>(action);
-      if (a.size() != 1 || (a.dtype().kind() != 'i' && a.dtype().kind() != 'u')) {
-        throw std::invalid_argument("a steering action is one integer index, not an array of " + std::to_string(a.size()) + " " +
+      if (a.ndim() > 1 || a.size() != 1 || (a.dtype().kind() != 'i' && a.dtype().kind() != 'u')) {
+        throw std::invalid_argument("a steering action is one integer index, not an array of shape " + shapeText(a) + " of " +
                                     std::string(py::str(a.dtype())));
       }
       return env.stepAction(a.attr("item")().cast<long>());
@@ -98,11 +106,7 @@ StepOutcome stepFromPython(StepEnv& env, const py::handle& action) {
     PyErr_Clear();
     throw std::invalid_argument("a wheel action is two numbers (left, right), cm/step");
   }
-  if (a.ndim() != 1 || a.shape(0) != 2) {
-    std::string shape = "(";
-    for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
-    throw std::invalid_argument("a wheel action has shape (2,) (left, right), not " + shape + (a.ndim() == 1 ? ",)" : ")"));
-  }
+  if (a.ndim() != 1 || a.shape(0) != 2) throw std::invalid_argument("a wheel action has shape (2,) (left, right), not " + shapeText(a));
   return env.stepWith(std::span<const double>(a.data(), 2));
 }
 
@@ -113,8 +117,7 @@ py::array_t<std::uint8_t> renderEpisode(const Scenario& scenario, const StepEnv&
   TraceImageConfig options = scenario.render.trace;
   options.caption = scenario.name + " | " + std::string(backendName(scenario.world.backend)) + " | " + env.startName() + " | step " +
                     std::to_string(env.episodeSteps()) + " of " + std::to_string(env.maxEpisodeSteps());
-  Trace trace = env.trace();
-  const TraceLayer layer{&trace, ""};
+  const TraceLayer layer{&env.trace(), ""};
   const Image image = renderTraceImage(*static_cast<OffscreenContext*>(context.get()), env.field(), std::span<const TraceLayer>(&layer, 1), options);
   py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(image.height), static_cast<py::ssize_t>(image.width), py::ssize_t{3}});
   std::uint8_t* p = out.mutable_data();
@@ -137,9 +140,17 @@ struct PyStepEnv {
   std::shared_ptr<void> context;
 };
 
+/// A batch and the lock that keeps a second thread out while one steps it without the GIL.
 struct PyStepEnvBatch {
   ScenarioHandle scenario;
   StepEnvBatch batch;
+  std::mutex busy{};
+
+  std::unique_lock<std::mutex> take() {
+    std::unique_lock<std::mutex> lock(busy, std::try_to_lock);
+    if (!lock) throw std::runtime_error("this VectorEnv is being stepped by another thread: give each thread its own");
+    return lock;
+  }
 };
 
 }  // namespace
@@ -206,6 +217,7 @@ void bindEnvs(py::module_& m) {
              py::array_t<float> obs({static_cast<py::ssize_t>(b.batch.size()), static_cast<py::ssize_t>(kObservationSize)});
              const std::span<float> out(obs.mutable_data(), static_cast<std::size_t>(obs.size()));
              {
+               const auto lock = b.take();
                py::gil_scoped_release release;
                b.batch.reset(seeds, out);
              }
@@ -215,22 +227,25 @@ void bindEnvs(py::module_& m) {
            [](PyStepEnvBatch& b, const py::handle& actions) {
              const auto n = static_cast<py::ssize_t>(b.batch.size());
              const auto width = static_cast<py::ssize_t>(b.batch.actionWidth());
-             const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(actions);
+             const py::array given = py::module_::import("numpy").attr("asarray")(actions);
+             if (width == 1 && given.dtype().kind() != 'i' && given.dtype().kind() != 'u') {
+               throw std::invalid_argument("steering actions are integer indices, not " + std::string(py::str(given.dtype())));
+             }
+             const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(given);
              if (!a) {
                PyErr_Clear();
                throw std::invalid_argument("actions must be an array of numbers");
              }
              const bool shaped = width == 2 ? a.ndim() == 2 && a.shape(0) == n && a.shape(1) == 2 : a.ndim() == 1 && a.shape(0) == n;
              if (!shaped) {
-               std::string shape = "(";
-               for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
                throw std::invalid_argument("actions have shape " + std::string(width == 2 ? "(" + std::to_string(n) + ", 2)" : "(" + std::to_string(n) + ",)") +
-                                           ", not " + shape + (a.ndim() == 1 ? ",)" : ")"));
+                                           ", not " + shapeText(a));
              }
              py::array_t<float> obs({n, static_cast<py::ssize_t>(kObservationSize)});
              py::array_t<double> rewards(n);
              py::array_t<bool> terminated(n), truncated(n);
              {
+               const auto lock = b.take();
                py::gil_scoped_release release;
                b.batch.step(std::span<const double>(a.data(), static_cast<std::size_t>(a.size())),
                             std::span<float>(obs.mutable_data(), static_cast<std::size_t>(obs.size())),
@@ -240,7 +255,12 @@ void bindEnvs(py::module_& m) {
              return py::make_tuple(obs, rewards, terminated, truncated);
            })
       .def_property_readonly("size", [](const PyStepEnvBatch& b) { return b.batch.size(); })
-      .def_property_readonly("action_width", [](const PyStepEnvBatch& b) { return b.batch.actionWidth(); });
+      .def_property_readonly("action_width", [](const PyStepEnvBatch& b) { return b.batch.actionWidth(); })
+      .def_property_readonly("action_kind", [](PyStepEnvBatch& b) { return std::string(enumName(kActionKindNames, b.batch.env(0).actionKind())); })
+      .def_property_readonly("actions_deg", [](PyStepEnvBatch& b) { return b.batch.env(0).actionsDeg(); })
+      .def_property_readonly("max_wheel_speed", [](PyStepEnvBatch& b) { return b.batch.env(0).field().maxWheelSpeed; })
+      .def_property_readonly("observation_low", [](PyStepEnvBatch& b) { return arrayOf<float>(floatBounds(observationLow(b.batch.env(0).field()), false)); })
+      .def_property_readonly("observation_high", [](PyStepEnvBatch& b) { return arrayOf<float>(floatBounds(observationHigh(b.batch.env(0).field()), true)); });
 }
 
 }  // namespace gnplab::python

@@ -101,8 +101,6 @@ PYBIND11_MODULE(_gnplab, m) {
       python::raisePython("OutputRefused", e.what());
     } catch (const RunStopped& e) {
       python::raisePython("RunStopped", e.what());
-    } catch (const std::out_of_range& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
   python::bindScenario(m);

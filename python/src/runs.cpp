@@ -99,7 +99,7 @@ class PythonObserver final : public RunObserver {
 
   void warning(const std::string& text) override {
     py::gil_scoped_acquire gil;
-    if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) keepError();
+    if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 2) != 0) keepError();  // 2: at the caller of gnplab.run
   }
   void started(const Scenario& scenario, const std::filesystem::path&, const std::filesystem::path&, const Checkpoint*) override {
     if (scenario.evolution) m_generations = scenario.evolution->generation.generations;
@@ -151,16 +151,12 @@ py::dict folderRunDict(const FolderRun& r) {
   for (const auto& f : r.outputs.written) written.append(f.string());
   d["written"] = written;
   d["picture_error"] = r.outputs.pictureError;
-  d["pictures_built"] = !r.outputs.picturesNotBuilt;
   d["scenario"] = std::const_pointer_cast<Scenario>(scenario);
-  d["stopped_while"] = r.stoppedWhile;
-  d["resumable"] = r.resumable;
   const RunResult* run = r.run ? &*r.run : r.evolution ? &r.evolution->chosenRun : nullptr;
   if (run) {
     d["episodes"] = episodesList(*run);
     d["training_metrics"] = metricsDict(run->meanTotal(false));
     d["test_metrics"] = metricsDict(run->meanTotal(true));
-    d["run_wall_time_s"] = run->wallTimeS;
     d["interrupted"] = run->interrupted;
   }
   if (r.run) {
@@ -185,9 +181,7 @@ py::dict folderRunDict(const FolderRun& r) {
     d["tested"] = tested;
     d["evolution_wall_time_s"] = e->evolutionWallTimeS;
     d["world_steps"] = e->worldSteps;
-    d["threads"] = e->threads;
     d["interrupted"] = e->interrupted;
-    d["faults"] = e->faults.size();
     if (!e->tested.empty()) {
       const PyIndividual chosen{scenario, e->tested.front().individual, e->tested.front().fitness};
       d["individual"] = chosen;
@@ -222,6 +216,9 @@ void bindRuns(py::module_& m) {
              if (!o || o.ndim() != 1 || o.shape(0) != static_cast<py::ssize_t>(kObservationSize)) {
                PyErr_Clear();
                throw std::invalid_argument("an observation is an Env's: " + std::to_string(kObservationSize) + " numbers");
+             }
+             for (py::ssize_t i = 0; i < o.shape(0); ++i) {
+               if (!std::isfinite(o.data()[i])) throw std::invalid_argument("the observation's " + std::string(kObservationNames[static_cast<std::size_t>(i)]) + " is not a finite number");
              }
              const WheelCommand w = c.controller->act(unflattenObservation(std::span<const double, kObservationSize>(o.data(), kObservationSize)));
              py::array_t<double> out(2);

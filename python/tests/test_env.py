@@ -120,6 +120,8 @@ def test_bad_actions_raise_value_errors_and_change_nothing():
                       (np.array([1, 2]), "one integer index"), ("2", "integer index")]:
         with pytest.raises(ValueError, match=text):
             steer.step(bad)
+    with pytest.raises(ValueError, match=r"shape \(1, 1\)"):
+        steer.step(np.array([[1]]))
     steer.step(np.int64(3))
     steer.step(np.array(3))
 
@@ -140,6 +142,19 @@ def test_bad_arguments_and_scenarios_raise_python_exceptions():
         with pytest.raises(ValueError, match="seed"):
             env.reset(seed=seed)
     env.reset(seed=np.uint32(7))
+    for bad in [dict(seed=-1), dict(seed=2**64), dict(steps=0), dict(steps=5.0), dict(threads=-1), dict(backend="mujoco")]:
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            gnplab.load_scenario(S / "chase_baseline.yaml", **bad)
+    for bad in (0, 5.0, 2**63):
+        with pytest.raises(ValueError, match="max_episode_steps"):
+            gnplab.Env(S / "chase_baseline.yaml", max_episode_steps=bad)
+
+    controller = gnplab.Controller.from_scenario(S / "chase_baseline.yaml")  # a path, as everywhere
+    obs = env.reset(seed=1)[0]
+    assert np.all(np.isfinite(controller.act(obs)))
+    obs[3] = np.nan
+    with pytest.raises(ValueError, match="wall_distance_cm is not a finite number"):
+        controller.act(obs)
 
     with pytest.raises(gnplab.ScenarioError) as e:
         gnplab.Env({"version": 2, "world": {"backend": "kinematic"}, "controller": {"type": "chase", "gian": 1}})

@@ -36,7 +36,8 @@ def test_an_evolution_from_python_writes_what_the_cli_writes(tmp_path, short_evo
     seen = []
     result = gnplab.run(short_evolution, tmp_path / "py", on_generation=seen.append)
     expected = comparable(tmp_path / "cli")
-    assert comparable(tmp_path / "py") == expected and "fitness.png" in expected and "individual.yaml" in expected
+    assert comparable(tmp_path / "py") == expected and "individual.yaml" in expected
+    assert ("fitness.png" in expected) == gnplab.WITH_RENDER
     assert result.outcome == "complete" and result.folder == (tmp_path / "py").resolve()
 
     # Progress: one call per generation with its figures; the results are the files' numbers.
@@ -131,5 +132,8 @@ def test_errors_of_runs_are_python_exceptions(tmp_path, short_evolution):
         gnplab.read_trace(bad)
     with pytest.raises(FileNotFoundError):
         gnplab.read_trace(tmp_path / "none.csv")
+    with pytest.raises(TypeError, match="callable"):
+        gnplab.run(short_evolution, tmp_path / "x", on_generation=42)
+    assert not (tmp_path / "x").exists()
     with pytest.raises(ValueError, match="no GNP controller"):
         gnplab.load_individual(tmp_path / "x.yaml", S / "chase_baseline.yaml")

@@ -61,9 +61,36 @@ def test_bad_actions_name_the_env_and_step_none():
     np.testing.assert_array_equal(vec.step(good)[0], ref.step(good)[0])  # the refused steps moved nothing
     steer = gnplab.VectorEnv(S / "sec3_3_fuzzy_rl.yaml", 2)
     steer.reset(seed=0)
-    with pytest.raises(ValueError, match="env 1: the action 7 is not an index 0 to 6"):
+    with pytest.raises(ValueError, match="env 1: the action 7 is outside the action space: 0 to 6"):
         steer.step([0, 7])
+    with pytest.raises(ValueError, match="integer indices"):
+        steer.step(np.array([0.0, 6.0]))
     steer.step(np.array([0, 6]))
+
+
+def test_one_thread_at_a_time_steps_a_vector_env():
+    import threading
+
+    vec = gnplab.VectorEnv(S / "ch5_gnp_fuzzy_rl.yaml", 64, backend="box2d")
+    vec.reset(seed=0)
+    actions = np.ones((64, 2))
+    errors = []
+
+    def work():
+        try:
+            for _ in range(100):
+                vec.step(actions)
+        except RuntimeError as e:
+            errors.append(str(e))
+
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    # Whether the two ever met depends on the scheduler; if they did, one was refused, never both let in.
+    assert all("another thread" in e for e in errors)
+    assert vec.observation_space.contains(vec.step(actions)[0])
 
 
 def test_reset_takes_one_seed_a_list_or_none():

@@ -174,7 +174,12 @@ StepOutcome StepEnv::step(const WheelCommand& command) {
   checkWheel(command.right, limit, "right");
   const Observation before = m_observation;
   m_world->step(command);
-  checkPhysics(m_world->state(), m_world->field());
+  try {
+    checkPhysics(m_world->state(), m_world->field());
+  } catch (const PhysicsFault&) {
+    m_ended = true;  // the world is broken: only a reset goes on
+    throw;
+  }
   m_observation = observe(m_world->state(), m_world->field());
   StepOutcome out;
   out.reward = m_reward(before, m_observation);
@@ -195,21 +200,32 @@ StepOutcome StepEnv::step(const WheelCommand& command) {
 
 StepOutcome StepEnv::stepAction(long action) {
   if (action < 0 || action >= static_cast<long>(m_actionsDeg.size())) {
-    throw std::out_of_range("the action " + std::to_string(action) + " is outside the action space: 0 to " +
-                            std::to_string(m_actionsDeg.size() - 1));
+    throw std::invalid_argument("the action " + std::to_string(action) + " is outside the action space: 0 to " +
+                                std::to_string(m_actionsDeg.size() - 1));
   }
   const double half = 0.5 * degToRad(m_actionsDeg[static_cast<std::size_t>(action)]) * m_world->field().wheelSeparationCm;
   // A sharp turn at speed asks for more than a wheel can do: the world's motor budget keeps the turn.
   return step(saturateWheels({m_steeringSpeed - half, m_steeringSpeed + half}, m_world->field().maxWheelSpeed));
 }
 
-StepOutcome StepEnv::stepWith(std::span<const double> action) {
+void StepEnv::checkAction(std::span<const double> action) const {
   if (m_action == ActionKind::Wheels) {
     if (action.size() != 2) throw std::invalid_argument("an action is the wheel pair (left, right): 2 values, not " + std::to_string(action.size()));
-    return step({action[0], action[1]});
+    const double limit = m_world->field().maxWheelSpeed;
+    checkWheel(action[0], limit, "left");
+    checkWheel(action[1], limit, "right");
+    return;
   }
   if (action.size() != 1) throw std::invalid_argument("an action is one index into the heading changes, not " + std::to_string(action.size()) + " values");
-  if (!(std::isfinite(action[0]) && action[0] == std::floor(action[0]))) throw std::invalid_argument("an action index must be a whole number");
+  const double a = action[0];
+  if (!(std::isfinite(a) && a == std::floor(a) && a >= 0 && a < static_cast<double>(m_actionsDeg.size()))) {
+    throw std::invalid_argument("the action " + numberText(a) + " is outside the action space: 0 to " + std::to_string(m_actionsDeg.size() - 1));
+  }
+}
+
+StepOutcome StepEnv::stepWith(std::span<const double> action) {
+  checkAction(action);
+  if (m_action == ActionKind::Wheels) return step({action[0], action[1]});
   return stepAction(static_cast<long>(action[0]));
 }
 
@@ -239,19 +255,10 @@ void StepEnvBatch::reset(std::span<const std::optional<std::uint64_t>> seeds, st
 void StepEnvBatch::step(std::span<const double> actions, std::span<float> observations, std::span<double> rewards,
                         std::span<bool> terminated, std::span<bool> truncated) {
   const std::size_t width = actionWidth();
-  const double limit = m_envs.front().field().maxWheelSpeed;
   for (std::size_t i = 0; i < m_envs.size(); ++i) {
     if (m_ended[i]) continue;  // its action is ignored
-    const double* a = actions.data() + i * width;
     try {
-      if (width == 2) {
-        checkWheel(a[0], limit, "left");
-        checkWheel(a[1], limit, "right");
-      } else if (!(std::isfinite(a[0]) && a[0] == std::floor(a[0]) && a[0] >= 0 &&
-                   a[0] < static_cast<double>(m_envs[i].actionsDeg().size()))) {
-        throw std::invalid_argument("the action " + numberText(a[0]) + " is not an index 0 to " +
-                                    std::to_string(m_envs[i].actionsDeg().size() - 1));
-      }
+      m_envs[i].checkAction(actions.subspan(i * width, width));
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("env " + std::to_string(i) + ": " + e.what());
     }

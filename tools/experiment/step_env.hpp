@@ -63,8 +63,8 @@ struct StepOutcome {
 
 class StepEnv {
  public:
-  /// Throws ConfigError for an environment the task does not have or a steering action without a
-  /// Fuzzy-RL controller to take the heading changes from.
+  /// Throws std::invalid_argument for an environment the task does not have or a steering action
+  /// without a Fuzzy-RL controller to take the heading changes from.
   StepEnv(const Scenario& scenario, const StepEnvOptions& options);
 
   /// Reseed the generator (Gymnasium's reset(seed=...)); reset() without it goes on drawing.
@@ -72,13 +72,16 @@ class StepEnv {
   /// Start an episode; returns what the robot observes.
   const Observation& reset();
   /// One step with the wheel pair; throws std::invalid_argument (and leaves the state as it was)
-  /// for a non-finite speed or one beyond ±maxWheelSpeed, PhysicsFault when the world goes wrong,
-  /// std::logic_error before the first reset or after a step that ended the episode.
+  /// for a non-finite speed or one beyond ±maxWheelSpeed, PhysicsFault when the world goes wrong
+  /// (the episode has then ended), std::logic_error before the first reset or after a step that
+  /// ended the episode.
   StepOutcome step(const WheelCommand& command);
-  /// One step with heading change `action` of actionsDeg() (std::out_of_range beyond them).
+  /// One step with heading change `action` of actionsDeg() (std::invalid_argument beyond them).
   StepOutcome stepAction(long action);
   /// One step with `action` as this env takes it: the wheel pair (two values) or the index (one).
   StepOutcome stepWith(std::span<const double> action);
+  /// Throws std::invalid_argument, naming the problem, unless stepWith would take `action`.
+  void checkAction(std::span<const double> action) const;
 
   const Observation& observation() const { return m_observation; }
   const WorldState& state() const { return m_world->state(); }
@@ -127,7 +130,8 @@ class StepEnvBatch {
   /// one seed s: s + i); empty `seeds`: each goes on drawing. Writes size() observations.
   void reset(std::span<const std::optional<std::uint64_t>> seeds, std::span<float> observations);
   /// `actions`: size()·actionWidth() values, row by row. Checks every action before any env
-  /// steps (std::invalid_argument naming the env).
+  /// steps (std::invalid_argument naming the env). After a PhysicsFault in one env, the envs
+  /// before it have stepped and their outputs are lost: reset the batch.
   void step(std::span<const double> actions, std::span<float> observations, std::span<double> rewards,
             std::span<bool> terminated, std::span<bool> truncated);
   StepEnv& env(std::size_t i) { return m_envs[i]; }
