@@ -17,12 +17,15 @@ foreach(source IN LISTS GNPLAB_PY_SOURCES)
                      DEPENDS ${source})
   list(APPEND GNPLAB_PY_COPIES ${GNPLAB_PYTHON_DIR}/gnplab/${name})
 endforeach()
+# What the package was built for, for the message of an import from another interpreter.
+file(CONFIGURE OUTPUT ${GNPLAB_PYTHON_DIR}/gnplab/_build.py CONTENT
+     "\"\"\"Written by CMake: the interpreter gnplab was built for.\"\"\"\nPYTHON_EXECUTABLE = \"${Python3_EXECUTABLE}\"\n")
 add_custom_target(gnplab_python ALL DEPENDS ${GNPLAB_PY_COPIES} _gnplab)
 
 if(GNPLAB_INSTALL)
   set(GNPLAB_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where `cmake --install` puts the gnplab Python package")
   install(TARGETS _gnplab LIBRARY DESTINATION ${GNPLAB_PYTHON_INSTALL_DIR}/gnplab)
-  install(FILES ${GNPLAB_PY_SOURCES} DESTINATION ${GNPLAB_PYTHON_INSTALL_DIR}/gnplab)
+  install(FILES ${GNPLAB_PY_SOURCES} ${GNPLAB_PYTHON_DIR}/gnplab/_build.py DESTINATION ${GNPLAB_PYTHON_INSTALL_DIR}/gnplab)
 endif()
 
 # pytest, one ctest entry per test file (ctest -j runs them side by side), label `python`.

@@ -120,7 +120,7 @@ def main_job(gnplab_exe):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     parser.add_argument("--build", default=str(ROOT / "build"))
     parser.add_argument("--main-job", action="store_true", help="also gnplab.run of the main job against the CLI (about 3 minutes)")
     args = parser.parse_args()

@@ -36,7 +36,7 @@ class ProgressBar:
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     parser.add_argument("--scenario", default="scenarios/default.yaml")
     parser.add_argument("--out", default="out/python_main_job")
     parser.add_argument("--seed", type=int)
@@ -51,6 +51,9 @@ def main():
     except KeyboardInterrupt:
         sys.stderr.write(f"\nstopped: {args.out} holds what was done; go on with --resume --out {args.out}\n")
         return 130
+    except gnplab.GnplabError as e:  # a bad scenario, nothing to resume, a folder gnplab may not replace
+        sys.stderr.write(f"{e}\n")
+        return 2
 
     g = result.generations
     fig, ax = plt.subplots(figsize=(8, 4.5))

@@ -36,7 +36,7 @@ def mean_abs_angle(env, policy, episodes, seed):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     parser.add_argument("--scenario", default="scenarios/sec3_3_fuzzy_rl.yaml")
     parser.add_argument("--episodes", type=int, default=200)
     parser.add_argument("--steps", type=int, default=400, help="steps per episode")

@@ -9,7 +9,17 @@
 
 The reference is docs/python.md.
 """
-from . import _gnplab
+try:
+    import numpy  # noqa: F401
+    from . import _gnplab
+except ImportError as e:  # another interpreter than the one gnplab was built for (a pyenv or conda python3)
+    import sys
+
+    from ._build import PYTHON_EXECUTABLE
+
+    raise ImportError(f"{e}: gnplab was built for {PYTHON_EXECUTABLE} and this is {sys.executable}; run it with "
+                      f"{PYTHON_EXECUTABLE}, or rebuild with cmake -DPython3_EXECUTABLE={sys.executable} "
+                      "(that interpreter needs numpy)") from e
 from .env import OBSERVATION_NAMES, Env, VectorEnv
 from .errors import GnplabError, OutputRefused, PhysicsFault, RunStopped, ScenarioError
 from .runs import TRACE_COLUMNS, Controller, Episode, Individual, RunResult, load_individual, read_trace, resume, run

@@ -18,7 +18,6 @@ __all__ = ["Env", "VectorEnv", "OBSERVATION_NAMES"]
 OBSERVATION_NAMES = tuple(_gnplab.observation_names)
 
 
-
 class _StandInEnv:
     """What gymnasium.Env gives an env, where Gymnasium cannot be imported: ``unwrapped``,
     ``np_random`` (a numpy Generator, seeded by reset(seed=...)), ``with env:``."""
@@ -49,8 +48,8 @@ class _StandInEnv:
 
 _EnvBase = gymnasium.Env if gymnasium is not None else _StandInEnv
 _VectorBase = gymnasium.vector.VectorEnv if gymnasium is not None else _StandInEnv
-# Gymnasium's vector wrappers read the autoreset mode as its enum.
-_NEXT_STEP = gymnasium.vector.AutoresetMode.NEXT_STEP if gymnasium is not None else "NextStep"
+# Gymnasium's vector wrappers read the autoreset mode as its enum (Gymnasium 1.x).
+_NEXT_STEP = getattr(getattr(getattr(gymnasium, "vector", None), "AutoresetMode", None), "NEXT_STEP", "NextStep")
 
 
 def _steps_or_none(value):

@@ -91,7 +91,9 @@ TEST_F(Cli, BadOptionsAreUsageErrors) {
   const std::string s = kScenarios + "chase_baseline.yaml";
   EXPECT_EQ(runGnplab("run " + s).status, 2);  // no --out
   EXPECT_EQ(runGnplab("run " + s + " --out x --backend ode").status, 2);
-  EXPECT_EQ(runGnplab("run " + s + " --out x --seed -3").status, 2);
+  const Result seed = runGnplab("run " + s + " --out x --seed -3");
+  EXPECT_EQ(seed.status, 2);
+  EXPECT_NE(seed.output.find("--seed: Value -3 not in range 0 to 9223372036854775807"), std::string::npos) << seed.output;
   EXPECT_EQ(runGnplab("run " + s + " --out x --wat").status, 2);
   EXPECT_NE(runGnplab("run " + s + " --out x --backend ode").output.find("--backend: ode not in {kinematic,box2d}"),
             std::string::npos);

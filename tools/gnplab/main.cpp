@@ -45,7 +45,8 @@ void checkOutputPath(const std::filesystem::path& out, const std::vector<std::st
 void addScenarioOverrides(CLI::App& cmd, ScenarioOverrides& overrides, unsigned which, const std::string& backendHelp) {
   if (which & kSeedOption) {
     cmd.add_option_function<std::uint64_t>("--seed", [&overrides](std::uint64_t seed) { overrides.seed = seed; }, "override run.seed")
-        ->type_name("UINT");
+        ->type_name("UINT")
+        ->check(CLI::Range(std::uint64_t{0}, kMaxSeed));  // before the conversion: "-1" would wrap
   }
   if (which & kBackendOption) {
     cmd.add_option_function<std::string>("--backend", [&overrides](const std::string& b) { overrides.backend = parseBackend(b); }, backendHelp)
