@@ -3,7 +3,7 @@
 import numpy as np
 
 from . import _gnplab
-from .scenario import load_scenario
+from .scenario import _MAX_STEPS, _integer, load_scenario
 from .spaces import Box, Discrete, MultiDiscrete
 
 try:  # pragma: no cover - depends on the machine
@@ -52,14 +52,6 @@ _VectorBase = gymnasium.vector.VectorEnv if gymnasium is not None else _StandInE
 _NEXT_STEP = getattr(getattr(getattr(gymnasium, "vector", None), "AutoresetMode", None), "NEXT_STEP", "NextStep")
 
 
-def _steps_or_none(value):
-    if value is None:
-        return None
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 1 <= value <= 100_000_000:
-        raise ValueError(f"max_episode_steps must be an integer from 1 to 100000000, not {value!r}")
-    return int(value)
-
-
 def _observation_space(core):
     return Box(core.observation_low, core.observation_high, shape=(len(OBSERVATION_NAMES),), dtype=np.float32)
 
@@ -92,8 +84,8 @@ class Env(_EnvBase):
             raise ValueError(f"render_mode must be None or 'rgb_array', not {render_mode!r}")
         self.scenario = load_scenario(scenario, backend=backend)
         self.render_mode = render_mode
-        self._core = _gnplab.StepEnv(self.scenario, environment or "", action, reward, _steps_or_none(max_episode_steps),
-                                     render_mode == "rgb_array")
+        steps = _integer("max_episode_steps", max_episode_steps, 1, _MAX_STEPS)
+        self._core = _gnplab.StepEnv(self.scenario, environment or "", action, reward, steps, render_mode == "rgb_array")
         self.observation_space = _observation_space(self._core)
         self.action_space = _action_space(self._core)
 
@@ -158,8 +150,8 @@ class VectorEnv(_VectorBase):
             raise ValueError("num_envs must be at least 1")
         self.scenario = load_scenario(scenario, backend=backend)
         self.num_envs = int(num_envs)
-        self._core = _gnplab.StepEnvBatch(self.scenario, self.num_envs, environment or "", action, reward,
-                                          _steps_or_none(max_episode_steps))
+        steps = _integer("max_episode_steps", max_episode_steps, 1, _MAX_STEPS)
+        self._core = _gnplab.StepEnvBatch(self.scenario, self.num_envs, environment or "", action, reward, steps)
         self.single_observation_space = _observation_space(self._core)
         self.single_action_space = _action_space(self._core)
         n = self.num_envs

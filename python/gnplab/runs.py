@@ -8,7 +8,7 @@ import tempfile
 import numpy as np
 
 from . import _gnplab
-from .scenario import load_scenario
+from .scenario import _integer, load_scenario
 
 __all__ = ["run", "resume", "RunResult", "Episode", "read_trace", "load_individual", "Controller", "Individual",
            "TRACE_COLUMNS"]
@@ -102,6 +102,11 @@ class RunResult:
         return f"<gnplab.RunResult {self.scenario.name}: {self.outcome}, {what}>"
 
 
+def _check_callback(on_generation):
+    if on_generation is not None and not callable(on_generation):
+        raise TypeError(f"on_generation must be callable, not {type(on_generation).__name__}")
+
+
 def _result(d, folder):
     summary_path = pathlib.Path(d["folder"]) / "summary.json"
     summary = json.loads(summary_path.read_text(encoding="utf-8")) if summary_path.exists() else None
@@ -119,8 +124,7 @@ def run(scenario, out=None, *, seed=None, backend=None, threads=None, steps=None
     a checkpoint and what was done, ``resume(out)`` goes on, and the exception propagates (without
     ``out`` there is nothing to resume: the temporary folder goes with the exception).
     """
-    if on_generation is not None and not callable(on_generation):
-        raise TypeError(f"on_generation must be callable, not {type(on_generation).__name__}")
+    _check_callback(on_generation)
     loaded = load_scenario(scenario, seed=seed, backend=backend, steps=steps, threads=threads)
     if out is not None:
         return _result(_gnplab._run(loaded, os.fspath(out), on_generation), pathlib.Path(out).resolve())
@@ -131,8 +135,6 @@ def run(scenario, out=None, *, seed=None, backend=None, threads=None, steps=None
 def resume(out, *, threads=None, on_generation=None):
     """Go on with the interrupted run whose folder is ``out`` (``gnplab run --resume``); it ends
     exactly as the uninterrupted run would have."""
-    if on_generation is not None and not callable(on_generation):
-        raise TypeError(f"on_generation must be callable, not {type(on_generation).__name__}")
-    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or not 0 <= threads <= 256):
-        raise ValueError(f"threads must be an integer from 0 to 256, not {threads!r}")
-    return _result(_gnplab._resume(os.fspath(out), threads, on_generation), pathlib.Path(out).resolve())
+    _check_callback(on_generation)
+    return _result(_gnplab._resume(os.fspath(out), _integer("threads", threads, 0, 256), on_generation), pathlib.Path(out).resolve())
+

@@ -12,6 +12,9 @@ __all__ = ["Scenario", "load_scenario"]
 Scenario = _gnplab.Scenario
 
 
+_MAX_STEPS = 100_000_000  # an episode's most steps, as gnplab run's --steps
+
+
 def _integer(name, value, low, high):
     """An option as gnplab run takes it: None, or an integer in [low, high] (a ValueError otherwise)."""
     if value is None:
@@ -28,7 +31,7 @@ def load_scenario(scenario, *, seed=None, backend=None, steps=None, threads=None
     ``threads`` override the file as ``gnplab run``'s options do. A bad scenario raises
     :class:`gnplab.ScenarioError` with its file, line, column and key."""
     seed = _integer("seed", seed, 0, 2**63 - 1)
-    steps = _integer("steps", steps, 1, 100_000_000)
+    steps = _integer("steps", steps, 1, _MAX_STEPS)
     threads = _integer("threads", threads, 0, 256)
     if backend is not None and backend not in ("kinematic", "box2d"):
         raise ValueError(f"backend must be 'kinematic' or 'box2d', not {backend!r}")
