@@ -121,16 +121,14 @@ StepEnv::StepEnv(const Scenario& scenario, const StepEnvOptions& options)
       m_recordTrace(options.recordTrace),
       m_rng(deriveSeed(scenario.seed, {0x73746570ULL})) {
   if (!options.environment.empty()) {
+    std::string names;  // for the error
     for (const auto* list : {&scenario.task.environments, &scenario.task.testEnvironments}) {
       for (const Environment& e : *list) {
         if (e.name == options.environment && !m_fixedStart) m_fixedStart = e;
+        names += (names.empty() ? "" : ", ") + e.name;
       }
     }
     if (!m_fixedStart) {
-      std::string names;
-      for (const auto* list : {&scenario.task.environments, &scenario.task.testEnvironments}) {
-        for (const Environment& e : *list) names += (names.empty() ? "" : ", ") + e.name;
-      }
       throw std::invalid_argument("the scenario " + scenario.name + " has no environment '" + options.environment + "' (it has " + names +
                                   "; or leave it out for a random start)");
     }
@@ -166,12 +164,20 @@ const Observation& StepEnv::reset() {
   return m_observation;
 }
 
-StepOutcome StepEnv::step(const WheelCommand& command) {
+void StepEnv::requireEpisode() const {
   if (!m_started) throw std::logic_error("step() before reset(): call reset() first");
   if (m_ended) throw std::logic_error("the episode has ended (terminated or truncated): call reset() first");
+}
+
+StepOutcome StepEnv::step(const WheelCommand& command) {
+  requireEpisode();
   const double limit = m_world->field().maxWheelSpeed;
   checkWheel(command.left, limit, "left");
   checkWheel(command.right, limit, "right");
+  return advance(command);
+}
+
+StepOutcome StepEnv::advance(const WheelCommand& command) {
   const Observation before = m_observation;
   m_world->step(command);
   try {
@@ -189,7 +195,7 @@ StepOutcome StepEnv::step(const WheelCommand& command) {
   m_ended = out.terminated || out.truncated;
   if (m_recordTrace) m_trace.record(m_world->state(), command);
   // The ball's new place, as in a run's episode: the reward was the step's, the next action sees it.
-  if (!out.terminated && !out.truncated && m_placement.kind != BallPlacementKind::None) {
+  if (!m_ended && m_placement.kind != BallPlacementKind::None) {
     if (const auto ball = m_placement(m_observation, m_world->field(), m_rng)) {
       m_world->placeBall(*ball, Eigen::Vector2d::Zero());
       m_observation = observe(m_world->state(), m_world->field());
@@ -198,14 +204,23 @@ StepOutcome StepEnv::step(const WheelCommand& command) {
   return out;
 }
 
+WheelCommand StepEnv::steeringWheels(std::size_t action) const {
+  const double half = 0.5 * degToRad(m_actionsDeg[action]) * m_world->field().wheelSeparationCm;
+  // A sharp turn at speed asks for more than a wheel can do: the world's motor budget keeps the turn.
+  return saturateWheels({m_steeringSpeed - half, m_steeringSpeed + half}, m_world->field().maxWheelSpeed);
+}
+
+WheelCommand StepEnv::commandFor(std::span<const double> action) const {
+  return m_action == ActionKind::Wheels ? WheelCommand{action[0], action[1]} : steeringWheels(static_cast<std::size_t>(action[0]));
+}
+
 StepOutcome StepEnv::stepAction(long action) {
   if (action < 0 || action >= static_cast<long>(m_actionsDeg.size())) {
     throw std::invalid_argument("the action " + std::to_string(action) + " is outside the action space: 0 to " +
                                 std::to_string(m_actionsDeg.size() - 1));
   }
-  const double half = 0.5 * degToRad(m_actionsDeg[static_cast<std::size_t>(action)]) * m_world->field().wheelSeparationCm;
-  // A sharp turn at speed asks for more than a wheel can do: the world's motor budget keeps the turn.
-  return step(saturateWheels({m_steeringSpeed - half, m_steeringSpeed + half}, m_world->field().maxWheelSpeed));
+  requireEpisode();
+  return advance(steeringWheels(static_cast<std::size_t>(action)));
 }
 
 void StepEnv::checkAction(std::span<const double> action) const {
@@ -225,8 +240,8 @@ void StepEnv::checkAction(std::span<const double> action) const {
 
 StepOutcome StepEnv::stepWith(std::span<const double> action) {
   checkAction(action);
-  if (m_action == ActionKind::Wheels) return step({action[0], action[1]});
-  return stepAction(static_cast<long>(action[0]));
+  requireEpisode();
+  return advance(commandFor(action));
 }
 
 StepEnvBatch::StepEnvBatch(const Scenario& scenario, const StepEnvOptions& options, std::size_t count) : m_ended(count, 0) {
@@ -272,7 +287,9 @@ void StepEnvBatch::step(std::span<const double> actions, std::span<float> observ
       m_ended[i] = 0;
       continue;
     }
-    const StepOutcome o = m_envs[i].stepWith(actions.subspan(i * width, width));
+    StepEnv& env = m_envs[i];
+    env.requireEpisode();  // its action was checked above
+    const StepOutcome o = env.advance(env.commandFor(actions.subspan(i * width, width)));
     flattenObservation(m_envs[i].observation(), obs);
     rewards[i] = o.reward;
     terminated[i] = o.terminated;

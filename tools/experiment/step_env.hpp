@@ -99,6 +99,15 @@ class StepEnv {
   bool started() const { return m_started; }
 
  private:
+  friend class StepEnvBatch;  // checks a batch's actions before any env steps, then steps each
+  /// std::logic_error unless an episode is under way.
+  void requireEpisode() const;
+  /// The step itself, of a command already checked.
+  StepOutcome advance(const WheelCommand& command);
+  /// The wheel pair of a checked action, and of a steering action's index.
+  WheelCommand commandFor(std::span<const double> action) const;
+  WheelCommand steeringWheels(std::size_t action) const;
+
   std::unique_ptr<World> m_world;
   RewardFunction m_reward;
   TerminationRule m_termination;
