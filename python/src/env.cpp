@@ -11,6 +11,10 @@
 #include "render/trace_image.hpp"
 #endif
 
+namespace gnplab {
+class OffscreenContext;  // render/offscreen_context.hpp, in a build with pictures
+}
+
 namespace gnplab::python {
 
 namespace {
@@ -111,14 +115,14 @@ StepOutcome stepFromPython(StepEnv& env, const py::handle& action) {
 }
 
 /// A picture of the episode so far: the trace image of the run's pictures.
-py::array_t<std::uint8_t> renderEpisode(const Scenario& scenario, const StepEnv& env, std::shared_ptr<void>& context) {
+py::array_t<std::uint8_t> renderEpisode(const Scenario& scenario, const StepEnv& env, std::shared_ptr<OffscreenContext>& context) {
 #if GNPLAB_WITH_RENDER
   if (!context) context = std::make_shared<OffscreenContext>();
   TraceImageConfig options = scenario.render.trace;
   options.caption = scenario.name + " | " + std::string(backendName(scenario.world.backend)) + " | " + env.startName() + " | step " +
                     std::to_string(env.episodeSteps()) + " of " + std::to_string(env.maxEpisodeSteps());
   const TraceLayer layer{&env.trace(), ""};
-  const Image image = renderTraceImage(*static_cast<OffscreenContext*>(context.get()), env.field(), std::span<const TraceLayer>(&layer, 1), options);
+  const Image image = renderTraceImage(*context, env.field(), std::span<const TraceLayer>(&layer, 1), options);
   py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(image.height), static_cast<py::ssize_t>(image.width), py::ssize_t{3}});
   std::uint8_t* p = out.mutable_data();
   for (std::size_t i = 0, n = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height); i < n; ++i) {
@@ -137,7 +141,7 @@ py::array_t<std::uint8_t> renderEpisode(const Scenario& scenario, const StepEnv&
 struct PyStepEnv {
   ScenarioHandle scenario;
   StepEnv env;
-  std::shared_ptr<void> context;
+  std::shared_ptr<OffscreenContext> context;  ///< made at the first render()
 };
 
 /// A batch and the lock that keeps a second thread out while one steps it without the GIL.
