@@ -18,6 +18,12 @@ option(GNPLAB_WITH_RENDER "Draw pictures (OSMesa, libpng, Graphviz); OFF: runs w
 option(GNPLAB_WERROR "Treat compiler warnings as errors" OFF)
 option(GNPLAB_TSAN "Build with ThreadSanitizer (the parallel evaluator's race check)" OFF)
 option(GNPLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with AddressSanitizer and UBSan)" OFF)
+# MPI (Open MPI): `mpirun -np N gnplab ...` spreads evaluations and runs over N ranks. On by
+# default where its headers are installed (libopenmpi-dev); without it gnplab runs in one process.
+# The C API only, called from C++: not MPI's deprecated C++ bindings (MPI_CXX_SKIP_MPICXX).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI QUIET COMPONENTS CXX)
+option(GNPLAB_WITH_MPI "Run under mpirun across ranks (Open MPI)" ${MPI_CXX_FOUND})
 option(GNPLAB_WITH_PYTHON "Build the gnplab Python package (pybind11, numpy)" ${PROJECT_IS_TOP_LEVEL})
 # install() and gnplabConfig.cmake (find_package(gnplab) in another project): not for a project
 # that adds gnplab as a subdirectory, unless it asks.
@@ -69,6 +75,7 @@ endfunction()
 if(GNPLAB_BUILD_TESTS)
   enable_testing()  # before python/, which adds its pytest files as tests
 endif()
+add_subdirectory(distributed)
 add_subdirectory(sim)
 add_subdirectory(controllers)
 add_subdirectory(evolution)

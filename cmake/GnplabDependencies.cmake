@@ -66,6 +66,10 @@ if(NOT OpenMP_CXX_FOUND)
   gnplab_missing("OpenMP" libgomp1)
 endif()
 
+if(GNPLAB_WITH_MPI AND NOT MPI_CXX_FOUND)
+  gnplab_missing("MPI (or configure with -DGNPLAB_WITH_MPI=OFF)" libopenmpi-dev)
+endif()
+
 # The Python package: Debian's interpreter first (Debian's pybind11, numpy and pytest are installed
 # for it; a python3 earlier on PATH, a pyenv one, has none of them), unless one is named.
 if(GNPLAB_WITH_PYTHON)

@@ -9,7 +9,7 @@
 # tests/package/consumer is such a project; the package.consumer test builds it against an install.
 include(CMakePackageConfigHelpers)
 
-set(GNPLAB_LIBRARIES gnplab_sim gnplab_controllers gnplab_evolution gnplab_scenario gnplab_experiment gnplab_all)
+set(GNPLAB_LIBRARIES gnplab_distributed gnplab_sim gnplab_controllers gnplab_evolution gnplab_scenario gnplab_experiment gnplab_all)
 if(TARGET gnplab_render)
   list(APPEND GNPLAB_LIBRARIES gnplab_render)
 endif()
@@ -20,7 +20,7 @@ install(TARGETS gnplab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Headers keep their paths inside the repository: <gnplab/sim/world.hpp>. The CLI's own headers
 # and the library's private JSON helpers are not installed.
-set(GNPLAB_HEADER_FOLDERS sim controllers evolution tools/scenario tools/experiment)
+set(GNPLAB_HEADER_FOLDERS distributed sim controllers evolution tools/scenario tools/experiment)
 if(TARGET gnplab_render)
   list(APPEND GNPLAB_HEADER_FOLDERS render)
 endif()

@@ -7,4 +7,4 @@ add_library(gnplab_evolution
   gnp_operators.cpp
 )
 gnplab_layer(gnplab_evolution evolution)
-target_link_libraries(gnplab_evolution PUBLIC gnplab_controllers OpenMP::OpenMP_CXX)
+target_link_libraries(gnplab_evolution PUBLIC gnplab_controllers gnplab_distributed OpenMP::OpenMP_CXX)

@@ -1,5 +1,6 @@
 #include "evolution/gnp_evaluator.hpp"
 
+#include <algorithm>
 #include <exception>
 
 #include "evolution/batch.hpp"
@@ -20,7 +21,7 @@ GnpEvaluator::GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int
   // instead of 27 s (docs/results.md, Python).
   const auto n = static_cast<std::size_t>(resolveThreads(threads));
   const auto build = [&] {
-    auto w = std::make_unique<Workspace>(Workspace{worldMaker(m_problem.world), gnp::GnpController(config), 0});
+    auto w = std::make_unique<Workspace>(Workspace{worldMaker(m_problem.world), gnp::GnpController(config)});
     w->controller.recordConnectionUse(true);  // a flag per transition: free
     return w;
   };
@@ -42,7 +43,7 @@ GnpEvaluator::GnpEvaluator(Problem problem, const gnp::GnpConfig& prototype, int
 }
 
 double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation,
-                         std::uint64_t index) {
+                         std::uint64_t index, long& steps) {
   w.controller.setIndividual(individual);
   FitnessAccumulator fitness(m_problem.fitness);
   double total = 0.0;
@@ -59,10 +60,10 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
                        m_problem.task.ballPlacement.forEpisode(false), placement,
                        [&](const StepView& v) { fitness.add(v.after, w.controller.avoidanceActed(), w.controller.stepPassed()); });
     } catch (const PhysicsFault& fault) {
-      w.steps += fault.step();
+      steps += fault.step();
       throw PhysicsFault(fault.step(), "environment '" + env.name + "': " + fault.what());
     }
-    w.steps += end.steps;
+    steps += end.steps;
     total += fitness.fitness();
   }
   const gnp::Individual& learned = w.controller.individual();
@@ -73,60 +74,144 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
 double GnpEvaluator::guardedRun(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation,
                                 std::uint64_t index, std::size_t job) {
   try {
-    return run(w, individual, runSeed, generation, index);
+    return run(w, individual, runSeed, generation, index, m_jobSteps[job]);
   } catch (const PhysicsFault& fault) {
     m_jobFaults[job] = fault.what();  // each job its own slot: no lock
     return kSkippedFitness;
   }
 }
 
-void GnpEvaluator::collectFaults(std::uint64_t generation, bool hillClimbing) {
+void GnpEvaluator::collect(std::uint64_t generation, bool hillClimbing) {
   for (std::size_t i = 0; i < m_jobFaults.size(); ++i) {
+    m_steps += m_jobSteps[i];
     if (m_jobFaults[i].empty()) continue;
     m_faults.push_back({generation, i, hillClimbing, std::move(m_jobFaults[i])});
     m_jobFaults[i].clear();
   }
 }
 
+namespace {
+
+std::string jobName(std::uint64_t generation, std::size_t individual, bool hillClimbing) {
+  return "generation " + std::to_string(generation) + (hillClimbing ? ", hill-climbing candidate " : ", individual ") +
+         std::to_string(individual);
+}
+
+}  // namespace
+
+void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vector<double>& fitness,
+                            std::vector<std::vector<std::uint8_t>>* used, std::uint64_t runSeed, std::uint64_t generation,
+                            std::optional<std::uint64_t> sharedIndex, const std::vector<bool>* known) {
+  const std::size_t n = individuals.size();
+  const bool hillClimbing = used != nullptr;
+  fitness.resize(n);
+  if (used) used->resize(n);
+  m_jobFaults.resize(n);
+  m_jobSteps.assign(n, 0);
+  m_todo.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (known == nullptr || !(*known)[i]) m_todo.push_back(i);  // a kept elite keeps its fitness
+  }
+  const auto indexOf = [&](std::size_t i) { return sharedIndex ? *sharedIndex : static_cast<std::uint64_t>(i); };
+  const auto compute = [&](std::size_t i, int thread) {
+    Workspace& w = *m_workspaces[static_cast<std::size_t>(thread)];
+    fitness[i] = guardedRun(w, individuals[i], runSeed, generation, indexOf(i), i);
+    if (used) (*used)[i].assign(w.controller.connectionsUsed().begin(), w.controller.connectionsUsed().end());
+  };
+  const auto describe = [&](std::size_t job) { return jobName(generation, m_todo[job], hillClimbing); };
+  const auto computeJobs = [&](std::size_t first, std::size_t count) {
+    parallelBatch(
+        count, threads(), [&](std::size_t k, int thread) { compute(m_todo[first + k], thread); },
+        [&](std::size_t k) { return describe(first + k); });
+  };
+  if (!m_session) {
+    computeJobs(0, m_todo.size());
+  } else {
+    distributed::Farm::Batch batch;
+    batch.n = m_todo.size();
+    batch.packetJobs = m_packetJobs;
+    batch.localJobs = static_cast<std::size_t>(threads());
+    batch.encode = [&](std::size_t job, distributed::ByteWriter& w) {
+      const std::size_t i = m_todo[job];
+      w.put(runSeed);
+      w.put(generation);
+      w.put(indexOf(i));
+      w.put<std::uint64_t>(i);
+      w.put<std::uint8_t>(hillClimbing);
+      w.putVector(individuals[i].connections);
+      w.putVector(individuals[i].q);
+    };
+    batch.local = computeJobs;
+    batch.decode = [&](std::size_t job, distributed::ByteReader& r) {
+      const std::size_t i = m_todo[job];
+      fitness[i] = r.get<double>();
+      m_jobSteps[i] = r.get<long>();
+      r.getVector(individuals[i].q);  // what GNP-RL learned, as a local evaluation writes it back
+      if (used) r.getVector((*used)[i]);
+      m_jobFaults[i] = r.getString();
+    };
+    batch.describe = describe;
+    m_session->run(batch);
+  }
+  collect(generation, hillClimbing);
+}
+
 void GnpEvaluator::evaluate(std::vector<gnp::Individual>& population, std::vector<double>& fitness, std::uint64_t runSeed,
                             std::uint64_t generation, const std::vector<bool>* known) {
-  fitness.resize(population.size());
-  m_jobFaults.resize(population.size());
-  parallelBatch(
-      population.size(), threads(),
-      [&](std::size_t i, int thread) {
-        if (known != nullptr && (*known)[i]) return;
-        fitness[i] = guardedRun(*m_workspaces[static_cast<std::size_t>(thread)], population[i], runSeed, generation, i, i);
-      },
-      [&](std::size_t i) { return "generation " + std::to_string(generation) + ", individual " + std::to_string(i); });
-  collectFaults(generation, false);
+  runBatch(population, fitness, nullptr, runSeed, generation, std::nullopt, known);
 }
 
 void GnpEvaluator::evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
                                  std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
                                  std::uint64_t index) {
-  fitness.resize(candidates.size());
-  used.resize(candidates.size());
-  m_jobFaults.resize(candidates.size());
+  runBatch(candidates, fitness, &used, runSeed, generation, index, nullptr);
+}
+
+void GnpEvaluator::farmOut(distributed::Farm& farm, const std::string& service, const distributed::Bytes& setup,
+                           std::size_t packetJobs) {
+  m_session = farm.workers() > 0 ? std::make_unique<distributed::Farm::Session>(farm, service, setup) : nullptr;
+  m_packetJobs = std::max<std::size_t>(1, packetJobs);
+}
+
+void GnpEvaluator::serve(std::size_t count, distributed::ByteReader& jobs, distributed::ByteWriter& results) {
+  m_served.resize(count);
+  for (ServedJob& j : m_served) {
+    j.runSeed = jobs.get<std::uint64_t>();
+    j.generation = jobs.get<std::uint64_t>();
+    j.index = jobs.get<std::uint64_t>();
+    j.individual = jobs.get<std::uint64_t>();
+    j.hillClimbing = jobs.get<std::uint8_t>() != 0;
+    jobs.getVector(j.genome.connections);
+    jobs.getVector(j.genome.q);
+    gnp::checkIndividual(j.genome, m_workspaces.front()->controller.library());
+  }
+  m_jobFaults.assign(count, {});
+  m_jobSteps.assign(count, 0);
   parallelBatch(
-      candidates.size(), threads(),
-      [&](std::size_t i, int thread) {
+      count, threads(),
+      [&](std::size_t k, int thread) {
+        ServedJob& j = m_served[k];
         Workspace& w = *m_workspaces[static_cast<std::size_t>(thread)];
-        fitness[i] = guardedRun(w, candidates[i], runSeed, generation, index, i);
-        used[i].assign(w.controller.connectionsUsed().begin(), w.controller.connectionsUsed().end());
+        j.fitness = guardedRun(w, j.genome, j.runSeed, j.generation, j.index, k);
+        if (j.hillClimbing) j.used.assign(w.controller.connectionsUsed().begin(), w.controller.connectionsUsed().end());
       },
-      [&](std::size_t i) { return "generation " + std::to_string(generation) + ", hill-climbing candidate " + std::to_string(i); });
-  collectFaults(generation, true);
+      [&](std::size_t k) { return jobName(m_served[k].generation, m_served[k].individual, m_served[k].hillClimbing); });
+  for (std::size_t k = 0; k < count; ++k) {
+    const ServedJob& j = m_served[k];
+    results.put(j.fitness);
+    results.put(m_jobSteps[k]);
+    results.putVector(j.genome.q);
+    if (j.hillClimbing) results.putVector(j.used);
+    results.putString(m_jobFaults[k]);
+  }
 }
 
 double GnpEvaluator::evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index) {
-  return run(*m_workspaces.front(), individual, runSeed, generation, index);
+  return run(*m_workspaces.front(), individual, runSeed, generation, index, m_steps);
 }
 
 long GnpEvaluator::worldSteps() const {
-  long n = m_restoredSteps;
-  for (const auto& w : m_workspaces) n += w->steps;
-  return n;
+  return m_restoredSteps + m_steps;
 }
 
 }  // namespace gnplab::evolution

@@ -5,16 +5,19 @@
 /// of an evaluation derives from (run seed, generation, individual, environment), so 1 and N
 /// threads give identical results. An individual whose episode breaks the physics guard
 /// (sim/physics_guard.hpp) is skipped with the worst fitness and reported in faults().
+/// Farmed out (farmOut), the batches go to the ranks of an MPI job as index-addressed jobs
+/// (distributed/farm.hpp) and come back to the same slots: the results are those of one process.
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "controllers/gnp/gnp_controller.hpp"
+#include "distributed/farm.hpp"
 #include "evolution/fitness.hpp"
 #include "sim/task.hpp"
-#include "sim/world_factory.hpp"
 #include "sim/world_factory.hpp"
 
 namespace gnplab::evolution {
@@ -67,24 +70,52 @@ class GnpEvaluator {
   /// Every evaluation skipped so far, batch by batch in index order (the same for any thread count).
   const std::vector<EvaluationFault>& faults() const { return m_faults; }
 
+  /// Hand the batches of evaluate and evaluateAlike to `farm`'s workers from now on, each
+  /// `packetJobs` jobs per packet; `service` and `setup` tell a worker how to build this
+  /// evaluator's twin (its problem, node list and threads), whose serve() then runs them.
+  void farmOut(distributed::Farm& farm, const std::string& service, const distributed::Bytes& setup, std::size_t packetJobs);
+  /// A worker's side: evaluate the packet's `count` jobs (as encoded by a farmed-out twin) on
+  /// this evaluator's threads and write their results.
+  void serve(std::size_t count, distributed::ByteReader& jobs, distributed::ByteWriter& results);
+
  private:
   struct Workspace {
     std::unique_ptr<World> world;
     gnp::GnpController controller;
-    long steps = 0;
   };
-  double run(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index);
+  /// Individual i's episodes; adds the world steps they took to `steps`.
+  double run(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index,
+             long& steps);
   /// run() with the guard: a PhysicsFault skips the job (kSkippedFitness) and is noted in its slot.
   double guardedRun(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation,
                     std::uint64_t index, std::size_t job);
-  /// Move the batch's noted faults into m_faults, in job order.
-  void collectFaults(std::uint64_t generation, bool hillClimbing);
+  /// A batch: individuals[i] for every i not `known`, on the seeds of (generation, index i or
+  /// `sharedIndex`), here or on the farm.
+  void runBatch(std::vector<gnp::Individual>& individuals, std::vector<double>& fitness, std::vector<std::vector<std::uint8_t>>* used,
+                std::uint64_t runSeed, std::uint64_t generation, std::optional<std::uint64_t> sharedIndex,
+                const std::vector<bool>* known);
+  /// Add the batch's world steps, move its noted faults into m_faults, in job order.
+  void collect(std::uint64_t generation, bool hillClimbing);
 
   Problem m_problem;
   std::vector<std::unique_ptr<Workspace>> m_workspaces;  ///< workspace t is thread t's, built by it
+  long m_steps = 0;
   long m_restoredSteps = 0;
   std::vector<std::string> m_jobFaults;  ///< per job of the current batch: its fault, or empty
+  std::vector<long> m_jobSteps;          ///< per job of the current batch: its world steps
+  std::vector<std::size_t> m_todo;       ///< the current batch's jobs: the individuals not known
   std::vector<EvaluationFault> m_faults;
+  std::unique_ptr<distributed::Farm::Session> m_session;  ///< farmed out: the workers' twins
+  std::size_t m_packetJobs = 1;
+  /// A worker's packet: each job's seeds and individual, its results.
+  struct ServedJob {
+    std::uint64_t runSeed = 0, generation = 0, index = 0, individual = 0;
+    bool hillClimbing = false;
+    gnp::Individual genome;
+    double fitness = 0.0;
+    std::vector<std::uint8_t> used;
+  };
+  std::vector<ServedJob> m_served;
 };
 
 }  // namespace gnplab::evolution

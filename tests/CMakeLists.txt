@@ -81,6 +81,21 @@ if(Python3_Interpreter_FOUND AND TARGET gnplab)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_ch5_fitness.cmake)
   set_tests_properties(ch5_fitness_recomputed PROPERTIES LABELS behaviour)
 endif()
+# gnplab under mpirun against itself without it (tests/mpi, pytest): the same outputs on 1-4
+# ranks, and the faults (a killed, a failing and a silent worker).
+if(GNPLAB_WITH_MPI AND TARGET gnplab)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE GNPLAB_NO_PYTEST OUTPUT_QUIET ERROR_QUIET)
+  if(NOT MPIEXEC_EXECUTABLE OR GNPLAB_NO_PYTEST)
+    message(STATUS "gnplab: the MPI tests need mpirun (openmpi-bin) and pytest for ${Python3_EXECUTABLE} (python3-pytest): not added")
+  else()
+    foreach(name outputs faults)
+      add_test(NAME mpi.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider test_mpi_${name}.py
+               WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/mpi)
+      set_tests_properties(mpi.${name} PROPERTIES LABELS "mpi;slow"
+                           ENVIRONMENT "GNPLAB_EXE=$<TARGET_FILE:gnplab>;GNPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};GNPLAB_MPIEXEC=${MPIEXEC_EXECUTABLE};PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
+  endif()
+endif()
 if(GNPLAB_INSTALL AND NOT GNPLAB_SANITIZE AND NOT GNPLAB_FUZZ AND NOT GNPLAB_TSAN)
   add_test(NAME package.consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/package-test

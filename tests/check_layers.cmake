@@ -1,23 +1,25 @@
 # The layer-include check (ctest: layers): every #include "..." of the project's own headers goes
 # down the layers, never up (docs/architecture.md):
+#   distributed <- evolution (and every layer above it)
 #   sim <- controllers <- evolution <- tools/scenario <- tools/experiment <- tools/gnplab
 #                                                        tools/experiment <- python (the Python module)
 #   sim <- render <- tools/scenario
 # The repository-root include path cannot enforce this; this test can.
 #   cmake -DSOURCE_DIR=... -P check_layers.cmake
 cmake_minimum_required(VERSION 3.25)
+set(allowed_distributed distributed)
 set(allowed_sim sim)
 set(allowed_controllers sim controllers)
-set(allowed_evolution sim controllers evolution)
+set(allowed_evolution distributed sim controllers evolution)
 set(allowed_render sim render)
-set(allowed_tools/scenario sim controllers evolution render tools/scenario)
-set(allowed_tools/experiment sim controllers evolution render tools/scenario tools/experiment)
-set(allowed_tools/gnplab sim controllers evolution render tools/scenario tools/experiment tools/gnplab)
-set(allowed_python sim controllers evolution render tools/scenario tools/experiment python)
+set(allowed_tools/scenario distributed sim controllers evolution render tools/scenario)
+set(allowed_tools/experiment distributed sim controllers evolution render tools/scenario tools/experiment)
+set(allowed_tools/gnplab distributed sim controllers evolution render tools/scenario tools/experiment tools/gnplab)
+set(allowed_python distributed sim controllers evolution render tools/scenario tools/experiment python)
 
 set(violations "")
 set(checked 0)
-foreach(layer sim controllers evolution render tools/scenario tools/experiment tools/gnplab python)
+foreach(layer distributed sim controllers evolution render tools/scenario tools/experiment tools/gnplab python)
   file(GLOB_RECURSE files ${SOURCE_DIR}/${layer}/*.hpp ${SOURCE_DIR}/${layer}/*.cpp)
   foreach(file IN LISTS files)
     math(EXPR checked "${checked} + 1")

@@ -17,14 +17,14 @@ what="${1:-all}"
 jobs="$(nproc)"
 
 if [[ "$what" == asan || "$what" == all ]]; then
-  cmake -S . -B build-sanitize "${CLANG_CMAKE_ARGS[@]}" -DGNPLAB_SANITIZE=ON -DGNPLAB_FUZZ=ON -DGNPLAB_BUILD_BENCHMARKS=OFF -DGNPLAB_WITH_PYTHON=OFF >/dev/null
+  cmake -S . -B build-sanitize "${CLANG_CMAKE_ARGS[@]}" -DGNPLAB_SANITIZE=ON -DGNPLAB_FUZZ=ON -DGNPLAB_BUILD_BENCHMARKS=OFF -DGNPLAB_WITH_PYTHON=OFF -DGNPLAB_WITH_MPI=OFF >/dev/null
   cmake --build build-sanitize -j "$jobs" --target gnplab gnplab_unit_tests gnplab_behaviour_tests gnplab_cli_tests gnplab_golden_tests >/dev/null
   echo "gnplab sanitizers: the test suite under AddressSanitizer + UBSan" >&2
   ctest --test-dir build-sanitize --output-on-failure -j "$jobs"
 fi
 
 if [[ "$what" == tsan || "$what" == all ]]; then
-  cmake -S . -B build-tsan "${CLANG_CMAKE_ARGS[@]}" -DGNPLAB_TSAN=ON -DGNPLAB_BUILD_BENCHMARKS=OFF -DGNPLAB_WITH_PYTHON=OFF >/dev/null
+  cmake -S . -B build-tsan "${CLANG_CMAKE_ARGS[@]}" -DGNPLAB_TSAN=ON -DGNPLAB_BUILD_BENCHMARKS=OFF -DGNPLAB_WITH_PYTHON=OFF -DGNPLAB_WITH_MPI=OFF >/dev/null
   cmake --build build-tsan -j "$jobs" --target gnplab_tsan_tests >/dev/null
   echo "gnplab sanitizers: the parallel evaluator under ThreadSanitizer (2 threads)" >&2
   OMP_NUM_THREADS=2 OMP_TOOL_LIBRARIES="$ARCHER" \

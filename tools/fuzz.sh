@@ -25,7 +25,7 @@ source tools/clang_toolchain.sh  # installs clang-14, libclang-rt-14-dev, libomp
 
 # The build tools/check_sanitizers.sh asan tests with: ASan + UBSan, libFuzzer's coverage.
 BUILD=build-sanitize
-cmake -S . -B "$BUILD" "${CLANG_CMAKE_ARGS[@]}" -DGNPLAB_SANITIZE=ON -DGNPLAB_FUZZ=ON -DGNPLAB_BUILD_BENCHMARKS=OFF -DGNPLAB_WITH_PYTHON=OFF >/dev/null
+cmake -S . -B "$BUILD" "${CLANG_CMAKE_ARGS[@]}" -DGNPLAB_SANITIZE=ON -DGNPLAB_FUZZ=ON -DGNPLAB_BUILD_BENCHMARKS=OFF -DGNPLAB_WITH_PYTHON=OFF -DGNPLAB_WITH_MPI=OFF >/dev/null
 TARGETS=(scenario q_table gnp_individual trace_csv checkpoint)
 cmake --build "$BUILD" -j "$(nproc)" --target "${TARGETS[@]/#/fuzz_}" >/dev/null
 

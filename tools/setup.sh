@@ -16,6 +16,7 @@ PACKAGES=(
   libgraphviz-dev
   python3
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

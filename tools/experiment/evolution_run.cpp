@@ -4,6 +4,7 @@
 #include <chrono>
 #include <limits>
 
+#include "tools/experiment/services.hpp"
 
 namespace gnplab {
 
@@ -24,14 +25,69 @@ double choiceScore(ChoiceMeasure measure, const MetricValues& test) {
   return 0.0;
 }
 
+namespace {
+
+/// Evaluation packets of up to this many jobs per worker thread: on the main job, 2 ranks, 1 and
+/// 2 jobs took 30.2 and 27.9 s, 4 and 8 27.8 and 27.7 s (docs/results.md, MPI).
+constexpr std::size_t kJobsPerThread = 4;
+
+/// A worker's twin of rank 0's evaluator.
+class EvaluationService : public distributed::Service {
+ public:
+  explicit EvaluationService(distributed::ByteReader& setup)
+      : m_scenario(scenarioFrom(setup)),
+        m_evaluator({m_scenario.world, m_scenario.task, m_scenario.evolution->fitness}, *m_scenario.controller.gnp,
+                    m_scenario.evolution->threads) {}
+  void run(std::size_t, std::size_t count, distributed::ByteReader& jobs, distributed::ByteWriter& results) override {
+    m_evaluator.serve(count, jobs, results);
+  }
+
+ private:
+  static Scenario scenarioFrom(distributed::ByteReader& setup) {
+    const std::string path = setup.getString();
+    const std::string yaml = setup.getString();
+    const int threads = setup.get<int>();
+    Scenario s = parseScenario(yaml, path);
+    if (!s.evolution || !s.controller.gnp) throw std::logic_error(path + " does not evolve");
+    s.evolution->threads = threads;
+    return s;
+  }
+
+  Scenario m_scenario;
+  evolution::GnpEvaluator m_evaluator;
+};
+
+}  // namespace
+
+distributed::Bytes evaluationSetup(const Scenario& scenario) {
+  distributed::ByteWriter w;
+  w.putString(scenario.sourcePath);
+  w.putString(scenario.resolvedYaml);
+  w.put<int>(scenario.evolution ? scenario.evolution->threads : 0);
+  return w.take();
+}
+
+distributed::ServiceMaker evaluationService() {
+  return [](distributed::ByteReader& setup) { return std::make_unique<EvaluationService>(setup); };
+}
+
+distributed::ServiceTable experimentServices() { return {{kEvaluationService, evaluationService()}, {kSweepRunsService, sweepRunsService()}}; }
+
 EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recording, const GenerationCallback& onGeneration,
                              const EvolutionControl& control) {
   const EvolutionSettings& settings = *scenario.evolution;
   const gnp::GnpConfig& prototype = *scenario.controller.gnp;
   evolution::Problem problem{scenario.world, scenario.task, settings.fitness};
   evolution::GnpEvaluator evaluator(problem, prototype, settings.threads);
-  evolution::GnpEvolution evolution(settings.generation, prototype.library, evaluator, scenario.seed);
   EvolutionResult result;
+  distributed::Farm* farm = distributed::currentFarm();
+  if (farm != nullptr && farm->workers() == 0) farm = nullptr;
+  const distributed::Farm::Traffic trafficBefore = farm ? farm->traffic() : distributed::Farm::Traffic{};
+  if (farm) {
+    evaluator.farmOut(*farm, kEvaluationService, evaluationSetup(scenario), kJobsPerThread * static_cast<std::size_t>(evaluator.threads()));
+    result.ranks = farm->ranks();
+  }
+  evolution::GnpEvolution evolution(settings.generation, prototype.library, evaluator, scenario.seed);
   result.threads = evaluator.threads();
   double before = 0.0;  // evolving time before the resume
   std::vector<evolution::EvaluationFault> earlierFaults;
@@ -69,6 +125,7 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
   if (!result.interrupted && control.stopRequested && control.stopRequested()) result.interrupted = true;
   result.evolutionWallTimeS = elapsed();
   result.worldSteps = evaluator.worldSteps();
+  if (farm) result.traffic = farm->traffic().since(trafficBefore);
   result.faults = allFaults();
 
   // Re-test the fittest on the held-out tests, all on the same episode seeds, and rank them by

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controllers/gnp/gnp_controller.hpp"
+#include "distributed/farm.hpp"
 #include "controllers/gnp/individual.hpp"
 #include "evolution/gnp_evolution.hpp"
 #include "tools/experiment/run.hpp"
@@ -32,7 +33,9 @@ struct EvolutionResult {
   RunResult chosenRun;                   ///< the chosen individual on every environment (traces, node logs)
   double evolutionWallTimeS = 0.0;
   long worldSteps = 0;                   ///< simulated during evolution
-  int threads = 1;
+  int threads = 1;                       ///< evaluator threads on each rank
+  int ranks = 1;                         ///< MPI ranks the evaluations were spread over (1: none)
+  distributed::Farm::Traffic traffic{};  ///< the messages of those evaluations (of this part of a resumed run)
   std::vector<evolution::EvaluationFault> faults;  ///< evaluations the physics guard stopped (skipped)
   bool interrupted = false;  ///< stopped on request before its last generation (generations.size() were run)
 };

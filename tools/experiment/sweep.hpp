@@ -1,7 +1,8 @@
 #pragma once
 /// `gnplab sweep`: many seeded runs of one or more scenarios on one or both backends, run in
-/// parallel (OpenMP) with results that do not depend on the thread count, summarised as
-/// mean and spread of every metric of kSpanMetrics.
+/// parallel (OpenMP, and the ranks of an MPI job: distributed::currentFarm()) with results that
+/// do not depend on the thread or rank count, summarised as mean and spread of every metric of
+/// kSpanMetrics.
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -85,7 +86,8 @@ struct SweepResult {
   std::vector<SweepRun> runs;      ///< in (scenario, backend, seed) order, whatever the threads
   std::vector<SweepGroup> groups;
   double wallTimeS = 0.0;
-  int threads = 1;
+  int threads = 1;  ///< runs at a time on each rank
+  int ranks = 1;    ///< MPI ranks the runs were spread over (1: none)
 
   std::span<const SweepRun> runsOf(const SweepGroup& g) const { return {runs.data() + g.firstRun, g.runCount}; }
 };

@@ -5,11 +5,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string_view>
 
+#include "distributed/cluster.hpp"
+#include "distributed/farm.hpp"
 #include "render/render_error.hpp"
 #include "tools/gnplab/commands.hpp"
 #include "tools/experiment/report/run_report.hpp"
+#include "tools/experiment/services.hpp"
 #include "tools/gnplab/stop_signals.hpp"
 #include "tools/scenario/config_node.hpp"
 #include "tools/scenario/atomic_file.hpp"
@@ -95,7 +99,10 @@ namespace {
 /// GNPLAB_CRASH_TEST=checkpoint-write:N kills the process with SIGKILL in the middle of its
 /// N-th checkpoint write (the temporary file cut to half its length, not yet renamed): the
 /// crash tests and tools/soak.sh check that such a run resumes to the uninterrupted result.
+/// GNPLAB_CRASH_TEST=worker-packet:N makes a worker rank of an MPI job fail its N-th packet of
+/// jobs (tests/mpi: the error must reach rank 0 with its job and end the run).
 long g_crashAtCheckpoint = 0;
+long g_failWorkerPacket = 0;
 
 void crashInCheckpointWrite(const std::filesystem::path& temporary) {
   if (temporary.filename().string().find(".checkpoint.yaml.") == std::string::npos || --g_crashAtCheckpoint != 0) return;
@@ -107,22 +114,89 @@ void crashInCheckpointWrite(const std::filesystem::path& temporary) {
 void armCrashTest() {
   const char* spec = std::getenv("GNPLAB_CRASH_TEST");
   if (spec == nullptr) return;
-  constexpr std::string_view kKind = "checkpoint-write:";
   const std::string_view s(spec);
-  if (s.rfind(kKind, 0) != 0 || (g_crashAtCheckpoint = std::atol(spec + kKind.size())) <= 0) {
-    std::cerr << "gnplab: error: GNPLAB_CRASH_TEST: expected checkpoint-write:N, got '" << s << "'\n";
-    std::exit(kExitUsage);
+  for (auto [kind, count] : {std::pair<std::string_view, long*>{"checkpoint-write:", &g_crashAtCheckpoint}, {"worker-packet:", &g_failWorkerPacket}}) {
+    if (s.rfind(kind, 0) == 0 && (*count = std::atol(spec + kind.size())) > 0) {
+      if (count == &g_crashAtCheckpoint) gnplab::setAtomicWriteHookForCrashTests(&crashInCheckpointWrite);
+      return;
+    }
   }
-  gnplab::setAtomicWriteHookForCrashTests(&crashInCheckpointWrite);
+  std::cerr << "gnplab: error: GNPLAB_CRASH_TEST: expected checkpoint-write:N or worker-packet:N, got '" << s << "'\n";
+  std::exit(kExitUsage);
+}
+
+/// A service whose g_failWorkerPacket-th packet fails (GNPLAB_CRASH_TEST=worker-packet:N).
+class FailingService : public gnplab::distributed::Service {
+ public:
+  explicit FailingService(std::unique_ptr<gnplab::distributed::Service> inner) : m_inner(std::move(inner)) {}
+  void run(std::size_t first, std::size_t count, gnplab::distributed::ByteReader& jobs, gnplab::distributed::ByteWriter& results) override {
+    if (--g_failWorkerPacket == 0) throw std::runtime_error("crash test: this worker's packet fails");
+    m_inner->run(first, count, jobs, results);
+  }
+
+ private:
+  std::unique_ptr<gnplab::distributed::Service> m_inner;
+};
+
+/// What a worker rank serves.
+gnplab::distributed::ServiceTable workerServices() {
+  gnplab::distributed::ServiceTable services = gnplab::experimentServices();
+  if (g_failWorkerPacket > 0) {
+    for (auto& [name, make] : services) {
+      make = [make = make](gnplab::distributed::ByteReader& setup) { return std::make_unique<FailingService>(make(setup)); };
+    }
+  }
+  return services;
 }
 
 }  // namespace
 
 }  // namespace gnplab::cli
 
+namespace {
+
+/// How long rank 0 waits for a worker holding jobs to say anything (GNPLAB_MPI_TIMEOUT, seconds).
+gnplab::distributed::FarmOptions farmOptions() {
+  gnplab::distributed::FarmOptions options;
+  if (const char* t = std::getenv("GNPLAB_MPI_TIMEOUT")) {
+    char* end = nullptr;
+    const double s = std::strtod(t, &end);
+    if (end == t || *end != '\0' || !(s > 0)) {
+      std::cerr << "gnplab: error: GNPLAB_MPI_TIMEOUT: expected seconds > 0, got '" << t << "'\n";
+      std::exit(gnplab::cli::kExitUsage);
+    }
+    options.silenceTimeoutS = s;
+  }
+  return options;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace gnplab::cli;
+  namespace distributed = gnplab::distributed;
+  // Under mpirun every rank starts here: rank 0 runs the command, the others serve its jobs.
+  std::optional<distributed::Cluster> cluster;
+  try {
+    cluster.emplace(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "gnplab: error: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  const distributed::FarmOptions options = farmOptions();
   armCrashTest();
+  if (!cluster->isRoot()) {
+    try {
+      return distributed::serve(*cluster, workerServices(), options);
+    } catch (const std::exception& e) {
+      std::cerr << "gnplab: rank " << cluster->rank() << ": error: " << e.what() << '\n';
+      cluster->abandon();
+      return kExitFailure;
+    }
+  }
+  std::optional<distributed::Farm> farm;
+  if (cluster->size() > 1) farm.emplace(*cluster, options);
+  const distributed::FarmScope scope(farm ? &*farm : nullptr);
   CLI::App app{"gnplab - Genetic Network Programming with Fuzzy-RL nodes for FIRA robot soccer", "gnplab"};
   app.set_version_flag("--version", "gnplab " + std::string(gnplab::kGnplabVersion));
   app.require_subcommand(1);

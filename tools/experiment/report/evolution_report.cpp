@@ -110,10 +110,17 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
                     {"best_fitness", result.generations.back().best},
                     {"mean_fitness", result.generations.back().mean}};
   // How it ran, apart from what it computed: the one part of the file that differs between two
-  // runs of the same scenario and seed (a resumed run: its last part's threads, all its time).
+  // runs of the same scenario and seed (a resumed run: its last part's threads and ranks, all its
+  // time). threads are the evaluator's on each MPI rank; mpi_ranks 1: no MPI.
   j["execution"] = {{"threads", result.threads},
+                    {"mpi_ranks", result.ranks},
                     {"wall_time_s", result.evolutionWallTimeS},
                     {"generations_per_second", result.evolutionWallTimeS > 0 ? e.generation.generations / result.evolutionWallTimeS : 0.0}};
+  if (result.ranks > 1) {
+    const distributed::Farm::Traffic& t = result.traffic;
+    j["execution"]["mpi_traffic"] = {{"batches", t.batches},       {"packets", t.packets},      {"reclaimed", t.reclaimed},
+                                     {"duplicated", t.duplicated}, {"bytes_sent", t.bytesSent}, {"bytes_received", t.bytesReceived}};
+  }
   j["choose_by"] = enumName(kChoiceMeasureNames, e.choose);
   j["chosen"] = {{"individual", chosen.index}, {"fitness_rank", chosen.fitnessRank}, {"fitness", chosen.fitness},
                  {"score", chosen.score}, {"test_metrics", metricsJson(chosen.test)}};

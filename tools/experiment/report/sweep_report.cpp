@@ -87,7 +87,8 @@ std::vector<std::filesystem::path> writeSweepOutputs(const SweepResult& result, 
   json["format_version"] = 2;
   json["gnplab_version"] = kGnplabVersion;
   json["runs"] = result.runs.size();
-  json["threads"] = result.threads;
+  json["threads"] = result.threads;  // on each MPI rank
+  json["mpi_ranks"] = result.ranks;
   json["wall_time_s"] = result.wallTimeS;
   Json groups = Json::array();
   for (const SweepGroup& g : result.groups) {
@@ -200,7 +201,12 @@ std::string sweepTable(const SweepResult& result) {
     for (const MeanSd& m : g.total) stat(m);
     out += '\n';
   }
-  std::snprintf(cell, sizeof cell, "%zu runs in %.2f s on %d threads\n", result.runs.size(), result.wallTimeS, result.threads);
+  if (result.ranks > 1) {
+    std::snprintf(cell, sizeof cell, "%zu runs in %.2f s on %d MPI ranks of %d threads\n", result.runs.size(), result.wallTimeS, result.ranks,
+                  result.threads);
+  } else {
+    std::snprintf(cell, sizeof cell, "%zu runs in %.2f s on %d threads\n", result.runs.size(), result.wallTimeS, result.threads);
+  }
   out += cell;
   return out;
 }
