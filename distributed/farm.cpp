@@ -201,13 +201,14 @@ void Farm::Session::run(const Batch& b) {
   while (remaining > 0) {
     while (auto m = cluster.poll()) handle(*m);
     checkSilence();
-    if (!stopping()) {
-      const std::size_t first = next, count = std::min(std::max<std::size_t>(1, b.localJobs), b.n - next);
+    if (b.localJobs > 0 && !stopping()) {
+      const std::size_t first = next, count = std::min(b.localJobs, b.n - next);
       next += count;
       computeHere(first, count);
       continue;
     }
-    if (remaining == 0 || reclaim()) continue;
+    stopping();  // a stop asked while rank 0 hands out only
+    if (remaining == 0 || (b.localJobs > 0 && reclaim())) continue;
     if (auto m = cluster.wait(std::chrono::duration<double>(std::min(1.0, options.silenceTimeoutS)))) handle(*m);
   }
   // A reclaimed packet a worker had started is still being answered: a later batch (or the

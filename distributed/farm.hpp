@@ -77,7 +77,7 @@ class Farm {
   struct Batch {
     std::size_t n = 0;
     std::size_t packetJobs = 1;  ///< at most this many jobs per packet sent to a worker
-    std::size_t localJobs = 1;   ///< jobs per packet rank 0 computes itself
+    std::size_t localJobs = 1;   ///< jobs per packet rank 0 computes itself; 0: none (it only hands out)
     std::function<void(std::size_t job, ByteWriter&)> encode;          ///< what a worker needs of job i
     std::function<void(std::size_t first, std::size_t count)> local;  ///< compute jobs [first, first + count) here
     std::function<void(std::size_t job, ByteReader&)> decode;          ///< job i's result from a worker

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <limits>
 #include <numeric>
+#include <span>
+#include <tuple>
 #include <stdexcept>
 
 #include "evolution/gnp_operators.hpp"
@@ -22,8 +24,11 @@ constexpr std::uint64_t kHillClimbStream = 0x4111c11b;  ///< hill climbing's epi
 GnpEvolution::GnpEvolution(EvolutionConfig config, std::shared_ptr<const gnp::NodeLibrary> library, GnpEvaluator& evaluator,
                            std::uint64_t seed)
     : m_config(config), m_library(std::move(library)), m_evaluator(evaluator), m_seed(seed) {
-  if (config.populationSize() < 1 || config.elites < 0 || config.mutants < 0 || config.crossovers < 0) {
+  if (config.islandSize() < 1 || config.elites < 0 || config.mutants < 0 || config.crossovers < 0 || config.islands.count < 1) {
     throw std::invalid_argument("the population needs at least one individual");
+  }
+  if (config.islands.migrants < 0 || config.islands.migrants > config.islandSize()) {
+    throw std::invalid_argument("an island cannot send more migrants than it holds");
   }
   if (config.tournament < 1) throw std::invalid_argument("a tournament needs at least one entrant");
   Rng rng(deriveSeed(seed, {kInitialStream}));
@@ -35,6 +40,33 @@ std::vector<std::size_t> GnpEvolution::ranking() const {
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return m_fitness[a] > m_fitness[b]; });
   return order;
+}
+
+std::vector<std::size_t> GnpEvolution::islandRanking(int island) const {
+  const auto size = static_cast<std::size_t>(m_config.islandSize());
+  std::vector<std::size_t> order(size);
+  std::iota(order.begin(), order.end(), static_cast<std::size_t>(island) * size);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return m_fitness[a] > m_fitness[b]; });
+  return order;
+}
+
+void GnpEvolution::migrate() {
+  const int count = m_config.islands.count;
+  const auto migrants = static_cast<std::size_t>(m_config.islands.migrants);
+  std::vector<std::vector<std::size_t>> ranked;
+  for (int k = 0; k < count; ++k) ranked.push_back(islandRanking(k));
+  // Chosen from the islands as they were, then placed: the ring's order does not matter.
+  std::vector<std::pair<gnp::Individual, double>> leaving;
+  for (int k = 0; k < count; ++k) {
+    for (std::size_t j = 0; j < migrants; ++j) leaving.emplace_back(m_evaluated[ranked[static_cast<std::size_t>(k)][j]], m_fitness[ranked[static_cast<std::size_t>(k)][j]]);
+  }
+  for (int k = 0; k < count; ++k) {
+    const std::vector<std::size_t>& destination = ranked[static_cast<std::size_t>((k + 1) % count)];
+    for (std::size_t j = 0; j < migrants; ++j) {
+      const std::size_t place = destination[destination.size() - 1 - j];  // its least fit
+      std::tie(m_evaluated[place], m_fitness[place]) = leaving[static_cast<std::size_t>(k) * migrants + j];
+    }
+  }
 }
 
 GenerationStats GnpEvolution::runGeneration() {
@@ -51,7 +83,13 @@ GenerationStats GnpEvolution::runGeneration() {
   stats.bestBeforeHillClimbing = *std::max_element(m_fitness.begin(), m_fitness.end());
   if (m_config.hillClimbs(m_generation)) {
     stats.hillClimbed = true;
-    const std::vector<std::size_t> order = hillClimbTargets(ranking(), m_fitness, m_config.hillClimbElites, m_config.hillClimbDistinct);
+    // Each island's targets; their episode seeds are numbered across the islands.
+    std::vector<std::size_t> order;
+    for (int k = 0; k < m_config.islands.count; ++k) {
+      const std::vector<std::size_t> ranked = islandRanking(k);
+      const std::vector<std::size_t> targets = hillClimbTargets(ranked, m_fitness, m_config.hillClimbElites, m_config.hillClimbDistinct);
+      order.insert(order.end(), targets.begin(), targets.end());
+    }
     for (std::size_t r = 0; r < order.size(); ++r) {
       HillClimbResult climbed = hillClimb(m_evaluated[order[r]], *m_library, m_evaluator, deriveSeed(m_seed, {kHillClimbStream}),
                                           static_cast<std::uint64_t>(m_generation), r, m_config.hillClimbSkipUnused);
@@ -80,6 +118,9 @@ GenerationStats GnpEvolution::runGeneration() {
   if (counted == 0) stats.best = stats.worst = kSkippedFitness;
   stats.mean = counted > 0 ? sum / static_cast<double>(counted) : kSkippedFitness;
   stats.skipped = static_cast<long>(m_evaluator.faults().size() - faultsBefore);
+  if (!done() && m_config.migrates(m_generation)) {
+    migrate();  // after the statistics: they are of the generation as evaluated and climbed
+  }
   if (!done()) breed();
   stats.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return stats;
@@ -116,34 +157,43 @@ void GnpEvolution::restore(EvolutionState state) {
 }
 
 void GnpEvolution::breed() {
-  Rng rng(deriveSeed(m_seed, {kBreedStream, static_cast<std::uint64_t>(m_generation)}));
-  const std::vector<std::size_t> order = ranking();
   m_population.clear();
+  m_known.clear();
+  m_next.clear();
   const auto offspring = [&](gnp::Individual child) {
     if (!m_config.inheritValues) std::fill(child.q.begin(), child.q.end(), 0.0);
     m_population.push_back(std::move(child));
     m_known.push_back(false);
     m_next.push_back(0.0);
   };
-  m_known.clear();
-  m_next.clear();
-  for (int e = 0; e < m_config.elites; ++e) {
-    const std::size_t i = order[static_cast<std::size_t>(e) % order.size()];
-    m_population.push_back(m_evaluated[i]);
-    m_known.push_back(!m_config.reevaluateElites);
-    m_next.push_back(m_fitness[i]);
-  }
-  for (int m = 0; m < m_config.mutants; ++m) {
-    gnp::Individual child = m_evaluated[tournament(m_fitness, m_config.tournament, rng)];
-    mutate(child, *m_library, m_config.mutationProbability, rng);
-    offspring(std::move(child));
-  }
-  for (int c = 0; c < m_config.crossovers; c += 2) {
-    gnp::Individual a = m_evaluated[tournament(m_fitness, m_config.tournament, rng)];
-    gnp::Individual b = m_evaluated[tournament(m_fitness, m_config.tournament, rng)];
-    crossover(a, b, *m_library, m_config.crossoverProbability, rng);
-    offspring(std::move(a));
-    if (c + 1 < m_config.crossovers) offspring(std::move(b));
+  const auto size = static_cast<std::size_t>(m_config.islandSize());
+  for (int k = 0; k < m_config.islands.count; ++k) {
+    // One island: the thesis's stream of (seed, generation); islands: a stream each.
+    Rng rng(m_config.islands.count == 1
+                ? deriveSeed(m_seed, {kBreedStream, static_cast<std::uint64_t>(m_generation)})
+                : deriveSeed(m_seed, {kBreedStream, static_cast<std::uint64_t>(m_generation), static_cast<std::uint64_t>(k)}));
+    const std::size_t base = static_cast<std::size_t>(k) * size;
+    const std::span<const double> fitness(m_fitness.data() + base, size);
+    const auto parent = [&] { return m_evaluated[base + tournament(fitness, m_config.tournament, rng)]; };
+    const std::vector<std::size_t> order = islandRanking(k);
+    for (int e = 0; e < m_config.elites; ++e) {
+      const std::size_t i = order[static_cast<std::size_t>(e) % order.size()];
+      m_population.push_back(m_evaluated[i]);
+      m_known.push_back(!m_config.reevaluateElites);
+      m_next.push_back(m_fitness[i]);
+    }
+    for (int m = 0; m < m_config.mutants; ++m) {
+      gnp::Individual child = parent();
+      mutate(child, *m_library, m_config.mutationProbability, rng);
+      offspring(std::move(child));
+    }
+    for (int c = 0; c < m_config.crossovers; c += 2) {
+      gnp::Individual a = parent();
+      gnp::Individual b = parent();
+      crossover(a, b, *m_library, m_config.crossoverProbability, rng);
+      offspring(std::move(a));
+      if (c + 1 < m_config.crossovers) offspring(std::move(b));
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 /// The GNP generation (thesis §2.3, §3.4): the elites are kept, the rest of the next population are
-/// mutants of tournament winners and crossover children of pairs of them. Breeding draws from
+/// mutants of tournament winners and crossover children of pairs of them; with islands
+/// (IslandConfig), each island so, and migrants between them. Breeding draws from
 /// (run seed, generation) only, in a fixed order, so a run is reproducible whatever the
 /// thread count of its evaluator.
 #include <array>
@@ -22,9 +23,23 @@ inline constexpr std::array<EnumName<HillClimbSchedule>, 3> kHillClimbScheduleNa
                                                                                      {HillClimbSchedule::ThesisText, "thesis_text"},
                                                                                      {HillClimbSchedule::FromFirst, "from_first"}}};
 
+/// [ours] An island model: `count` populations of elites + mutants + crossovers each, bred apart,
+/// every `migrationEvery` generations the `migrants` fittest of each island copied into the next
+/// island of a ring in place of its least fit (synchronous: all chosen before any is placed). The
+/// islands are logical: their number, not the ranks of an MPI job, decides the result.
+enum class IslandTopology { Ring };
+inline constexpr std::array<EnumName<IslandTopology>, 1> kIslandTopologyNames{{{IslandTopology::Ring, "ring"}}};
+
+struct IslandConfig {
+  int count = 1;           ///< 1: one population, as the thesis
+  int migrationEvery = 10; ///< generations between migrations; 0: never
+  int migrants = 1;        ///< individuals each island sends
+  IslandTopology topology = IslandTopology::Ring;  ///< island k sends to island k + 1 (mod count)
+};
+
 struct EvolutionConfig {
   int generations = 100;
-  int elites = 5;        ///< §3.4: 100 = 5 + 63 + 32
+  int elites = 5;        ///< §3.4: 100 = 5 + 63 + 32 (per island)
   int mutants = 63;
   int crossovers = 32;
   int tournament = 6;
@@ -45,8 +60,13 @@ struct EvolutionConfig {
   /// fittest `hillClimbElites` (which are often one elite and its clones): hillClimbTargets.
   bool hillClimbDistinct = false;
   bool hillClimbSkipUnused = true;  ///< skip candidates for connections never read (exact; see hill_climbing.hpp)
+  IslandConfig islands;             ///< hill climbing climbs the fittest `hillClimbElites` of each island
 
-  int populationSize() const { return elites + mutants + crossovers; }
+  int islandSize() const { return elites + mutants + crossovers; }
+  /// Every individual of every island: island k holds [k·islandSize(), (k+1)·islandSize()).
+  int populationSize() const { return islandSize() * islands.count; }
+  /// Whether generation g (1-based) ends with a migration.
+  bool migrates(int g) const { return islands.count > 1 && islands.migrationEvery > 0 && islands.migrants > 0 && g % islands.migrationEvery == 0; }
   /// Whether generation g (1-based) hill-climbs.
   bool hillClimbs(int g) const {
     if (hillClimbEvery <= 0) return false;
@@ -110,6 +130,10 @@ class GnpEvolution {
   void restore(EvolutionState state);
 
  private:
+  /// Island k's indices into the evaluated population, fittest first (ties: lower index first).
+  std::vector<std::size_t> islandRanking(int island) const;
+  /// The ring's migration after generation m_generation.
+  void migrate();
   void breed();
 
   EvolutionConfig m_config;

@@ -117,6 +117,10 @@ if(GNPLAB_BUILD_BENCHMARKS)
   add_executable(gnplab_bench bench/gnplab_bench.cpp)
   target_link_libraries(gnplab_bench PRIVATE gnplab_experiment benchmark::benchmark PkgConfig::FUZZYLITE gnplab_warnings)
   target_compile_definitions(gnplab_bench PRIVATE GNPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(GNPLAB_WITH_MPI)
+    add_executable(gnplab_mpi_bench bench/mpi_bench.cpp)  # mpirun -np 2 build/gnplab_mpi_bench
+    target_link_libraries(gnplab_mpi_bench PRIVATE gnplab_distributed gnplab_warnings)
+  endif()
 endif()
 
 # The ThreadSanitizer build (GNPLAB_TSAN, tools/check_sanitizers.sh) runs the parallel

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include "evolution/gnp_operators.hpp"
 #include "tests/support/faulty_world.hpp"
 #include "tests/support/gnp_support.hpp"
@@ -139,6 +142,39 @@ TEST(GnpEvolution, ARunIsTheSameOnOneAndTwoThreadsAndImproves) {
   }
   EXPECT_EQ(popOne, popTwo) << "connections and learned values alike";
   EXPECT_GT(one.back().mean, one.front().mean) << "selection raises the mean";
+}
+
+// Islands: bred apart, the same on 1 and 2 threads, and a migration copies an island's fittest
+// into the next island of the ring (the best of the whole population is then in two islands).
+TEST(GnpEvolution, IslandsExchangeTheirFittestAlongTheRing) {
+  const auto lib = pursuitLibrary(2);
+  EvolutionConfig config = smallRun(4, 6, 4);
+  config.islands = {.count = 4, .migrationEvery = 2, .migrants = 2};
+  const auto size = static_cast<std::size_t>(config.islandSize());
+  const auto run = [&](int threads, int generations) {
+    gnp::GnpConfig prototype{lib, {}, {}, 6.8};
+    GnpEvaluator evaluator(pursuitProblem(), prototype, threads);
+    GnpEvolution evolution(config, lib, evaluator, 42);
+    for (int g = 0; g < generations; ++g) evolution.runGeneration();
+    return std::make_pair(evolution.population(), evolution.fitness());
+  };
+  const auto [population, fitness] = run(1, 2);  // generation 2 ends with a migration
+  ASSERT_EQ(population.size(), 4 * size);
+  EXPECT_EQ(population, run(2, 2).first);
+  const auto best = static_cast<std::size_t>(std::max_element(fitness.begin(), fitness.end()) - fitness.begin());
+  std::set<std::size_t> islandsHoldingIt;
+  for (std::size_t i = 0; i < population.size(); ++i) {
+    if (population[i] == population[best] && fitness[i] == fitness[best]) islandsHoldingIt.insert(i / size);
+  }
+  ASSERT_GE(islandsHoldingIt.size(), 2u) << "the fittest, in its island and copied into the next";
+  const std::size_t first = *islandsHoldingIt.begin(), last = *islandsHoldingIt.rbegin();
+  EXPECT_TRUE(islandsHoldingIt.contains((first + 1) % 4) || islandsHoldingIt.contains((last + 1) % 4)) << "neighbours on the ring";
+  // No migration after generation 1: every island's own offspring.
+  EvolutionConfig apart = config;
+  apart.islands.migrationEvery = 0;
+  EXPECT_FALSE(apart.migrates(2));
+  EXPECT_TRUE(config.migrates(2));
+  EXPECT_FALSE(config.migrates(3));
 }
 
 // An individual whose episode breaks the physics guard is skipped with the worst fitness, said

@@ -35,6 +35,26 @@ def test_two_threads_on_each_of_two_ranks_give_the_same_outputs(single_process_r
     assert_same_outputs(single_process_run, out)
 
 
+@pytest.fixture(scope="module")
+def islands(tmp_path_factory):
+    """The short evolution as three islands of 20 with a migration every second generation."""
+    text = SHORT_EVOLUTION.read_text().replace("  tournament: 3\n", "  tournament: 3\n  islands: {count: 3, migration_every: 2, migrants: 2}\n")
+    text = text.replace("../../../scenarios/trained/", f"{SOURCE}/scenarios/trained/")
+    path = tmp_path_factory.mktemp("islands") / "islands.yaml"
+    path.write_text(text)
+    out = path.parent / "single"
+    check(gnplab("run", path, "--out", out, "--threads", 2, "--quiet"))
+    return path, out
+
+
+@pytest.mark.parametrize("ranks", [2, 4])
+def test_islands_are_the_same_on_any_rank_count(islands, tmp_path, ranks):
+    scenario, single = islands
+    assert "islands: {count: 3" in (single / "scenario.resolved.yaml").read_text()
+    check(mpirun(ranks, "run", scenario, "--out", tmp_path / "run", "--threads", 1, "--quiet"))
+    assert_same_outputs(single, tmp_path / "run")
+
+
 def test_a_sweep_with_transfer_is_the_same_on_three_ranks(tmp_path):
     args = ["sweep", SHORT_EVOLUTION, SOURCE / "scenarios/sec3_3_fuzzy_rl.yaml", "--seeds", 2, "--backend", "both", "--transfer",
             "--threads", 1, "--quiet"]

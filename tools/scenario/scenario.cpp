@@ -278,9 +278,9 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
   g.elites = static_cast<int>(n.integer("elites", g.elites, 0, 100'000));
   g.mutants = static_cast<int>(n.integer("mutants", g.mutants, 0, 100'000));
   g.crossovers = static_cast<int>(n.integer("crossovers", g.crossovers, 0, 100'000));
-  if (g.populationSize() < 2) n.failHere("the population (elites + mutants + crossovers) needs at least 2 individuals");
-  if (g.elites >= g.populationSize()) n.fail("elites", "leaves no room for offspring: give some mutants or crossovers");
-  g.tournament = static_cast<int>(n.integer("tournament", g.tournament, 1, g.populationSize()));
+  if (g.islandSize() < 2) n.failHere("the population (elites + mutants + crossovers) needs at least 2 individuals");
+  if (g.elites >= g.islandSize()) n.fail("elites", "leaves no room for offspring: give some mutants or crossovers");
+  g.tournament = static_cast<int>(n.integer("tournament", g.tournament, 1, g.islandSize()));
   g.mutationProbability = n.number("mutation_probability", g.mutationProbability, 0.0, 1.0);
   g.crossoverProbability = n.number("crossover_probability", g.crossoverProbability, 0.0, 1.0);
   g.inheritValues = n.flag("inherit_values", g.inheritValues);
@@ -289,10 +289,19 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
     const ConfigNode h = n.map("hill_climbing");
     g.hillClimbEvery = static_cast<int>(h.integer("every", 5, 0, 1'000'000));
     g.hillClimbSchedule = h.choice("schedule", g.hillClimbSchedule, evolution::kHillClimbScheduleNames);
-    g.hillClimbElites = static_cast<int>(h.integer("elites", g.hillClimbElites, 1, g.populationSize()));
+    g.hillClimbElites = static_cast<int>(h.integer("elites", g.hillClimbElites, 1, g.islandSize()));
     g.hillClimbSkipUnused = h.flag("skip_unused", g.hillClimbSkipUnused);
     g.hillClimbDistinct = h.flag("distinct", g.hillClimbDistinct);
     h.finish();
+  }
+  if (n.has("islands")) {
+    const ConfigNode i = n.map("islands");
+    evolution::IslandConfig& islands = g.islands;
+    islands.count = static_cast<int>(i.integer("count", islands.count, 1, 1'000));
+    islands.migrationEvery = static_cast<int>(i.integer("migration_every", islands.migrationEvery, 0, 1'000'000));
+    islands.migrants = static_cast<int>(i.integer("migrants", islands.migrants, 0, g.islandSize() - 1));
+    islands.topology = i.choice("topology", islands.topology, evolution::kIslandTopologyNames);
+    i.finish();
   }
   e.threads = static_cast<int>(n.integer("threads", e.threads, 0, 256));
   const ConfigNode f = n.map("fitness");
