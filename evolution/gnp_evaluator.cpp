@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <stdexcept>
 
 #include "evolution/batch.hpp"
 #include "sim/random.hpp"
@@ -101,7 +102,7 @@ std::string jobName(std::uint64_t generation, std::size_t individual, bool hillC
 
 void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vector<double>& fitness,
                             std::vector<std::vector<std::uint8_t>>* used, std::uint64_t runSeed, std::uint64_t generation,
-                            std::optional<std::uint64_t> sharedIndex, const std::vector<bool>* known) {
+                            const std::vector<std::uint64_t>* indices, const std::vector<bool>* known) {
   const std::size_t n = individuals.size();
   const bool hillClimbing = used != nullptr;
   fitness.resize(n);
@@ -112,7 +113,8 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
   for (std::size_t i = 0; i < n; ++i) {
     if (known == nullptr || !(*known)[i]) m_todo.push_back(i);  // a kept elite keeps its fitness
   }
-  const auto indexOf = [&](std::size_t i) { return sharedIndex ? *sharedIndex : static_cast<std::uint64_t>(i); };
+  if (indices != nullptr && indices->size() != n) throw std::invalid_argument("one seed index per candidate");
+  const auto indexOf = [&](std::size_t i) { return indices ? (*indices)[i] : static_cast<std::uint64_t>(i); };
   const auto compute = [&](std::size_t i, int thread) {
     Workspace& w = *m_workspaces[static_cast<std::size_t>(thread)];
     fitness[i] = guardedRun(w, individuals[i], runSeed, generation, indexOf(i), i);
@@ -158,13 +160,20 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
 
 void GnpEvaluator::evaluate(std::vector<gnp::Individual>& population, std::vector<double>& fitness, std::uint64_t runSeed,
                             std::uint64_t generation, const std::vector<bool>* known) {
-  runBatch(population, fitness, nullptr, runSeed, generation, std::nullopt, known);
+  runBatch(population, fitness, nullptr, runSeed, generation, nullptr, known);
 }
 
 void GnpEvaluator::evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
                                  std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
                                  std::uint64_t index) {
-  runBatch(candidates, fitness, &used, runSeed, generation, index, nullptr);
+  m_indices.assign(candidates.size(), index);
+  runBatch(candidates, fitness, &used, runSeed, generation, &m_indices, nullptr);
+}
+
+void GnpEvaluator::evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
+                                 std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
+                                 const std::vector<std::uint64_t>& indices) {
+  runBatch(candidates, fitness, &used, runSeed, generation, &indices, nullptr);
 }
 
 void GnpEvaluator::farmOut(distributed::Farm& farm, const std::string& service, const distributed::Bytes& setup,

@@ -10,7 +10,6 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +60,10 @@ class GnpEvaluator {
   void evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
                      std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
                      std::uint64_t index);
+  /// The same with candidate i on the seeds of (generation, indices[i]): several climbs in one batch.
+  void evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
+                     std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
+                     const std::vector<std::uint64_t>& indices);
   /// One individual on workspace 0 (the caller's thread).
   double evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index);
   /// World steps simulated so far (with those restored from a checkpoint).
@@ -89,10 +92,10 @@ class GnpEvaluator {
   /// run() with the guard: a PhysicsFault skips the job (kSkippedFitness) and is noted in its slot.
   double guardedRun(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation,
                     std::uint64_t index, std::size_t job);
-  /// A batch: individuals[i] for every i not `known`, on the seeds of (generation, index i or
-  /// `sharedIndex`), here or on the farm.
+  /// A batch: individuals[i] for every i not `known`, on the seeds of (generation, i or
+  /// indices[i]), here or on the farm.
   void runBatch(std::vector<gnp::Individual>& individuals, std::vector<double>& fitness, std::vector<std::vector<std::uint8_t>>* used,
-                std::uint64_t runSeed, std::uint64_t generation, std::optional<std::uint64_t> sharedIndex,
+                std::uint64_t runSeed, std::uint64_t generation, const std::vector<std::uint64_t>* indices,
                 const std::vector<bool>* known);
   /// Add the batch's world steps, move its noted faults into m_faults, in job order.
   void collect(std::uint64_t generation, bool hillClimbing);
@@ -104,6 +107,7 @@ class GnpEvaluator {
   std::vector<std::string> m_jobFaults;  ///< per job of the current batch: its fault, or empty
   std::vector<long> m_jobSteps;          ///< per job of the current batch: its world steps
   std::vector<std::size_t> m_todo;       ///< the current batch's jobs: the individuals not known
+  std::vector<std::uint64_t> m_indices;  ///< evaluateAlike's one index, for each candidate
   std::vector<EvaluationFault> m_faults;
   std::unique_ptr<distributed::Farm::Session> m_session;  ///< farmed out: the workers' twins
   std::size_t m_packetJobs = 1;

@@ -90,13 +90,15 @@ GenerationStats GnpEvolution::runGeneration() {
       const std::vector<std::size_t> targets = hillClimbTargets(ranked, m_fitness, m_config.hillClimbElites, m_config.hillClimbDistinct);
       order.insert(order.end(), targets.begin(), targets.end());
     }
-    for (std::size_t r = 0; r < order.size(); ++r) {
-      HillClimbResult climbed = hillClimb(m_evaluated[order[r]], *m_library, m_evaluator, deriveSeed(m_seed, {kHillClimbStream}),
-                                          static_cast<std::uint64_t>(m_generation), r, m_config.hillClimbSkipUnused);
-      m_evaluated[order[r]] = std::move(climbed.individual);
-      m_fitness[order[r]] = climbed.fitness;
-      stats.hillClimbEvaluations += climbed.evaluations;
-      stats.hillClimbSkipped += climbed.skippedEvaluations;
+    std::vector<gnp::Individual> starts;
+    for (std::size_t i : order) starts.push_back(m_evaluated[i]);
+    std::vector<HillClimbResult> climbed = hillClimbTogether(starts, *m_library, m_evaluator, deriveSeed(m_seed, {kHillClimbStream}),
+                                                             static_cast<std::uint64_t>(m_generation), 0, m_config.hillClimbSkipUnused);
+    for (std::size_t r = 0; r < order.size(); ++r) {  // climb r on the seeds of (generation, r), as climbed one by one
+      m_evaluated[order[r]] = std::move(climbed[r].individual);
+      m_fitness[order[r]] = climbed[r].fitness;
+      stats.hillClimbEvaluations += climbed[r].evaluations;
+      stats.hillClimbSkipped += climbed[r].skippedEvaluations;
     }
   }
   const std::vector<std::size_t> order = ranking();

@@ -35,5 +35,12 @@ std::vector<std::size_t> hillClimbTargets(const std::vector<std::size_t>& ranked
 /// Climb from `start` (evaluated first, on the seeds of (generation, index)).
 HillClimbResult hillClimb(const gnp::Individual& start, const gnp::NodeLibrary& library, GnpEvaluator& evaluator,
                           std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index, bool skipUnused = true);
+/// Climb from each of `starts` at once, climb r on the seeds of (generation, firstIndex + r): the
+/// climbs go through the connections together, so that one batch holds every climb's candidates
+/// for a connection (ten climbs: 160 jobs for the threads and ranks instead of 16). Each climb
+/// is exactly the one hillClimb makes (a test checks it).
+std::vector<HillClimbResult> hillClimbTogether(const std::vector<gnp::Individual>& starts, const gnp::NodeLibrary& library,
+                                               GnpEvaluator& evaluator, std::uint64_t runSeed, std::uint64_t generation,
+                                               std::uint64_t firstIndex, bool skipUnused = true);
 
 }  // namespace gnplab::evolution

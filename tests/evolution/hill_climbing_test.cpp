@@ -207,6 +207,27 @@ TEST(HillClimbing, TheSameForOneAndTwoThreads) {
   EXPECT_EQ(a.fitness, b.fitness);
 }
 
+// Climbing several individuals together (one batch per connection for all of them) is climbing
+// each on its own: the same individuals, fitness and counts.
+TEST(HillClimbing, ClimbsTogetherAsOneByOne) {
+  const Scenario& s = chapterFive();
+  const gnp::NodeLibrary& library = *s.controller.gnp->library;
+  GnpEvaluator evaluator(chapterFiveProblem(), *s.controller.gnp, 2);
+  Rng rng(5);
+  std::vector<gnp::Individual> starts;
+  for (int i = 0; i < 3; ++i) starts.push_back(gnp::randomIndividual(library, rng));
+  const std::vector<HillClimbResult> together = hillClimbTogether(starts, library, evaluator, 9, 6, 2);
+  ASSERT_EQ(together.size(), 3u);
+  for (std::size_t r = 0; r < starts.size(); ++r) {
+    const HillClimbResult alone = hillClimb(starts[r], library, evaluator, 9, 6, 2 + r);
+    EXPECT_EQ(together[r].individual, alone.individual) << "climb " << r;
+    EXPECT_EQ(together[r].fitness, alone.fitness) << "climb " << r;
+    EXPECT_EQ(together[r].evaluations, alone.evaluations) << "climb " << r;
+    EXPECT_EQ(together[r].skippedEvaluations, alone.skippedEvaluations) << "climb " << r;
+  }
+  EXPECT_NE(together[0].individual, together[1].individual);
+}
+
 TEST(HillClimbing, ClimbsTheFittestOrTheFittestOfDifferentFitness) {
   const std::vector<double> fitness{5, 7, 7, 3, 7, 5, 1};
   const std::vector<std::size_t> ranked{1, 2, 4, 0, 5, 3, 6};
