@@ -37,6 +37,10 @@ bool Cluster::mpiBuilt() { return true; }
 
 Cluster::Cluster(int& argc, char**& argv) {
   if (!launchedByMpi()) return;
+  // Open MPI's memory patcher hooks every allocation and release of the process (for the
+  // registration caches of RDMA networks): it made the main job 9 % slower, on one rank and on
+  // two (docs/results.md, MPI). Off unless the user sets it (an InfiniBand cluster may want it).
+  ::setenv("OMPI_MCA_memory", "^patcher", 0);
   int provided = 0;
   if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
     throw std::runtime_error("MPI_Init_thread failed");
@@ -53,10 +57,7 @@ Cluster::Cluster(int& argc, char**& argv) {
 Cluster::~Cluster() {
   if (!m_initialised) return;
   if (m_abandoned) MPI_Abort(MPI_COMM_WORLD, 1);
-  while (!m_pending.empty()) {
-    MPI_Wait(&m_pending.front()->request, MPI_STATUS_IGNORE);
-    m_pending.pop_front();
-  }
+  flush();
   MPI_Finalize();
 }
 
@@ -67,6 +68,11 @@ void Cluster::post(int to, int tag, Bytes bytes) {
   MPI_Isend(p->bytes.data(), static_cast<int>(p->bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD, &p->request);
   m_pending.push_back(std::move(p));
   progress();
+}
+
+void Cluster::flush() {
+  for (auto& p : m_pending) MPI_Wait(&p->request, MPI_STATUS_IGNORE);
+  m_pending.clear();
 }
 
 void Cluster::progress() {
@@ -106,6 +112,7 @@ Cluster::Cluster(int&, char**&) {
 Cluster::~Cluster() = default;
 void Cluster::post(int, int, Bytes) { throw std::logic_error("a message in a cluster of one process"); }
 void Cluster::progress() {}
+void Cluster::flush() {}
 std::optional<Message> Cluster::poll(int) { return std::nullopt; }
 
 #endif

@@ -40,6 +40,8 @@ class Cluster {
 
   /// Send without waiting for the receiver to take it: the bytes are kept until delivered.
   void post(int to, int tag, Bytes bytes);
+  /// Wait until every posted message has been delivered.
+  void flush();
   /// A message that has arrived (any rank; any tag, or `tag`), if there is one.
   std::optional<Message> poll(int tag = kAnyTag);
   /// The next message, waiting at most `timeout`: it polls for a moment, then sleeps between

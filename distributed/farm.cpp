@@ -46,33 +46,46 @@ Farm::Farm(Cluster& cluster, FarmOptions options)
 
 Farm::~Farm() {
   if (m_cluster.abandoned()) return;
-  // Take the answers to reclaimed packets still out (a worker must not be left sending one).
-  const auto deadline = Clock::now() + std::chrono::duration<double>(m_options.silenceTimeoutS);
-  while (std::any_of(m_held.begin(), m_held.end(), [](const auto& h) { return !h.empty(); }) && Clock::now() < deadline) {
-    if (auto m = m_cluster.wait(std::chrono::milliseconds(100))) receive(*m);
+  // Take the answers still out (reclaimed packets a worker had started, or those of a batch that
+  // failed): a worker must not be left sending one. A worker that stays silent that long has failed.
+  try {
+    while (std::any_of(m_held.begin(), m_held.end(), [](const auto& h) { return !h.empty(); })) {
+      if (auto m = m_cluster.wait(std::chrono::milliseconds(100))) {
+        ByteReader in(m->bytes);
+        std::uint8_t status = kFailed;
+        receive(*m, in, status);
+      }
+      for (std::size_t r = 1; r < m_held.size(); ++r) {
+        if (!m_held[r].empty() && seconds(Clock::now() - m_lastHeard[r]) > m_options.silenceTimeoutS) throw SilentRank("at the end");
+      }
+    }
+  } catch (const std::exception&) {
+    m_cluster.abandon();  // the job cannot end cleanly: every rank is aborted
+    return;
   }
   for (int r = 1; r < m_cluster.size(); ++r) m_cluster.post(r, kStop, {});
 }
 
-std::optional<Farm::Held> Farm::receive(const Message& m) {
+std::optional<Farm::Held> Farm::receive(const Message& m, ByteReader& in, std::uint8_t& status) {
   const auto r = static_cast<std::size_t>(m.source);
   if (m.source < 1 || m.source >= ranks()) throw std::logic_error("a message from rank " + std::to_string(m.source));
   m_lastHeard[r] = Clock::now();
   m_traffic.bytesReceived += static_cast<long>(m.bytes.size());
   if (m.tag == kHeartbeat) return std::nullopt;
   if (m.tag != kResult) throw std::logic_error("rank " + std::to_string(m.source) + " sent tag " + std::to_string(m.tag));
-  ByteReader in(m.bytes);
   const auto batch = in.get<std::uint64_t>();
   const auto first = in.get<std::uint64_t>();
   const auto count = in.get<std::uint64_t>();
+  status = in.get<std::uint8_t>();
   std::deque<Held>& h = m_held[r];
   if (h.empty() || h.front().batch != batch || h.front().first != first || h.front().count != count) {
     throw std::logic_error("rank " + std::to_string(m.source) + " answered jobs it was not given");
   }
   const Held answered = h.front();
   h.pop_front();
-  if (answered.reclaimed && in.get<std::uint8_t>() != kCancelled) ++m_traffic.duplicated;
-  if (answered.reclaimed && answered.batch != m_nextBatch - 1) return std::nullopt;  // of an earlier batch: done
+  if (answered.reclaimed && status != kCancelled) ++m_traffic.duplicated;
+  // Of an earlier batch (reclaimed, or left out when that batch failed): not wanted any more.
+  if (answered.batch != m_nextBatch - 1) return std::nullopt;
   return answered;
 }
 
@@ -89,6 +102,9 @@ Farm::Session::Session(Farm& farm, const std::string& service, const Bytes& setu
     w.putVector(setup);
     farm.post(r, kOpen, w);
   }
+  // Delivered now, while the workers wait for it: rank 0 may next compute for minutes without
+  // a call into MPI, and a setup too large to be sent eagerly would wait for it.
+  farm.m_cluster.flush();
 }
 
 Farm::Session::~Session() {
@@ -102,6 +118,7 @@ Farm::Session::~Session() {
 
 void Farm::Session::run(const Batch& b) {
   const int ranks = m_farm.ranks();
+  if (b.localJobs == 0 && ranks < 2) throw std::logic_error("a batch that only rank 0 could compute, which computes none");
   Cluster& cluster = m_farm.m_cluster;
   const FarmOptions& options = m_farm.m_options;
   const std::uint64_t batchId = m_farm.m_nextBatch++;
@@ -145,15 +162,15 @@ void Farm::Session::run(const Batch& b) {
     m_farm.post(r, kPacket, w);
   };
   const auto handle = [&](const Message& m) {
-    std::optional<Held> answered = m_farm.receive(m);
-    if (!answered) return;
     ByteReader in(m.bytes);
-    for (int k = 0; k < 3; ++k) in.get<std::uint64_t>();  // batch, first and count: as answered says
+    std::uint8_t status = kFailed;
+    const std::optional<Held> answered = m_farm.receive(m, in, status);
+    if (!answered) return;
     const std::size_t first = answered->first, count = answered->count;
-    const auto status = in.get<std::uint8_t>();
     if (!answered->reclaimed) {
       if (status == kDone) {
         for (std::size_t i = first; i < first + count; ++i) b.decode(i, in);
+        if (!in.atEnd()) throw std::logic_error("rank " + std::to_string(m.source) + "'s answer is longer than its jobs' results");
       } else {
         errors.emplace_back(first, "rank " + std::to_string(m.source) + " (" + b.describe(first) +
                                        (count > 1 ? " and the " + std::to_string(count - 1) + " after it" : "") +
@@ -169,7 +186,8 @@ void Farm::Session::run(const Batch& b) {
   const auto reclaim = [&] {
     for (int r = 1; r < ranks; ++r) {
       auto& h = held[static_cast<std::size_t>(r)];
-      if (h.size() < 2 || h.back().reclaimed || h.back().batch != batchId) continue;
+      const auto ofThisBatch = std::count_if(h.begin(), h.end(), [&](const Held& p) { return p.batch == batchId; });
+      if (ofThisBatch < 2 || h.back().reclaimed) continue;  // the first of this batch it holds is being computed
       h.back().reclaimed = true;
       ++m_farm.m_traffic.reclaimed;
       ByteWriter w;
@@ -233,7 +251,7 @@ class ComputeThread {
     m_wake.notify_all();
     m_thread.join();
   }
-  /// Run `task` there; true once it has finished, false if `timeout` passed first.
+  /// Run `task` there.
   void start(std::function<void()> task) {
     {
       std::lock_guard lock(m_mutex);
@@ -242,6 +260,7 @@ class ComputeThread {
     }
     m_wake.notify_all();
   }
+  /// True once the task has finished, false if `timeout` passed first.
   bool waitFor(std::chrono::duration<double> timeout) {
     std::unique_lock lock(m_mutex);
     return m_finished.wait_for(lock, timeout, [this] { return m_done; });
@@ -301,7 +320,7 @@ int serve(Cluster& cluster, const ServiceTable& services, FarmOptions options) {
     ByteReader in(m->bytes);
     switch (m->tag) {
       case kStop: return 0;
-      case kCancel: noteCancel(*m); break;  // for a packet already answered: stale, dropped with its batch
+      case kCancel: break;  // for a packet already answered (its packet came first): stale
       case kOpen: {
         const auto id = in.get<std::uint32_t>();
         const std::string name = in.getString();
@@ -350,6 +369,7 @@ int serve(Cluster& cluster, const ServiceTable& services, FarmOptions options) {
           runThere([&] {
             try {
               s->second.service->run(first, count, in, out);
+              if (!in.atEnd()) throw std::logic_error("a packet longer than its jobs (rank 0 runs another gnplab build?)");
             } catch (const std::exception& e) {
               error = e.what();
             }

@@ -109,8 +109,9 @@ class Farm {
     bool reclaimed;  ///< rank 0 computed it itself: the answer is not needed
   };
   void post(int to, int tag, ByteWriter& message);
-  /// Note a message from a worker; a result of the current batch's that it still needs: its packet.
-  std::optional<Held> receive(const Message& m);
+  /// Note a message from a worker, reading a result's header from `in` (its status into
+  /// `status`): the packet it answers, if the current batch still needs it.
+  std::optional<Held> receive(const Message& m, ByteReader& in, std::uint8_t& status);
 
   Cluster& m_cluster;
   FarmOptions m_options;

@@ -35,7 +35,7 @@ constexpr std::size_t kJobsPerThread = 4;
 class EvaluationService : public distributed::Service {
  public:
   explicit EvaluationService(distributed::ByteReader& setup)
-      : m_scenario(scenarioFrom(setup)),
+      : m_scenario(evolvingScenario(setup)),
         m_evaluator({m_scenario.world, m_scenario.task, m_scenario.evolution->fitness}, *m_scenario.controller.gnp,
                     m_scenario.evolution->threads) {}
   void run(std::size_t, std::size_t count, distributed::ByteReader& jobs, distributed::ByteWriter& results) override {
@@ -43,13 +43,9 @@ class EvaluationService : public distributed::Service {
   }
 
  private:
-  static Scenario scenarioFrom(distributed::ByteReader& setup) {
-    const std::string path = setup.getString();
-    const std::string yaml = setup.getString();
-    const int threads = setup.get<int>();
-    Scenario s = parseScenario(yaml, path);
-    if (!s.evolution || !s.controller.gnp) throw std::logic_error(path + " does not evolve");
-    s.evolution->threads = threads;
+  static Scenario evolvingScenario(distributed::ByteReader& setup) {
+    Scenario s = getScenario(setup);
+    if (!s.evolution || !s.controller.gnp) throw std::logic_error(s.sourcePath + " does not evolve");
     return s;
   }
 
@@ -59,11 +55,24 @@ class EvaluationService : public distributed::Service {
 
 }  // namespace
 
-distributed::Bytes evaluationSetup(const Scenario& scenario) {
-  distributed::ByteWriter w;
+void putScenario(distributed::ByteWriter& w, const Scenario& scenario) {
   w.putString(scenario.sourcePath);
   w.putString(scenario.resolvedYaml);
-  w.put<int>(scenario.evolution ? scenario.evolution->threads : 0);
+  w.put<int>(scenario.evolution ? scenario.evolution->threads : 0);  // --threads is not in the resolved YAML
+}
+
+Scenario getScenario(distributed::ByteReader& r) {
+  const std::string path = r.getString();
+  const std::string yaml = r.getString();
+  const int threads = r.get<int>();
+  Scenario s = parseScenario(yaml, path);
+  if (s.evolution) s.evolution->threads = threads;
+  return s;
+}
+
+distributed::Bytes evaluationSetup(const Scenario& scenario) {
+  distributed::ByteWriter w;
+  putScenario(w, scenario);
   return w.take();
 }
 

@@ -9,6 +9,12 @@ namespace gnplab {
 inline constexpr const char* kEvaluationService = "gnp-evaluation";
 inline constexpr const char* kSweepRunsService = "sweep-runs";
 
+/// A scenario as rank 0 sends it: its path, resolved YAML and evolution threads. The worker
+/// re-reads it (parseScenario), so the scenario rank 0 runs must be what its resolved YAML
+/// says: change a loaded scenario with withOverrides only (tools/scenario/scenario.hpp).
+void putScenario(distributed::ByteWriter& w, const Scenario& scenario);
+Scenario getScenario(distributed::ByteReader& r);
+
 /// What a worker needs to build the evaluator of `scenario`'s evolution.
 distributed::Bytes evaluationSetup(const Scenario& scenario);
 distributed::ServiceMaker evaluationService();

@@ -177,21 +177,6 @@ void getRun(distributed::ByteReader& r, SweepRun& run) {
   run.trainingSteps = r.get<long>();
 }
 
-void putScenario(distributed::ByteWriter& w, const Scenario& s) {
-  w.putString(s.sourcePath);
-  w.putString(s.resolvedYaml);
-  w.put<int>(s.evolution ? s.evolution->threads : 0);
-}
-
-Scenario getScenario(distributed::ByteReader& r) {
-  const std::string path = r.getString();
-  const std::string yaml = r.getString();
-  const int threads = r.get<int>();
-  Scenario s = parseScenario(yaml, path);
-  if (s.evolution) s.evolution->threads = threads;
-  return s;
-}
-
 /// A worker's side of a sweep: the same runs, by index.
 class SweepService : public distributed::Service {
  public:

@@ -155,14 +155,17 @@ gnplab::distributed::ServiceTable workerServices() {
 
 namespace {
 
-/// How long rank 0 waits for a worker holding jobs to say anything (GNPLAB_MPI_TIMEOUT, seconds).
+/// How long rank 0 waits for a worker holding jobs to say anything (GNPLAB_MPI_TIMEOUT, seconds;
+/// only rank 0 reads it).
 gnplab::distributed::FarmOptions farmOptions() {
   gnplab::distributed::FarmOptions options;
   if (const char* t = std::getenv("GNPLAB_MPI_TIMEOUT")) {
     char* end = nullptr;
     const double s = std::strtod(t, &end);
-    if (end == t || *end != '\0' || !(s > 0)) {
-      std::cerr << "gnplab: error: GNPLAB_MPI_TIMEOUT: expected seconds > 0, got '" << t << "'\n";
+    // At least twice a computing worker's heartbeat (FarmOptions::heartbeatS): a shorter wait
+    // would take a worker that is only busy for a silent one.
+    if (end == t || *end != '\0' || !(s >= 2 * options.heartbeatS)) {
+      std::cerr << "gnplab: error: GNPLAB_MPI_TIMEOUT: expected seconds >= " << 2 * options.heartbeatS << ", got '" << t << "'\n";
       std::exit(gnplab::cli::kExitUsage);
     }
     options.silenceTimeoutS = s;
@@ -176,6 +179,9 @@ int main(int argc, char** argv) {
   using namespace gnplab::cli;
   namespace distributed = gnplab::distributed;
   // Under mpirun every rank starts here: rank 0 runs the command, the others serve its jobs.
+  // What may end the process with a usage error is read before MPI starts.
+  armCrashTest();
+  const distributed::FarmOptions options = farmOptions();
   std::optional<distributed::Cluster> cluster;
   try {
     cluster.emplace(argc, argv);
@@ -183,9 +189,11 @@ int main(int argc, char** argv) {
     std::cerr << "gnplab: error: " << e.what() << '\n';
     return kExitFailure;
   }
-  const distributed::FarmOptions options = farmOptions();
-  armCrashTest();
   if (!cluster->isRoot()) {
+    // mpirun passes Ctrl-C on as SIGTERM to every rank: rank 0 stops the run (the generation
+    // under way, then a checkpoint) and needs its workers until it says stop.
+    ::signal(SIGINT, SIG_IGN);
+    ::signal(SIGTERM, SIG_IGN);
     try {
       return distributed::serve(*cluster, workerServices(), options);
     } catch (const std::exception& e) {
