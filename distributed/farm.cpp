@@ -48,6 +48,8 @@ Farm::~Farm() {
   if (m_cluster.abandoned()) return;
   // Take the answers still out (reclaimed packets a worker had started, or those of a batch that
   // failed): a worker must not be left sending one. A worker that stays silent that long has failed.
+  // The job cannot end cleanly otherwise: abandon() aborts every rank.
+  const auto silent = [&](std::size_t r) { return !m_held[r].empty() && seconds(Clock::now() - m_lastHeard[r]) > m_options.silenceTimeoutS; };
   try {
     while (std::any_of(m_held.begin(), m_held.end(), [](const auto& h) { return !h.empty(); })) {
       if (auto m = m_cluster.wait(std::chrono::milliseconds(100))) {
@@ -56,11 +58,14 @@ Farm::~Farm() {
         receive(*m, in, status);
       }
       for (std::size_t r = 1; r < m_held.size(); ++r) {
-        if (!m_held[r].empty() && seconds(Clock::now() - m_lastHeard[r]) > m_options.silenceTimeoutS) throw SilentRank("at the end");
+        if (silent(r)) {
+          m_cluster.abandon();
+          return;
+        }
       }
     }
-  } catch (const std::exception&) {
-    m_cluster.abandon();  // the job cannot end cleanly: every rank is aborted
+  } catch (const std::exception&) {  // an answer that makes no sense
+    m_cluster.abandon();
     return;
   }
   for (int r = 1; r < m_cluster.size(); ++r) m_cluster.post(r, kStop, {});

@@ -35,19 +35,23 @@ GnpEvolution::GnpEvolution(EvolutionConfig config, std::shared_ptr<const gnp::No
   for (int i = 0; i < config.populationSize(); ++i) m_population.push_back(gnp::randomIndividual(*m_library, rng));
 }
 
-std::vector<std::size_t> GnpEvolution::ranking() const {
-  std::vector<std::size_t> order(m_fitness.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return m_fitness[a] > m_fitness[b]; });
+namespace {
+
+/// Indices first … first + count − 1, fittest first (ties: lower index first).
+std::vector<std::size_t> fittestFirst(const std::vector<double>& fitness, std::size_t first, std::size_t count) {
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), first);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fitness[a] > fitness[b]; });
   return order;
 }
 
+}  // namespace
+
+std::vector<std::size_t> GnpEvolution::ranking() const { return fittestFirst(m_fitness, 0, m_fitness.size()); }
+
 std::vector<std::size_t> GnpEvolution::islandRanking(int island) const {
   const auto size = static_cast<std::size_t>(m_config.islandSize());
-  std::vector<std::size_t> order(size);
-  std::iota(order.begin(), order.end(), static_cast<std::size_t>(island) * size);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return m_fitness[a] > m_fitness[b]; });
-  return order;
+  return fittestFirst(m_fitness, static_cast<std::size_t>(island) * size, size);
 }
 
 void GnpEvolution::migrate() {
