@@ -18,6 +18,7 @@ class ChaseController final : public Controller {
   WheelCommand act(const Observation& observation) override;
   std::unique_ptr<Controller> clone() const override { return std::make_unique<ChaseController>(*this); }
   std::string_view name() const override { return "chase"; }
+  bool usedRandomness() const override { return false; }
 
  private:
   ChaseConfig m_params;

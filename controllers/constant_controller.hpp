@@ -16,6 +16,7 @@ class ConstantController final : public Controller {
   WheelCommand act(const Observation&) override { return m_command; }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<ConstantController>(*this); }
   std::string_view name() const override { return "constant"; }
+  bool usedRandomness() const override { return false; }
 
  private:
   WheelCommand m_command;

@@ -62,6 +62,9 @@ class Controller {
   /// limit): the node log files it as its own kind, not as the part in charge's.
   virtual bool stepPassed() const { return false; }
   virtual std::string partName(int /*part*/) const { return {}; }
+  /// Whether anything since reset() may have drawn a random number, so that the episode may
+  /// depend on the seed; a controller that does not know says yes (the default).
+  virtual bool usedRandomness() const { return true; }
   /// The fuzzy systems it evaluates (for export to fuzzylite); none by default.
   virtual std::vector<const FuzzySystem*> fuzzySystems() const { return {}; }
 };

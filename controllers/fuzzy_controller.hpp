@@ -37,6 +37,7 @@ class FuzzyController final : public Controller {
   WheelCommand act(const Observation& observation) override { return toWheels(drive(observation), m_params.wheelSeparationCm); }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<FuzzyController>(*this); }
   std::string_view name() const override { return "fuzzy"; }
+  bool usedRandomness() const override { return false; }
   std::vector<const FuzzySystem*> fuzzySystems() const override;
 
   /// The steering and speed outputs for an observation.

@@ -22,6 +22,7 @@ FuzzyRlController::FuzzyRlController(FuzzyRlConfig params)
 
 void FuzzyRlController::reset(std::uint64_t seed) {
   m_rng.reseed(deriveSeed(seed, {0x66727ULL}));  // the controller's own stream of the run seed
+  m_seeded = m_rng;
   m_learner.beginEpisode();
   m_chosen = false;
   m_wall = -1;

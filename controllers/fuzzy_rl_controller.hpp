@@ -64,6 +64,8 @@ class FuzzyRlController final : public Controller {
   }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<FuzzyRlController>(*this); }
   std::string_view name() const override { return "fuzzy_rl"; }
+  /// A greedy policy draws only to break a tie (an untrained state's row).
+  bool usedRandomness() const override { return !(m_rng == m_seeded); }
   /// The Q-table, when the controller learns.
   std::vector<Artefact> artefacts() const override;
   LearnedState learnedState() const override { return {m_learner.table(), m_visits}; }
@@ -88,6 +90,7 @@ class FuzzyRlController final : public Controller {
   std::vector<long> m_visits;  ///< steps per main state while learning (the model's coverage)
   TdLearner m_learner;
   Rng m_rng;
+  Rng m_seeded;             ///< m_rng as reset() seeded it
   PolicyConfig m_policy;    ///< the policy in use: params().policy, or its test policy in tests
   int m_state = 0;          ///< the main state of the pending step
   int m_action = 0;         ///< its action

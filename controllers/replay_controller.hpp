@@ -33,6 +33,7 @@ class ReplayController final : public Controller {
   WheelCommand act(const Observation&) override { return m_next < m_commands->size() ? (*m_commands)[m_next++] : WheelCommand{}; }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<ReplayController>(*this); }
   std::string_view name() const override { return "replay"; }
+  bool usedRandomness() const override { return false; }
 
  private:
   std::shared_ptr<const std::vector<WheelCommand>> m_commands;  ///< shared by clones: never changes

@@ -1,7 +1,7 @@
 # evolution: the search, in pagmo2's split: the problem (task + fitness), the
 # algorithm (the GNP generation and its operators), the population, the batch evaluator.
 add_library(gnplab_evolution
-  gnp_evaluator.cpp
+  gnp_evaluator.cpp evaluation_cache.cpp
   hill_climbing.cpp
   gnp_evolution.cpp
   gnp_operators.cpp

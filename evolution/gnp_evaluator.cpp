@@ -49,6 +49,7 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
   FitnessAccumulator fitness(m_problem.fitness);
   double total = 0.0;
   std::uint64_t e = 0;
+  w.seedIndependent = true;
   for (const Environment& env : m_problem.task.environments) {
     w.world->reset(env.start);
     const std::uint64_t seed = deriveSeed(runSeed, {generation, index, e++});
@@ -66,6 +67,7 @@ double GnpEvaluator::run(Workspace& w, gnp::Individual& individual, std::uint64_
     }
     steps += end.steps;
     total += fitness.fitness();
+    if (w.controller.usedRandomness() || !(placement == ballPlacementRng(seed))) w.seedIndependent = false;
   }
   const gnp::Individual& learned = w.controller.individual();
   individual.q.assign(learned.q.begin(), learned.q.end());
@@ -80,6 +82,10 @@ double GnpEvaluator::guardedRun(Workspace& w, gnp::Individual& individual, std::
     m_jobFaults[job] = fault.what();  // each job its own slot: no lock
     return kSkippedFitness;
   }
+}
+
+void GnpEvaluator::useCache(std::size_t vertices) {
+  m_cache = vertices > 0 ? std::make_unique<EvaluationCache>(m_workspaces.front()->controller.library().size(), vertices) : nullptr;
 }
 
 void GnpEvaluator::collect(std::uint64_t generation, bool hillClimbing) {
@@ -110,8 +116,21 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
   m_jobFaults.resize(n);
   m_jobSteps.assign(n, 0);
   m_todo.clear();
+  if (m_cache) {
+    m_jobReads.resize(std::max(m_jobReads.size(), n));
+    m_jobKeep.assign(n, 0);
+  }
   for (std::size_t i = 0; i < n; ++i) {
-    if (known == nullptr || !(*known)[i]) m_todo.push_back(i);  // a kept elite keeps its fitness
+    if (known != nullptr && (*known)[i]) continue;  // a kept elite keeps its fitness
+    if (m_cache) {
+      if (const CachedEvaluation* hit = m_cache->find(individuals[i].connections, used ? &(*used)[i] : nullptr)) {
+        fitness[i] = hit->fitness;  // a deterministic evaluation learns nothing: its values stay
+        m_jobSteps[i] = hit->worldSteps;
+        ++m_cacheHits;
+        continue;
+      }
+    }
+    m_todo.push_back(i);
   }
   if (indices != nullptr && indices->size() != n) throw std::invalid_argument("one seed index per candidate");
   const auto indexOf = [&](std::size_t i) { return indices ? (*indices)[i] : static_cast<std::uint64_t>(i); };
@@ -119,6 +138,10 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
     Workspace& w = *m_workspaces[static_cast<std::size_t>(thread)];
     fitness[i] = guardedRun(w, individuals[i], runSeed, generation, indexOf(i), i);
     if (used) (*used)[i].assign(w.controller.connectionsUsed().begin(), w.controller.connectionsUsed().end());
+    if (m_cache) {
+      m_jobReads[i].assign(w.controller.readOrder().begin(), w.controller.readOrder().end());
+      m_jobKeep[i] = w.seedIndependent && m_jobFaults[i].empty();
+    }
   };
   const auto describe = [&](std::size_t job) { return jobName(generation, m_todo[job], hillClimbing); };
   const auto computeJobs = [&](std::size_t first, std::size_t count) {
@@ -139,7 +162,7 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
       w.put(generation);
       w.put(indexOf(i));
       w.put<std::uint64_t>(i);
-      w.put<std::uint8_t>(hillClimbing);
+      w.put<std::uint8_t>(static_cast<std::uint8_t>((hillClimbing ? 1 : 0) | (m_cache ? 2 : 0)));
       w.putVector(individuals[i].connections);
       w.putVector(individuals[i].q);
     };
@@ -151,9 +174,17 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
       r.getVector(individuals[i].q);  // what GNP-RL learned, as a local evaluation writes it back
       if (used) r.getVector((*used)[i]);
       m_jobFaults[i] = r.getString();
+      if (m_cache) {
+        r.getVector(m_jobReads[i]);
+        m_jobKeep[i] = r.get<std::uint8_t>() != 0 && m_jobFaults[i].empty();
+      }
     };
     batch.describe = describe;
     m_session->run(batch);
+  }
+  for (const std::size_t i : m_todo) {
+    m_simulated += m_jobSteps[i];
+    if (m_cache && m_jobKeep[i]) m_cache->insert(individuals[i].connections, m_jobReads[i], {fitness[i], m_jobSteps[i]});
   }
   collect(generation, hillClimbing);
 }
@@ -189,7 +220,9 @@ void GnpEvaluator::serve(std::size_t count, distributed::ByteReader& jobs, distr
     j.generation = jobs.get<std::uint64_t>();
     j.index = jobs.get<std::uint64_t>();
     j.individual = jobs.get<std::uint64_t>();
-    j.hillClimbing = jobs.get<std::uint8_t>() != 0;
+    const auto flags = jobs.get<std::uint8_t>();
+    j.hillClimbing = (flags & 1) != 0;
+    j.reads = (flags & 2) != 0;
     jobs.getVector(j.genome.connections);
     jobs.getVector(j.genome.q);
     gnp::checkIndividual(j.genome, m_workspaces.front()->controller.library());
@@ -203,6 +236,10 @@ void GnpEvaluator::serve(std::size_t count, distributed::ByteReader& jobs, distr
         Workspace& w = *m_workspaces[static_cast<std::size_t>(thread)];
         j.fitness = guardedRun(w, j.genome, j.runSeed, j.generation, j.index, k);
         if (j.hillClimbing) j.used.assign(w.controller.connectionsUsed().begin(), w.controller.connectionsUsed().end());
+        if (j.reads) {
+          j.readOrder.assign(w.controller.readOrder().begin(), w.controller.readOrder().end());
+          j.seedIndependent = w.seedIndependent;
+        }
       },
       [&](std::size_t k) { return jobName(m_served[k].generation, m_served[k].individual, m_served[k].hillClimbing); });
   for (std::size_t k = 0; k < count; ++k) {
@@ -212,11 +249,19 @@ void GnpEvaluator::serve(std::size_t count, distributed::ByteReader& jobs, distr
     results.putVector(j.genome.q);
     if (j.hillClimbing) results.putVector(j.used);
     results.putString(m_jobFaults[k]);
+    if (j.reads) {
+      results.putVector(j.readOrder);
+      results.put<std::uint8_t>(j.seedIndependent);
+    }
   }
 }
 
 double GnpEvaluator::evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index) {
-  return run(*m_workspaces.front(), individual, runSeed, generation, index, m_steps);
+  long steps = 0;
+  const double fitness = run(*m_workspaces.front(), individual, runSeed, generation, index, steps);
+  m_steps += steps;
+  m_simulated += steps;
+  return fitness;
 }
 
 long GnpEvaluator::worldSteps() const {

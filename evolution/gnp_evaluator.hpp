@@ -15,6 +15,7 @@
 
 #include "controllers/gnp/gnp_controller.hpp"
 #include "distributed/farm.hpp"
+#include "evolution/evaluation_cache.hpp"
 #include "evolution/fitness.hpp"
 #include "sim/task.hpp"
 #include "sim/world_factory.hpp"
@@ -66,8 +67,18 @@ class GnpEvaluator {
                      const std::vector<std::uint64_t>& indices);
   /// One individual on workspace 0 (the caller's thread).
   double evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index);
-  /// World steps simulated so far (with those restored from a checkpoint).
+  /// Answer from now on each evaluation that agrees, on every connection it reads, with a
+  /// deterministic evaluation made before (evaluation_cache.hpp): exact, the results are those
+  /// of simulating. At most `vertices` are kept (each 8 + 4·nodes bytes); 0 turns it off.
+  void useCache(std::size_t vertices);
+  /// Evaluations answered by the cache so far.
+  long cacheHits() const { return m_cacheHits; }
+  const EvaluationCache* cache() const { return m_cache.get(); }
+  /// World steps of every evaluation so far (with those restored from a checkpoint), those the
+  /// cache answered counted as simulated: the same with the cache and without.
   long worldSteps() const;
+  /// World steps actually simulated by this evaluator (and its workers).
+  long simulatedSteps() const { return m_simulated; }
   /// Count `steps` simulated before (a run resumed from a checkpoint).
   void restoreWorldSteps(long steps) { m_restoredSteps = steps; }
   /// Every evaluation skipped so far, batch by batch in index order (the same for any thread count).
@@ -85,6 +96,7 @@ class GnpEvaluator {
   struct Workspace {
     std::unique_ptr<World> world;
     gnp::GnpController controller;
+    bool seedIndependent = false;  ///< the last run() drew no random number: the cache may keep it
   };
   /// Individual i's episodes; adds the world steps they took to `steps`.
   double run(Workspace& w, gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index,
@@ -108,6 +120,11 @@ class GnpEvaluator {
   std::vector<long> m_jobSteps;          ///< per job of the current batch: its world steps
   std::vector<std::size_t> m_todo;       ///< the current batch's jobs: the individuals not known
   std::vector<std::uint64_t> m_indices;  ///< evaluateAlike's one index, for each candidate
+  std::unique_ptr<EvaluationCache> m_cache;
+  long m_cacheHits = 0;
+  long m_simulated = 0;
+  std::vector<std::vector<int>> m_jobReads;   ///< cache on, per job: the connections it read, in order
+  std::vector<std::uint8_t> m_jobKeep;        ///< cache on, per job: it was deterministic, store it
   std::vector<EvaluationFault> m_faults;
   std::unique_ptr<distributed::Farm::Session> m_session;  ///< farmed out: the workers' twins
   std::size_t m_packetJobs = 1;
@@ -115,9 +132,12 @@ class GnpEvaluator {
   struct ServedJob {
     std::uint64_t runSeed = 0, generation = 0, index = 0, individual = 0;
     bool hillClimbing = false;
+    bool reads = false;  ///< send back what it read (rank 0 caches)
     gnp::Individual genome;
     double fitness = 0.0;
     std::vector<std::uint8_t> used;
+    std::vector<int> readOrder;
+    bool seedIndependent = false;
   };
   std::vector<ServedJob> m_served;
 };

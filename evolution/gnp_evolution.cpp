@@ -77,6 +77,7 @@ GenerationStats GnpEvolution::runGeneration() {
   const auto t0 = std::chrono::steady_clock::now();
   ++m_generation;
   const std::size_t faultsBefore = m_evaluator.faults().size();
+  const long hitsBefore = m_evaluator.cacheHits();
   m_known.resize(m_population.size(), false);
   m_next.resize(m_population.size(), 0.0);
   m_evaluator.evaluate(m_population, m_next, m_seed, static_cast<std::uint64_t>(m_generation), &m_known);
@@ -124,6 +125,7 @@ GenerationStats GnpEvolution::runGeneration() {
   if (counted == 0) stats.best = stats.worst = kSkippedFitness;
   stats.mean = counted > 0 ? sum / static_cast<double>(counted) : kSkippedFitness;
   stats.skipped = static_cast<long>(m_evaluator.faults().size() - faultsBefore);
+  stats.cacheHits = m_evaluator.cacheHits() - hitsBefore;
   if (!done() && m_config.migrates(m_generation)) {
     migrate();  // after the statistics: they are of the generation as evaluated and climbed
   }

@@ -88,6 +88,9 @@ struct GenerationStats {
   double bestBeforeHillClimbing = 0.0;  ///< the best as evaluated, before this generation's hill climbing
   long hillClimbEvaluations = 0;  ///< candidates simulated
   long hillClimbSkipped = 0;      ///< candidates not simulated (their connection was never read)
+  /// Evaluations (individuals and hill-climbing candidates) the evaluator's cache answered
+  /// without simulating: agreeing with an earlier one on everything it read (evaluation_cache.hpp).
+  long cacheHits = 0;
   /// Evaluations the physics guard stopped this generation (individuals and hill-climbing
   /// candidates; GnpEvaluator::faults() says which and why). best, mean and worst are over
   /// the others: a skipped individual has kSkippedFitness and never wins a tournament.

@@ -58,6 +58,8 @@ class Rng {
   constexpr std::uint64_t below(std::uint64_t n) {
     return static_cast<std::uint64_t>((static_cast<Uint128>(next()) * n) >> 64);
   }
+  /// The same state: the same numbers from here on (a copy unchanged since: nothing drew).
+  constexpr bool operator==(const Rng&) const = default;
 
  private:
   static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

@@ -37,6 +37,7 @@ gnplab_test_executable(gnplab_unit_tests unit
   controllers/rl/td_learner_test.cpp
   evolution/gnp_evolution_test.cpp
   evolution/hill_climbing_test.cpp
+  evolution/evaluation_cache_test.cpp
   evolution/parallel_evaluator_test.cpp
   scenario/fuzzy_config_test.cpp
   scenario/input_file_test.cpp

@@ -39,7 +39,18 @@ GnpController::GnpController(const GnpController& other)
 void GnpController::setIndividual(const Individual& individual) {
   m_individual.connections.assign(individual.connections.begin(), individual.connections.end());
   m_individual.q.assign(individual.q.begin(), individual.q.end());
-  if (m_recordUse) std::fill(m_used.begin(), m_used.end(), 0);
+  if (m_recordUse) {
+    std::fill(m_used.begin(), m_used.end(), 0);
+    m_readOrder.clear();
+  }
+}
+
+bool GnpController::usedRandomness() const {
+  if (!(m_rng == m_seeded)) return true;
+  for (const auto& c : m_controllers) {
+    if (c && c->usedRandomness()) return true;
+  }
+  return false;
 }
 
 void GnpController::restoreLearnedState(const LearnedState& state) {
@@ -58,6 +69,7 @@ void GnpController::setTesting(bool testing) {
 
 void GnpController::reset(std::uint64_t seed) {
   m_rng.reseed(seed);
+  m_seeded = m_rng;
   for (std::size_t i = 0; i < m_controllers.size(); ++i) {
     if (m_controllers[i]) m_controllers[i]->reset(deriveSeed(seed, {i}));
   }

@@ -70,14 +70,28 @@ class GnpController final : public Controller {
   /// Record which connections of the individual the episodes read from now on (until
   /// setIndividual): a connection never read cannot change the run, so hill climbing need not
   /// try other ends for it. Off by default.
-  void recordConnectionUse(bool on) { m_recordUse = on; m_used.assign(m_individual.connections.size(), 0); }
+  void recordConnectionUse(bool on) {
+    m_recordUse = on;
+    m_used.assign(m_individual.connections.size(), 0);
+    m_readOrder.clear();
+    m_readOrder.reserve(m_individual.connections.size());
+  }
   /// Per connection: read since recording began.
   const std::vector<std::uint8_t>& connectionsUsed() const { return m_used; }
+  /// The connections read since recording began, each once, in the order first read.
+  const std::vector<int>& readOrder() const { return m_readOrder; }
+  /// Whether anything since reset() drew a random number: a fuzzy judgment, GNP-RL's sub-node
+  /// choice, an embedded controller. Without, the episode was a function of its start and of
+  /// the connections read (the evaluation cache relies on it).
+  bool usedRandomness() const override;
 
  private:
   int connection(int node, int sub, int branch) {
     const auto c = static_cast<std::size_t>(m_library->connectionOffset(node, sub) + branch);
-    if (m_recordUse) m_used[c] = 1;
+    if (m_recordUse && m_used[c] == 0) {
+      m_used[c] = 1;
+      m_readOrder.push_back(static_cast<int>(c));  // reserved: no allocation
+    }
     return m_individual.connections[c];
   }
   int visit(int node);  ///< the sub-node to run (GNP-RL), learning from the reward since the last visit
@@ -92,6 +106,7 @@ class GnpController final : public Controller {
   double m_wheelSeparationCm;
   std::vector<std::unique_ptr<Controller>> m_controllers;  ///< per processing function (Controller kind only)
   Rng m_rng;
+  Rng m_seeded;             ///< m_rng as reset() seeded it: unchanged, nothing drew from it
   int m_current = 0;        ///< the node to execute next
   int m_inCharge = -1;
   int m_chargeSub = 0;      ///< ExecutionTime: the sub-node of the processing node in charge
@@ -108,6 +123,7 @@ class GnpController final : public Controller {
   bool m_testing = false;           ///< held-out tests: the embedded controllers may learn online
   bool m_recordUse = false;
   std::vector<std::uint8_t> m_used;
+  std::vector<int> m_readOrder;
 };
 
 }  // namespace gnplab::gnp

@@ -31,6 +31,10 @@ namespace {
 /// 2 jobs took 30.2 and 27.9 s, 4 and 8 27.8 and 27.7 s (docs/results.md, MPI).
 constexpr std::size_t kJobsPerThread = 4;
 
+/// The evaluation cache's bound: 2^20 vertices, at most 76 MB with the 17 nodes of chapter 5
+/// (8 + 4·nodes bytes each); the main job's 200 generations stay below it.
+constexpr std::size_t kEvaluationCacheVertices = std::size_t{1} << 20;
+
 /// A worker's twin of rank 0's evaluator.
 class EvaluationService : public distributed::Service {
  public:
@@ -88,6 +92,7 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
   const gnp::GnpConfig& prototype = *scenario.controller.gnp;
   evolution::Problem problem{scenario.world, scenario.task, settings.fitness};
   evolution::GnpEvaluator evaluator(problem, prototype, settings.threads);
+  if (settings.evaluationCache) evaluator.useCache(kEvaluationCacheVertices);
   EvolutionResult result;
   distributed::Farm* farm = distributed::currentFarm();
   if (farm != nullptr && farm->workers() == 0) farm = nullptr;
@@ -134,6 +139,8 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
   if (!result.interrupted && control.stopRequested && control.stopRequested()) result.interrupted = true;
   result.evolutionWallTimeS = elapsed();
   result.worldSteps = evaluator.worldSteps();
+  result.simulatedSteps = evaluator.simulatedSteps();
+  result.cacheHits = evaluator.cacheHits();
   if (farm) result.traffic = farm->traffic().since(trafficBefore);
   result.faults = allFaults();
 

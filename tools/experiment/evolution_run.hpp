@@ -32,7 +32,9 @@ struct EvolutionResult {
   std::vector<TestedIndividual> tested;  ///< ranked by the measurement, best first: the chosen one is tested[0]
   RunResult chosenRun;                   ///< the chosen individual on every environment (traces, node logs)
   double evolutionWallTimeS = 0.0;
-  long worldSteps = 0;                   ///< simulated during evolution
+  long worldSteps = 0;                   ///< of the evaluations during evolution (the cache's answers counted as simulated)
+  long simulatedSteps = 0;               ///< of them simulated by this run (not restored, not the cache's)
+  long cacheHits = 0;                    ///< evaluations the cache answered in this run
   int threads = 1;                       ///< evaluator threads on each rank
   int ranks = 1;                         ///< MPI ranks the evaluations were spread over (1: none)
   distributed::Farm::Traffic traffic{};  ///< the messages of those evaluations (of this part of a resumed run)

@@ -256,6 +256,7 @@ void emitGenerations(YAML::Emitter& out, const Checkpoint& c) {
     out << YAML::Key << "hill_climb_evaluations" << YAML::Value << g.hillClimbEvaluations;
     out << YAML::Key << "hill_climb_skipped" << YAML::Value << g.hillClimbSkipped;
     out << YAML::Key << "skipped" << YAML::Value << g.skipped;
+    out << YAML::Key << "cache_hits" << YAML::Value << g.cacheHits;
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -270,7 +271,7 @@ std::string generationLine(const evolution::GenerationStats& g) {
     line += std::isnan(v) ? "nan" : std::isinf(v) ? (v < 0 ? "-inf" : "inf") : numberText(v);
   }
   line += g.hillClimbed ? ",true," : ",false,";
-  line += std::to_string(g.hillClimbEvaluations) + "," + std::to_string(g.hillClimbSkipped) + "," + std::to_string(g.skipped) + "\n";
+  line += std::to_string(g.hillClimbEvaluations) + "," + std::to_string(g.hillClimbSkipped) + "," + std::to_string(g.skipped) + "," + std::to_string(g.cacheHits) + "\n";
   return line;
 }
 
@@ -290,9 +291,14 @@ std::vector<evolution::GenerationStats> readGenerationsFile(const std::string& p
     throw ConfigError(path + ": error: is " + std::to_string(text.size()) + " bytes, shorter than the " + std::to_string(bytes) +
                       " the checkpoint holds (cut short?)");
   }
-  if (text.rfind(kGenerationsFileHeader, 0) != 0) throw ConfigError(path + ":1:1: error: expected the header " + std::string(kGenerationsFileHeader.substr(0, 30)) + "...");
+  const bool withHits = text.rfind(kGenerationsFileHeader, 0) == 0;
+  if (!withHits && text.rfind(kGenerationsFileHeaderWithoutHits, 0) != 0) {
+    throw ConfigError(path + ":1:1: error: expected the header " + std::string(kGenerationsFileHeader.substr(0, 30)) + "...");
+  }
+  const std::string_view header = withHits ? kGenerationsFileHeader : kGenerationsFileHeaderWithoutHits;
+  const std::size_t columns = withHits ? 14 : 13;
   std::vector<evolution::GenerationStats> out;
-  std::size_t at = kGenerationsFileHeader.size();
+  std::size_t at = header.size();
   for (int line = 2; at < text.size(); ++line) {
     const std::size_t end = text.find('\n', at);
     if (end == std::string::npos) throw ConfigError(path + ":" + std::to_string(line) + ":1: error: the line is cut short");
@@ -311,7 +317,7 @@ std::vector<evolution::GenerationStats> readGenerationsFile(const std::string& p
       for (std::size_t k = 0; k < cell && k < cells.size(); ++k) column += cells[k].size() + 1;
       throw ConfigError(path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + what);
     };
-    if (cells.size() != 13) fail(0, "expected 13 cells (" + std::string(kGenerationsFileHeader.substr(0, kGenerationsFileHeader.size() - 1)) + ")");
+    if (cells.size() != columns) fail(0, "expected " + std::to_string(columns) + " cells (" + std::string(header.substr(0, header.size() - 1)) + ")");
     const auto integer = [&](std::size_t k) {
       long long v = -1;
       const auto [p, ec] = std::from_chars(cells[k].data(), cells[k].data() + cells[k].size(), v);
@@ -339,6 +345,7 @@ std::vector<evolution::GenerationStats> readGenerationsFile(const std::string& p
     g.hillClimbEvaluations = static_cast<long>(integer(10));
     g.hillClimbSkipped = static_cast<long>(integer(11));
     g.skipped = static_cast<long>(integer(12));
+    if (withHits) g.cacheHits = static_cast<long>(integer(13));
     out.push_back(g);
     at = end + 1;
   }
@@ -561,6 +568,7 @@ Checkpoint readCheckpoint(const std::string& path, Scenario* scenarioRead) {
     s.hillClimbEvaluations = readCount(g, "hill_climb_evaluations");
     s.hillClimbSkipped = readCount(g, "hill_climb_skipped");
     s.skipped = readCount(g, "skipped");
+    if (g.has("cache_hits")) s.cacheHits = readCount(g, "cache_hits");
     g.finish();
     if (s.generation != static_cast<int>(c.generations.size()) + 1) g.fail("generation", "expected " + std::to_string(c.generations.size() + 1));
     c.generations.push_back(s);

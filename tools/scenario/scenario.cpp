@@ -304,6 +304,7 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
     i.finish();
   }
   e.threads = static_cast<int>(n.integer("threads", e.threads, 0, 256));
+  e.evaluationCache = n.flag("evaluation_cache", e.evaluationCache);
   const ConfigNode f = n.map("fitness");
   e.fitness.kind = f.choice("name", e.fitness.kind, evolution::kFitnessNames);
   if (e.fitness.kind != evolution::FitnessKind::BallPursuitSpeed) {

@@ -60,6 +60,9 @@ struct EvolutionSettings {
   evolution::EvolutionConfig generation;
   evolution::FitnessConfig fitness;
   int threads = 0;  ///< evaluator threads; 0: all cores (results do not depend on it)
+  /// Answer offspring that agree with an earlier deterministic evaluation on everything it read
+  /// from the cache (evolution/evaluation_cache.hpp): exact, so results do not depend on it.
+  bool evaluationCache = true;
   int top = 5;      ///< the fittest individuals re-tested on the test environments (Table 3.5)
   ChoiceMeasure choose = ChoiceMeasure::PursuitScore;
 };

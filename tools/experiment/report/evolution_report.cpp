@@ -18,7 +18,8 @@ std::string generationCsvLine(const evolution::GenerationStats& s) {
   std::string line = std::to_string(s.generation);
   for (double v : {s.best, s.mean, s.worst, s.top[1], s.top[2], s.bestBeforeHillClimbing}) appendCsvNumber(line, v);
   line += s.hillClimbed ? ",yes," : ",no,";
-  line += std::to_string(s.hillClimbEvaluations) + "," + std::to_string(s.hillClimbSkipped) + "," + std::to_string(s.skipped);
+  line += std::to_string(s.hillClimbEvaluations) + "," + std::to_string(s.hillClimbSkipped) + "," + std::to_string(s.skipped) + "," +
+          std::to_string(s.cacheHits);
   appendCsvNumber(line, s.wallTimeS);
   return line + "\n";
 }
@@ -115,6 +116,8 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
   j["execution"] = {{"threads", result.threads},
                     {"mpi_ranks", result.ranks},
                     {"wall_time_s", result.evolutionWallTimeS},
+                    {"world_steps_simulated", result.simulatedSteps},
+                    {"cache_hits", result.cacheHits},
                     {"generations_per_second", result.evolutionWallTimeS > 0 ? e.generation.generations / result.evolutionWallTimeS : 0.0}};
   if (result.ranks > 1) {
     const distributed::Farm::Traffic& t = result.traffic;

@@ -23,7 +23,7 @@ std::string testedIndividualsCsv(const EvolutionResult& result);
 std::string generationCsvLine(const evolution::GenerationStats& stats);
 inline constexpr std::string_view kGenerationsCsvHeader =
     "generation,best,mean,worst,second,third,best_before_hill_climbing,hill_climbed,hill_climb_evaluations,hill_climb_skipped,"
-    "skipped,wall_time_s";
+    "skipped,cache_hits,wall_time_s";
 
 /// Write what the run leaves besides the streamed files and the pictures: scenario.resolved.yaml,
 /// individual.yaml/.dot, tested_individuals.csv, nodes_by_wall.csv, summary.json.
