@@ -22,16 +22,61 @@ std::vector<std::unique_ptr<Controller>> makeControllers(const NodeLibrary& libr
 
 }  // namespace
 
+std::vector<GnpController::CompiledNode> GnpController::compile(const NodeLibrary& library) {
+  std::vector<CompiledNode> out;
+  for (int node = 0; node < library.size(); ++node) {
+    for (int sub = 0; sub < library.subNodes(); ++sub) {
+      CompiledNode n;
+      n.kind = library.nodes()[static_cast<std::size_t>(node)].kind;
+      n.offset = library.connectionOffset(node, sub);
+      n.function = node == 0 ? 0 : static_cast<int>(library.function(node, sub));
+      if (n.kind == NodeKind::Judgment) {
+        const JudgmentFunction& j = library.judgments()[static_cast<std::size_t>(n.function)];
+        n.input = j.input;
+        if (j.nearWallCm) {
+          n.judge = Judge::NearWall;
+          n.value = *j.nearWallCm;
+        } else if (j.fuzzy) {
+          n.judge = Judge::Fuzzy;
+        } else {
+          n.thresholds = j.thresholds.data();
+          n.thresholdCount = static_cast<int>(j.thresholds.size());
+        }
+      } else if (n.kind == NodeKind::Processing) {
+        const ProcessingFunction& p = library.processing()[static_cast<std::size_t>(n.function)];
+        n.action = p.kind;
+        n.executionSteps = p.executionSteps;
+        n.value = p.kind == ActionKind::Turn ? p.turnDeg : p.speed;
+      }
+      n.branches = library.branches(node, sub);
+      out.push_back(n);
+    }
+  }
+  return out;
+}
+
+void GnpController::wire() {
+  for (CompiledNode& n : m_compiled) {
+    for (int b = 0; b < std::min(n.branches, kInlineBranches); ++b) {
+      n.next[static_cast<std::size_t>(b)] = m_individual.connections[static_cast<std::size_t>(n.offset + b)];
+    }
+  }
+}
+
 GnpController::GnpController(GnpConfig config)
     : m_library(std::move(config.library)), m_individual(std::move(config.individual)), m_learning(config.learning),
       m_wheelSeparationCm(config.wheelSeparationCm) {
   if (!m_library) throw std::invalid_argument("a GNP controller needs a node list");
   checkIndividual(m_individual, *m_library);
   m_controllers = makeControllers(*m_library);
+  m_compiled = compile(*m_library);
+  m_subNodes = m_library->subNodes();
+  wire();
 }
 
 GnpController::GnpController(const GnpController& other)
-    : Controller(other), m_library(other.m_library), m_individual(other.m_individual), m_learning(other.m_learning),
+    : Controller(other), m_library(other.m_library), m_compiled(other.m_compiled), m_subNodes(other.m_subNodes),
+      m_individual(other.m_individual), m_learning(other.m_learning),
       m_wheelSeparationCm(other.m_wheelSeparationCm), m_testing(other.m_testing) {
   for (const auto& c : other.m_controllers) m_controllers.push_back(c ? c->clone() : nullptr);
 }
@@ -39,6 +84,7 @@ GnpController::GnpController(const GnpController& other)
 void GnpController::setIndividual(const Individual& individual) {
   m_individual.connections.assign(individual.connections.begin(), individual.connections.end());
   m_individual.q.assign(individual.q.begin(), individual.q.end());
+  wire();
   if (m_recordUse) {
     std::fill(m_used.begin(), m_used.end(), 0);
     m_readOrder.clear();
@@ -73,9 +119,10 @@ void GnpController::reset(std::uint64_t seed) {
   for (std::size_t i = 0; i < m_controllers.size(); ++i) {
     if (m_controllers[i]) m_controllers[i]->reset(deriveSeed(seed, {i}));
   }
-  m_current = connection(0, 0, 0);  // the start node only points at the first node
+  m_current = connection(compiled(0, 0), 0);  // the start node only points at the first node
   m_inCharge = -1;
   m_actedFunction = -1;
+  m_avoidanceActed = false;
   m_remaining = 0;
   m_lastNode = -1;
   m_pendingReward = 0.0;
@@ -86,7 +133,7 @@ void GnpController::reset(std::uint64_t seed) {
 }
 
 int GnpController::visit(int node) {
-  const int subs = m_library->subNodes();
+  const int subs = m_subNodes;
   if (subs == 1) return 0;
   double* q = m_individual.q.data() + static_cast<std::size_t>(node * subs);
   int sub = 0;
@@ -112,37 +159,37 @@ int GnpController::visit(int node) {
   return sub;
 }
 
-int GnpController::judge(int node, int sub, const Observation& o) {
-  const JudgmentFunction& j = m_library->judgments()[m_library->function(node, sub)];
-  if (j.nearWallCm) return o.wallDistanceCm < *j.nearWallCm ? wallNumber(o.nearestWall) : 0;
-  const double x = observationValue(o, j.input);
-  if (!j.fuzzy) {
+int GnpController::judge(const CompiledNode& n, const Observation& o) {
+  if (n.judge == Judge::NearWall) return o.wallDistanceCm < n.value ? wallNumber(o.nearestWall) : 0;
+  const double x = observationValue(o, n.input);
+  if (n.judge == Judge::Crisp) {
     int branch = 0;
-    while (branch < static_cast<int>(j.thresholds.size()) && x >= j.thresholds[static_cast<std::size_t>(branch)]) ++branch;
+    while (branch < n.thresholdCount && x >= n.thresholds[branch]) ++branch;
     return branch;
   }
+  const JudgmentFunction& j = m_library->judgments()[static_cast<std::size_t>(n.function)];
   // Fuzzy judgment (Mabu 2011): P(branch) ∝ the degree of its term. Degrees that are all 0
   // (outside every term) fall back to the term of largest degree, the first.
   std::array<double, LinguisticVariable::kMaxTerms> degrees{};
   j.fuzzy->fuzzify(x, degrees);
-  const int n = j.fuzzy->size();
+  const int terms = j.fuzzy->size();
   double total = 0.0;
-  for (int i = 0; i < n; ++i) total += degrees[static_cast<std::size_t>(i)];
+  for (int i = 0; i < terms; ++i) total += degrees[static_cast<std::size_t>(i)];
   if (!(total > 0.0)) return 0;
   double pick = m_rng.uniform01() * total;
-  for (int i = 0; i < n - 1; ++i) {
+  for (int i = 0; i < terms - 1; ++i) {
     pick -= degrees[static_cast<std::size_t>(i)];
     if (pick < 0.0) return i;
   }
-  return n - 1;
+  return terms - 1;
 }
 
-void GnpController::process(int node, int sub, const Observation& o) {
-  const std::size_t f = m_library->function(node, sub);
+void GnpController::processOther(const CompiledNode& n, const Observation& o) {
+  const auto f = static_cast<std::size_t>(n.function);
   const ProcessingFunction& p = m_library->processing()[f];
   switch (p.kind) {
-    case ActionKind::Turn: m_drive.turnDeg += p.turnDeg; break;
-    case ActionKind::SetSpeed: m_drive.speed = p.speed; break;
+    case ActionKind::Turn:
+    case ActionKind::SetSpeed: break;  // process()'s
     case ActionKind::SpeedTable: m_drive.speed = desiredSpeedForDistance(o.ballDistanceCm); break;
     case ActionKind::Controller: {
       const Drive d = toDrive(m_controllers[f]->act(o), m_wheelSeparationCm);
@@ -156,25 +203,44 @@ void GnpController::process(int node, int sub, const Observation& o) {
       break;
     }
   }
-  m_inCharge = node;
-  m_actedFunction = static_cast<int>(f);
 }
 
-int GnpController::step(const Observation& o) {
+inline void GnpController::process(int node, const CompiledNode& n, const Observation& o) {
+  switch (n.action) {  // the plain functions here, the others out of line
+    case ActionKind::Turn: m_drive.turnDeg += n.value; break;
+    case ActionKind::SetSpeed: m_drive.speed = n.value; break;
+    default: processOther(n, o);
+  }
+  m_inCharge = node;
+  m_actedFunction = n.function;
+  m_avoidanceActed = n.action == ActionKind::AvoidWall;
+}
+
+inline int GnpController::step(const Observation& o) {
   const int node = m_current;
-  const int sub = visit(node);
+  const int sub = m_subNodes == 1 ? 0 : visit(node);
   ++m_transitions;
-  if (m_library->nodes()[static_cast<std::size_t>(node)].kind == NodeKind::Judgment) {
-    m_current = connection(node, sub, judge(node, sub, o));
+  const CompiledNode& n = compiled(node, sub);
+  if (n.kind == NodeKind::Judgment) {
+    int branch = 0;
+    if (n.judge == Judge::Crisp) {  // the usual judgment, inline
+      const double x = observationValue(o, n.input);
+      while (branch < n.thresholdCount && x >= n.thresholds[branch]) ++branch;
+    } else {
+      branch = judge(n, o);
+    }
+    m_current = connection(n, branch);
   } else {
     // The node takes charge: for its execution steps (ExecutionTime), and an avoidance node
     // with the heading it turns to from now on.
-    const ProcessingFunction& p = m_library->processing()[m_library->function(node, sub)];
-    m_remaining = p.executionSteps - 1;
-    if (p.kind == ActionKind::AvoidWall) m_targetHeadingDeg = avoidanceHeadingDeg(p.wall, o.wallAngle(p.wall));
-    process(node, sub, o);
+    m_remaining = n.executionSteps - 1;
+    if (n.action == ActionKind::AvoidWall) {
+      const Wall wall = m_library->processing()[static_cast<std::size_t>(n.function)].wall;
+      m_targetHeadingDeg = avoidanceHeadingDeg(wall, o.wallAngle(wall));
+    }
+    process(node, n, o);
     m_chargeSub = sub;
-    m_current = connection(node, sub, 0);
+    m_current = connection(n, 0);
   }
   return sub;
 }
@@ -189,23 +255,23 @@ WheelCommand GnpController::act(const Observation& o) {
   }
   m_drive.turnDeg = 0.0;
   m_actedFunction = -1;
+  m_avoidanceActed = false;
   const TimeConfig& time = m_library->time();
-  const auto& nodes = m_library->nodes();
   if (time.model == TimeModel::Budget) {
     // Nodes run while the step's budget allows; the rest carries on from the current node.
     for (int used = 0;;) {
-      const int cost = nodes[static_cast<std::size_t>(m_current)].kind == NodeKind::Judgment ? time.judgmentCost : time.processingCost;
+      const int cost = compiled(m_current, 0).kind == NodeKind::Judgment ? time.judgmentCost : time.processingCost;
       if (used + cost > time.budget) break;
       used += cost;
       step(o);
     }
   } else if (m_remaining > 0) {  // the processing node in charge runs for its steps
     --m_remaining;
-    process(m_inCharge, m_chargeSub, o);
+    process(m_inCharge, compiled(m_inCharge, m_chargeSub), o);
   } else {
     for (int judgments = 0;;) {
       const int node = m_current;
-      if (nodes[static_cast<std::size_t>(node)].kind == NodeKind::Processing) {
+      if (compiled(node, 0).kind == NodeKind::Processing) {
         step(o);
         break;
       }
@@ -221,14 +287,15 @@ WheelCommand GnpController::act(const Observation& o) {
       step(o);
     }
   }
-  m_command = toWheels(m_drive, m_wheelSeparationCm);
-  return m_command;
+  const WheelCommand command = toWheels(m_drive, m_wheelSeparationCm);
+  m_command = command;
+  return command;
 }
 
 void GnpController::learn(const Transition& t) {
   m_pendingReward += t.reward;
-  if (t.terminated && m_learning.learn && m_lastNode >= 0 && m_library->subNodes() > 1) {
-    double& prev = m_individual.q[static_cast<std::size_t>(m_lastNode * m_library->subNodes() + m_lastSub)];
+  if (t.terminated && m_learning.learn && m_lastNode >= 0 && m_subNodes > 1) {
+    double& prev = m_individual.q[static_cast<std::size_t>(m_lastNode * m_subNodes + m_lastSub)];
     prev += m_learning.alpha * (m_pendingReward - prev);  // no bootstrap past the end of the task
     m_pendingReward = 0.0;
     m_lastNode = -1;

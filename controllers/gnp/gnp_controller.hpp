@@ -60,9 +60,7 @@ class GnpController final : public Controller {
   /// the step's budget went on judgments (the robot went straight on).
   bool stepPassed() const override { return m_actedFunction < 0; }
   /// Whether a wall-avoidance node acted in the last step (a fitness may reward it, §5.3.3).
-  bool avoidanceActed() const {
-    return m_actedFunction >= 0 && m_library->processing()[static_cast<std::size_t>(m_actedFunction)].kind == ActionKind::AvoidWall;
-  }
+  bool avoidanceActed() const { return m_avoidanceActed; }
   /// Node transitions made so far in this episode (the benchmark counts them).
   long transitions() const { return m_transitions; }
   /// Held-out testing: the embedded controllers switch to their test policies.
@@ -86,21 +84,52 @@ class GnpController final : public Controller {
   bool usedRandomness() const override;
 
  private:
-  int connection(int node, int sub, int branch) {
-    const auto c = static_cast<std::size_t>(m_library->connectionOffset(node, sub) + branch);
+  /// What a (node, sub-node) does, read from the library once: a transition then touches one
+  /// small record instead of the library's nested vectors (the traversal benchmark: 11.0 ns per
+  /// transition before, tests/bench).
+  enum class Judge : std::uint8_t { Crisp, Fuzzy, NearWall };
+  struct CompiledNode {
+    NodeKind kind = NodeKind::Start;
+    Judge judge = Judge::Crisp;
+    ObservationSource input = ObservationSource::BallAngle;
+    int thresholdCount = 0;
+    int offset = 0;             ///< of its connections
+    int function = 0;           ///< into the library's judgments or processing
+    ActionKind action = ActionKind::Turn;  ///< Processing
+    int executionSteps = 1;                ///< Processing
+    double value = 0.0;         ///< Processing: Turn's degrees, SetSpeed's speed; NearWall: its distance, cm
+    const double* thresholds = nullptr;  ///< Crisp: ascending, thresholdCount of them
+    int branches = 1;
+    /// The individual's connections of its first kInlineBranches branches, copied in by
+    /// setIndividual: a transition then reads one record (a connection list apart from it put
+    /// a second dependent load on every transition's path).
+    std::array<int, 8> next{};
+  };
+  static constexpr int kInlineBranches = 8;
+  static std::vector<CompiledNode> compile(const NodeLibrary& library);
+  const CompiledNode& compiled(int node, int sub) const {
+    return m_compiled[static_cast<std::size_t>(m_subNodes == 1 ? node : node * m_subNodes + sub)];  // no multiply on plain GNP's path
+  }
+  int connection(const CompiledNode& n, int branch) {
+    const auto c = static_cast<std::size_t>(n.offset + branch);
     if (m_recordUse && m_used[c] == 0) {
       m_used[c] = 1;
       m_readOrder.push_back(static_cast<int>(c));  // reserved: no allocation
     }
-    return m_individual.connections[c];
+    return branch < kInlineBranches ? n.next[static_cast<std::size_t>(branch)] : m_individual.connections[c];
   }
+  /// Copy the individual's connections into m_compiled.
+  void wire();
   int visit(int node);  ///< the sub-node to run (GNP-RL), learning from the reward since the last visit
-  int judge(int node, int sub, const Observation& o);
-  void process(int node, int sub, const Observation& o);
+  int judge(const CompiledNode& n, const Observation& o);
+  void process(int node, const CompiledNode& n, const Observation& o);
+  void processOther(const CompiledNode& n, const Observation& o);  ///< what is not a Turn or SetSpeed
   /// Execute the current node and move on to the next; returns the sub-node that ran.
   int step(const Observation& o);
 
   std::shared_ptr<const NodeLibrary> m_library;
+  std::vector<CompiledNode> m_compiled;  ///< per (node, sub-node): node · S + sub
+  int m_subNodes = 1;
   Individual m_individual;
   GnpLearningConfig m_learning;
   double m_wheelSeparationCm;
@@ -120,6 +149,7 @@ class GnpController final : public Controller {
   long m_transitions = 0;
   double m_targetHeadingDeg = 0.0;  ///< AvoidWall: the heading chosen when the node took charge
   int m_actedFunction = -1;         ///< the processing function that acted last in this step; −1: none (the step passed)
+  bool m_avoidanceActed = false;    ///< it is an avoid-wall function
   bool m_testing = false;           ///< held-out tests: the embedded controllers may learn online
   bool m_recordUse = false;
   std::vector<std::uint8_t> m_used;

@@ -13,7 +13,8 @@ S = SOURCE / "scenarios"
 
 
 def comparable(folder):
-    """Every file's bytes, but the wall times (summary.json's execution, generations.csv's last column)."""
+    """Every file's bytes, but how the run ran (summary.json's execution, generations.csv's last two
+    columns: the cache's hits, which a resumed run's empty cache changes, and the wall times)."""
     out = {}
     for f in sorted(p for p in folder.iterdir() if p.is_file()):
         data = f.read_bytes()
@@ -22,7 +23,7 @@ def comparable(folder):
             j.pop("execution", None)
             data = json.dumps(j, sort_keys=True).encode()
         elif f.name == "generations.csv":
-            data = b"\n".join(line.rsplit(b",", 1)[0] for line in data.splitlines())
+            data = b"\n".join(line.rsplit(b",", 2)[0] for line in data.splitlines())
         out[f.name] = data
     return out
 

@@ -131,25 +131,80 @@ const Scenario& ch5() {
   return s;
 }
 
-void BM_GnpTransitions(benchmark::State& state) {
-  const Scenario& s = ch5();
-  gnp::GnpConfig config = *s.controller.gnp;
+/// Random observations over the ranges a robot sees: what a traversal judges, with no world.
+std::vector<Observation> randomObservations() {
+  std::vector<Observation> out(4096);
+  Rng rng(5);
+  for (Observation& o : out) {
+    o.ballAngleDeg = rng.uniform(-180, 180);
+    o.ballDistanceCm = rng.uniform(0, 250);
+    o.nearestWall = static_cast<Wall>(rng.below(4));
+    for (int w = 0; w < kWallCount; ++w) {
+      o.wallAnglesDeg[static_cast<std::size_t>(w)] = rng.uniform(-180, 180);
+      o.wallDistancesCm[static_cast<std::size_t>(w)] = rng.uniform(0, 90);
+    }
+    o.wallDistanceCm = o.wallDistance(o.nearestWall);
+    o.wallAngleDeg = o.wallAngle(o.nearestWall);
+    o.robotSpeed = rng.uniform(0, 2);
+  }
+  return out;
+}
+
+/// GNP traversal alone, like for like with other GNP libraries: random networks of a start node,
+/// `judgments` crisp judgment nodes (over four inputs, 3 to 5 branches) and `processing`
+/// one-step processing nodes (turns and speeds), the judgment limit 8 per step, fed random
+/// observations. ns per node transition, over 256 random individuals.
+std::shared_ptr<const gnp::NodeLibrary> traversalLibrary(int judgments, int processing) {
+  using namespace gnp;
+  const std::vector<JudgmentFunction> j{{"ball_angle", ObservationSource::BallAngle, {-45, -10, 10, 45}, std::nullopt, {"1", "2", "3", "4", "5"}, std::nullopt},
+                                        {"ball_distance", ObservationSource::BallDistance, {20, 50}, std::nullopt, {"1", "2", "3"}, std::nullopt},
+                                        {"wall_distance", ObservationSource::WallDistance, {10, 30}, std::nullopt, {"1", "2", "3"}, std::nullopt},
+                                        {"wall_angle", ObservationSource::WallAngle, {-90, 0, 90}, std::nullopt, {"1", "2", "3", "4"}, std::nullopt}};
+  std::vector<ProcessingFunction> p;
+  for (const double turn : {-25.0, -10.0, -5.0, 5.0, 10.0, 25.0}) p.push_back({"turn", gnp::ActionKind::Turn, turn, 0, {}, {}, 1});
+  for (const double speed : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}) p.push_back({"speed", gnp::ActionKind::SetSpeed, 0, speed, {}, {}, 1});
+  std::vector<int> jCounts(j.size(), 0), pCounts(p.size(), 0);
+  for (int k = 0; k < judgments; ++k) ++jCounts[static_cast<std::size_t>(k) % j.size()];
+  for (int k = 0; k < processing; ++k) ++pCounts[static_cast<std::size_t>(k) % p.size()];
+  return std::make_shared<const NodeLibrary>(j, jCounts, p, pCounts, 1,
+                                             TimeConfig{TimeModel::ExecutionTime, 1, 3, 8, 8, JudgmentCycle::RepeatCommand});
+}
+
+void traverse(benchmark::State& state, const std::shared_ptr<const gnp::NodeLibrary>& library) {
+  const std::vector<Observation> observations = randomObservations();
   Rng rng(3);
-  config.individual = gnp::randomIndividual(*config.library, rng);
-  gnp::GnpController controller(config);
-  const auto world = makeWorld(s.world);
-  constexpr long kSteps = 200;
-  long transitions = 0;
+  std::vector<gnp::Individual> individuals;
+  for (int i = 0; i < 256; ++i) individuals.push_back(gnp::randomIndividual(*library, rng));
+  gnp::GnpController controller(gnp::GnpConfig{library, individuals.front(), {}, 6.8});
+  constexpr std::size_t kSteps = 512;
+  long transitions = 0, steps = 0;
+  std::size_t next = 0;
   for (auto _ : state) {
-    world->reset(s.task.environments.front().start);
-    controller.reset(1);
-    runEpisode(*world, controller, kSteps, [](const StepView&) {});
-    transitions += controller.transitions();
+    for (const gnp::Individual& individual : individuals) {
+      controller.setIndividual(individual);
+      controller.reset(1);
+      for (std::size_t k = 0; k < kSteps; ++k) {
+        benchmark::DoNotOptimize(controller.act(observations[next]));
+        next = (next + 1) & (observations.size() - 1);
+      }
+      transitions += controller.transitions();
+      steps += static_cast<long>(kSteps);
+    }
   }
   state.SetItemsProcessed(transitions);
-  state.SetLabel("node transitions/s = items_per_second");
+  state.counters["ns_per_transition"] = benchmark::Counter(1e-9 * static_cast<double>(transitions), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["transitions_per_step"] = static_cast<double>(transitions) / static_cast<double>(steps);
 }
-BENCHMARK(BM_GnpTransitions);
+
+void BM_GnpTraversal(benchmark::State& state) {
+  traverse(state, traversalLibrary(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
+}
+BENCHMARK(BM_GnpTraversal)->ArgNames({"judgments", "processing"})->Args({4, 12})->Args({12, 4});
+
+/// The same with the chapter 5 node list (avoid-wall, Fuzzy-RL and speed-table nodes): the
+/// traversal and what its nodes compute.
+void BM_GnpTraversalChapter5(benchmark::State& state) { traverse(state, ch5().controller.gnp->library); }
+BENCHMARK(BM_GnpTraversalChapter5);
 
 void BM_GnpEvaluations(benchmark::State& state) {
   const Scenario& s = ch5();

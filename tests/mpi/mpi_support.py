@@ -30,9 +30,11 @@ def check(result):
 
 
 def _without_wall_time(text):
+    """generations.csv without how the run ran: wall times, and the evaluation cache's hits (a
+    resumed run starts with an empty cache)."""
     rows = list(csv.reader(io.StringIO(text)))
-    column = rows[0].index("wall_time_s")
-    return [r[:column] + r[column + 1:] for r in rows]
+    keep = [i for i, name in enumerate(rows[0]) if name not in ("wall_time_s", "cache_hits")]
+    return [[r[i] for i in keep] for r in rows]
 
 
 def _sweep_without_times(text):
@@ -58,7 +60,7 @@ def _tables_without_times(text):
 
 def comparable(folder):
     """Every file of an output folder, as the same experiment must reproduce it: generations.csv
-    without its wall-time column, summary.json and sweep.json without their `execution`, `threads`,
+    without its wall-time and cache-hit columns, summary.json and sweep.json without their `execution`, `threads`,
     `mpi_ranks` and wall times, the tables without their wall-time columns, every other file (PNG
     pictures included) byte for byte."""
     out = {}

@@ -76,9 +76,10 @@ inline std::string shortTrainingText(int episodes, const std::string& backend, c
   return text;
 }
 
-/// An output folder's files, each as text, with how the run ran taken out: the last column of
-/// generations.csv (each generation's wall time) and summary.json's `execution` (wall times,
-/// rates, threads: a run may be resumed on another thread count). Nothing else may differ.
+/// An output folder's files, each as text, with how the run ran taken out: the last two columns
+/// of generations.csv (the evaluations the cache answered, which a resumed run's empty cache
+/// changes, and each generation's wall time) and summary.json's `execution` (wall times, rates,
+/// threads, cache: a run may be resumed on another thread count). Nothing else may differ.
 inline std::map<std::string, std::string> outputsWithoutTimes(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::directory_iterator(dir)) {
@@ -87,7 +88,10 @@ inline std::map<std::string, std::string> outputsWithoutTimes(const fs::path& di
     if (name == "generations.csv") {
       std::string cut;
       std::istringstream lines(text);
-      for (std::string line; std::getline(lines, line);) cut += line.substr(0, line.rfind(',')) + "\n";
+      for (std::string line; std::getline(lines, line);) {
+        const std::string withoutTime = line.substr(0, line.rfind(','));
+        cut += withoutTime.substr(0, withoutTime.rfind(',')) + "\n";
+      }
       text = cut;
     } else if (name == "summary.json") {
       nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
