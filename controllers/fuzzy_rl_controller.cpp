@@ -1,5 +1,6 @@
 #include "controllers/fuzzy_rl_controller.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace gnplab {
@@ -18,7 +19,20 @@ TdLearner makeLearner(const FuzzyRlConfig& p, const FuzzyStateSpace& space) {
 FuzzyRlController::FuzzyRlController(FuzzyRlConfig params)
     : m_params(std::move(params)), m_space(m_params.state, m_params.stateAnd),
       m_visits(static_cast<std::size_t>(m_space.size()), 0), m_learner(makeLearner(m_params, m_space)), m_policy(m_params.policy),
-      m_learning(m_params.learn) {}
+      m_learning(m_params.learn) {
+  forgetGreedy();
+}
+
+int FuzzyRlController::greedy(int state) {
+  if (m_learning) return greedyAction(m_learner.row(state), m_rng);
+  int& known = m_greedy[static_cast<std::size_t>(state)];
+  if (known == kGreedyUnknown) {
+    const auto row = m_learner.row(state);
+    const auto best = std::max_element(row.begin(), row.end());
+    known = std::count(row.begin(), row.end(), *best) > 1 ? kGreedyTied : static_cast<int>(best - row.begin());
+  }
+  return known == kGreedyTied ? greedyAction(m_learner.row(state), m_rng) : known;
+}
 
 void FuzzyRlController::reset(std::uint64_t seed) {
   m_rng.reseed(deriveSeed(seed, {0x66727ULL}));  // the controller's own stream of the run seed
@@ -47,14 +61,14 @@ WheelCommand FuzzyRlController::act(const Observation& raw) {
   if (m_learning) ++m_visits[static_cast<std::size_t>(s)];
   if (!m_chosen || s != m_state) {
     m_state = s;
-    m_action = selectAction(m_learner.row(s), m_policy, m_rng);
+    m_action = m_policy.kind == PolicyKind::Greedy ? greedy(s) : selectAction(m_learner.row(s), m_policy, m_rng);
   }
   m_chosen = false;
   double turn = m_params.actionsDeg[static_cast<std::size_t>(m_action)];
   if (m_params.mode == FuzzyRlMode::FuzzyRl) {
     double num = 0.0, den = 0.0;
     m_space.forEachFiring(degrees, [&](int state, double mu) {
-      const int a = state == s ? m_action : greedyAction(m_learner.row(state), m_rng);
+      const int a = state == s ? m_action : greedy(state);
       num += mu * m_params.actionsDeg[static_cast<std::size_t>(a)];
       den += mu;
     });
@@ -67,6 +81,7 @@ WheelCommand FuzzyRlController::act(const Observation& raw) {
 void FuzzyRlController::restoreLearnedState(const LearnedState& state) {
   if (state.counts.size() != m_visits.size()) throw std::invalid_argument("the visit counts do not fit the controller's states");
   m_learner.setTable(state.values);
+  forgetGreedy();
   m_visits = state.counts;
 }
 

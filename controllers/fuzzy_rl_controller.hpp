@@ -61,6 +61,7 @@ class FuzzyRlController final : public Controller {
   void setTesting(bool testing) override {
     m_policy = testing && m_params.testPolicy ? *m_params.testPolicy : m_params.policy;
     m_learning = m_params.learn || (testing && m_params.testLearn);
+    forgetGreedy();
   }
   std::unique_ptr<Controller> clone() const override { return std::make_unique<FuzzyRlController>(*this); }
   std::string_view name() const override { return "fuzzy_rl"; }
@@ -83,11 +84,18 @@ class FuzzyRlController final : public Controller {
   /// The observation with the wall inputs read from the remembered wall (wallHysteresisCm);
   /// `update` moves the memory on (act), without it the same choice is only looked at (learn).
   Observation withStickyWall(const Observation& o, bool update);
+  /// greedyAction of a state's row. A table that does not learn keeps each row's unique best
+  /// action once found (a chapter 5 node consults several rows a step); a row with ties draws,
+  /// as greedyAction does, so the results are those of greedyAction.
+  int greedy(int state);
+  void forgetGreedy() { m_greedy.assign(static_cast<std::size_t>(m_space.size()), kGreedyUnknown); }
+  static constexpr int kGreedyUnknown = -2, kGreedyTied = -1;
 
   FuzzyRlConfig m_params;
   FuzzyStateSpace m_space;
   int m_wall = -1;  ///< the remembered nearest wall (−1: none yet)
   std::vector<long> m_visits;  ///< steps per main state while learning (the model's coverage)
+  std::vector<int> m_greedy;   ///< per state, while not learning: its best action, kGreedyTied or kGreedyUnknown
   TdLearner m_learner;
   Rng m_rng;
   Rng m_seeded;             ///< m_rng as reset() seeded it

@@ -44,18 +44,20 @@ struct EpisodeEnd {
 template <class Agent, class Sink>
 EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFunction& reward, const TerminationRule& termination,
                       const BallPlacementRule& placement, Rng& rng, Sink&& sink) {
-  Observation before = observe(world.state(), world.field());
+  const WorldState& state = world.state();  // the world's own: it changes as the world steps
+  const Field& field = world.field();
+  Observation before = observe(state, field);
   for (long t = 0; t < steps; ++t) {
     const WheelCommand command = agent.act(before);
     world.step(command);
-    checkPhysics(world.state(), world.field());  // a NaN or a body off the pitch stops here, at its step
-    const Observation after = observe(world.state(), world.field());
+    checkPhysics(state, field);  // a NaN or a body off the pitch stops here, at its step
+    const Observation after = observe(state, field);
     const double r = reward(before, after);
     const bool terminated = termination(after);
     if (reward.kind != RewardKind::None) {
       agent.learn(Transition{before, command, r, after, terminated, !terminated && t + 1 == steps});
     }
-    const StepView view{before, command, after, world.state(), r, terminated};
+    const StepView view{before, command, after, state, r, terminated};
     if constexpr (std::is_same_v<std::invoke_result_t<Sink&, const StepView&>, bool>) {
       if (!sink(view)) return {t + 1, terminated, !terminated};
     } else {
@@ -66,7 +68,7 @@ EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFuncti
     if (placement.kind != BallPlacementKind::None) {
       if (const auto ball = placement(after, world.field(), rng)) {
         world.placeBall(*ball, Eigen::Vector2d::Zero());
-        before = observe(world.state(), world.field());
+        before = observe(state, field);
       }
     }
   }

@@ -67,6 +67,7 @@ void KinematicWorld::reset(const StartState& start) {
   const double heading = degToRad(m_state.robot.headingDeg);
   m_cos = std::cos(heading);
   m_sin = std::sin(heading);
+  m_trigAngle = heading;
 }
 
 void KinematicWorld::placeBall(const Eigen::Vector2d& positionCm, const Eigen::Vector2d& velocityCmPerStep) {
@@ -116,8 +117,11 @@ void KinematicWorld::moveRobot(const WheelCommand& wheels) {
   const double dTheta = degToRad(drive.turnDeg);
   const double theta1 = theta0 + dTheta;
   const double cos0 = m_cos, sin0 = m_sin;
-  m_cos = std::cos(theta1);
-  m_sin = std::sin(theta1);
+  if (theta1 != m_trigAngle) {
+    m_cos = std::cos(theta1);
+    m_sin = std::sin(theta1);
+    m_trigAngle = theta1;
+  }
   if (m_params.motion == KinematicMotion::Arc && std::abs(dTheta) > 1e-12) {
     const double radius = drive.speed / dTheta;  // R = (L/2)(v_r + v_l)/(v_r − v_l)
     r.position.x() += radius * (m_sin - sin0);

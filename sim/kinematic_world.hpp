@@ -75,6 +75,9 @@ class KinematicWorld final : public World {
   double m_turnRad = 0.0;  ///< the heading change of the step being taken, rad
   double m_cos = 1.0;      ///< cosine of the robot's heading
   double m_sin = 0.0;      ///< sine of the robot's heading
+  /// The angle (rad) m_cos and m_sin are of: a step that does not turn computes the same angle
+  /// again (exactly, once the heading's degrees round trip), and then skips std::cos and std::sin.
+  double m_trigAngle = 0.0;
 };
 
 }  // namespace gnplab

@@ -22,7 +22,8 @@ class World {
   /// Put the ball somewhere during an episode (chapter 4 puts it back into a band along the
   /// walls); the position is clamped into the pitch. Counters are kept.
   virtual void placeBall(const Eigen::Vector2d& positionCm, const Eigen::Vector2d& velocityCmPerStep) = 0;
-  /// The state after the last reset or step.
+  /// The state after the last reset or step: one object for the world's life, which each reset
+  /// and step updates in place (the episode loop holds on to it).
   virtual const WorldState& state() const = 0;
   /// The pitch this world simulates.
   virtual const Field& field() const = 0;
