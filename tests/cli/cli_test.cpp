@@ -322,17 +322,32 @@ TEST_F(Cli, CalibrateReportsEveryCaseWithinToleranceAndDrawsThem) {
   EXPECT_GT(readPng(out / "calibration_sheet.png").width, 1000);
 }
 
-TEST_F(Cli, BenchPrintsEveryFigureAndWritesThemAsJson) {
+TEST_F(Cli, BenchPrintsEveryFigureAndWritesThemAsJsonBesideABaseline) {
+  // A stand-in for an older gnplab: it writes its figures where --out (its last argument) says.
+  const fs::path baseline = write("old_gnplab.sh", R"(#!/bin/sh
+for out; do :; done
+cat > "$out" <<'END'
+{"inner_loop": [{"loop": "reference", "ns_per_step": 60}, {"loop": "chase", "backend": "kinematic", "ns_per_step": 400}],
+ "evaluation": [{"backend": "kinematic", "one_thread_s": 8, "two_threads_s": 4, "speed_up": 2}],
+ "workload": [{"backend": "kinematic", "threads": 1, "generations": 1, "wall_time_s": 50},
+              {"backend": "kinematic", "threads": 2, "generations": 1, "wall_time_s": 25}]}
+END
+)");
+  fs::permissions(baseline, fs::perms::owner_all);
   const fs::path json = dir / "bench.json";
-  const Result r = runGnplab("bench --backend kinematic --generations 1 --scenario " + kScenarios + "ch5_gnp_fuzzy_rl.yaml --out " +
-                             json.string());
+  const std::string options = "bench --backend kinematic --generations 1 --scenario " + kScenarios + "ch5_gnp_fuzzy_rl.yaml --out " + json.string();
+  const Result r = runGnplab(options + " --baseline " + baseline.string());
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* line : {"reference: hand-written kinematic step", "gnplab episode loop, chase controller, kinematic", "speed-up",
-                           "the thesis workload: 1 generations"}) {
+                           "the thesis workload: 1 generations", "side by side", "inner loop, chase, kinematic", "400.000 ns",
+                           "workload, kinematic, 2 thread(s), 1 generations", "25.000 s"}) {
     EXPECT_NE(r.output.find(line), std::string::npos) << line << " in " << r.output;
   }
   const std::string text = readFile(json);
-  for (const char* key : {"\"inner_loop\"", "\"evaluation\"", "\"workload\"", "\"world_steps\"", "\"speed_up\""}) {
+  for (const char* key : {"\"inner_loop\"", "\"evaluation\"", "\"workload\"", "\"world_steps\"", "\"speed_up\"", "\"side_by_side\""}) {
     EXPECT_NE(text.find(key), std::string::npos) << key;
   }
+  const Result failing = runGnplab(options + " --baseline /bin/false");
+  EXPECT_EQ(failing.status, 1) << failing.output;
+  EXPECT_NE(failing.output.find("the baseline /bin/false failed (exit status 1)"), std::string::npos) << failing.output;
 }

@@ -1,6 +1,16 @@
-/// gnplab bench [--out FILE.json]: the workload figures. The micro figures (fuzzy inference
-/// against fuzzylite, single world steps) are Google Benchmark's: build/gnplab_bench.
+/// gnplab bench [--out FILE.json] [--baseline OLD_GNPLAB]: the workload figures, and beside
+/// them another build's (an older gnplab) measured in the same sitting. The micro figures (fuzzy
+/// inference against fuzzylite, GNP traversal, single world steps) are Google Benchmark's:
+/// build/gnplab_bench.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -15,7 +25,94 @@ namespace gnplab::cli {
 namespace {
 
 using Json = nlohmann::ordered_json;
-int bench(const std::optional<std::filesystem::path>& out, const std::string& scenarioPath, const std::vector<Backend>& backends, int generations) {
+
+extern "C" char** environ;
+
+/// Run `program` with `args` (no shell) and wait for it; throws std::runtime_error unless it
+/// ran and exited 0.
+void runProgram(const std::string& program, const std::vector<std::string>& args) {
+  std::vector<std::string> all{program};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);  // its output follows ours in order
+  pid_t pid = 0;
+  if (const int e = posix_spawn(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ); e != 0) {
+    throw std::runtime_error("bench: cannot run the baseline " + program + ": " + std::strerror(e));
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error("bench: lost the baseline " + program + ": " + std::strerror(errno));
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("bench: the baseline " + program + " failed (" +
+                             (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status)) : std::string("killed by a signal")) + ")");
+  }
+}
+
+/// The baseline's figures beside ours: each figure both builds report, and how many times
+/// faster this build is.
+Json sideBySide(const Json& old, const Json& now) {
+  Json rows = Json::array();
+  std::printf("side by side: the baseline (measured first) and this build, in this sitting\n");
+  std::printf("  %-52s %12s %12s %9s\n", "figure", "baseline", "this build", "speed-up");
+  const auto row = [&](const std::string& figure, const char* unit, double a, double b) {
+    std::printf("  %-52s %10.3f %s %10.3f %s %8.2fx\n", figure.c_str(), a, unit, b, unit, a / b);
+    rows.push_back({{"figure", figure}, {"unit", unit}, {"baseline", a}, {"this_build", b}, {"speed_up", a / b}});
+  };
+  const auto find = [](const Json& figures, const char* section, const std::function<bool(const Json&)>& match) -> const Json* {
+    if (!figures.contains(section)) return nullptr;
+    for (const Json& e : figures.at(section)) {
+      if (match(e)) return &e;
+    }
+    return nullptr;
+  };
+  for (const Json& e : now.at("inner_loop")) {
+    const std::string backend = e.value("backend", "");
+    const Json* o = find(old, "inner_loop",
+                         [&](const Json& x) { return x.value("loop", "") == e.value("loop", "") && x.value("backend", "") == backend; });
+    if (o) row("inner loop, " + e.value("loop", "") + (backend.empty() ? "" : ", " + backend), "ns", (*o)["ns_per_step"], e["ns_per_step"]);
+  }
+  for (const Json& e : now.at("evaluation")) {
+    const std::string backend = e["backend"];
+    if (const Json* o = find(old, "evaluation", [&](const Json& x) { return x["backend"] == backend; })) {
+      row("evaluation, " + backend + ", 1 thread", "s ", (*o)["one_thread_s"], e["one_thread_s"]);
+      row("evaluation, " + backend + ", 2 threads", "s ", (*o)["two_threads_s"], e["two_threads_s"]);
+      std::printf("  %-52s %12.2f %12.2f\n", ("evaluation, " + backend + ", speed-up on 2 threads").c_str(), (*o)["speed_up"].get<double>(),
+                  e["speed_up"].get<double>());
+    }
+  }
+  for (const Json& e : now.at("workload")) {
+    const Json* o = find(old, "workload", [&](const Json& x) {
+      return x["backend"] == e["backend"] && x["threads"] == e["threads"] && x["generations"] == e["generations"];
+    });
+    if (o) {
+      row("workload, " + e["backend"].get<std::string>() + ", " + std::to_string(e["threads"].get<int>()) + " thread(s), " +
+              std::to_string(e["generations"].get<int>()) + " generations",
+          "s ", (*o)["wall_time_s"], e["wall_time_s"]);
+    }
+  }
+  return rows;
+}
+
+int bench(const std::optional<std::filesystem::path>& out, const std::string& scenarioPath, const std::vector<Backend>& backends, int generations,
+          const std::string& baseline, const std::string& backendOption) {
+  Json old;
+  if (!baseline.empty()) {  // first, so that neither build runs on a machine the other warmed
+    const std::filesystem::path figures = std::filesystem::temp_directory_path() / ("gnplab-bench-baseline-" + std::to_string(getpid()) + ".json");
+    std::printf("baseline: %s\n", baseline.c_str());
+    runProgram(baseline, {"bench", "--scenario", scenarioPath, "--backend", backendOption, "--generations", std::to_string(generations),
+                          "--out", figures.string()});
+    std::ifstream in(figures);
+    try {
+      old = Json::parse(in);
+    } catch (const Json::exception& e) {
+      throw std::runtime_error("bench: the baseline's figures " + figures.string() + " do not parse: " + e.what());
+    }
+    std::filesystem::remove(figures);
+    std::printf("this build\n");
+  }
   Json j;
   j["format"] = "gnplab-bench";
   j["gnplab_version"] = kGnplabVersion;
@@ -75,6 +172,7 @@ int bench(const std::optional<std::filesystem::path>& out, const std::string& sc
   j["inner_loop"] = std::move(loops);
   j["evaluation"] = std::move(evaluation);
   j["workload"] = std::move(workload);
+  if (!baseline.empty()) j["baseline"] = {{"program", baseline}, {"figures", old}, {"side_by_side", sideBySide(old, j)}};
   if (out) {
     writeFileAtomically(*out, j.dump(2) + "\n");
     std::cout << out->string() << '\n';
@@ -90,6 +188,7 @@ void addBenchCommand(CLI::App& app, int& status) {
     std::string scenario;  ///< "": the shipped ch5_gnp_fuzzy_rl.yaml
     std::string backend = "both";
     int generations = 100;
+    std::string baseline;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("bench", "speed figures: the inner loop against a hand-written one, parallel evaluation, the thesis workload");
@@ -98,6 +197,9 @@ void addBenchCommand(CLI::App& app, int& status) {
   cmd->add_option("--backend", o->backend, "backends (default both)")->check(CLI::IsMember({"kinematic", "box2d", "both"}));
   cmd->add_option("--generations", o->generations, "generations of the workload (default 100, as the thesis's 30 minutes)")
       ->check(CLI::Range(1, 100'000));
+  cmd->add_option("--baseline", o->baseline, "another gnplab executable (an older build) to measure first, in the same sitting: both "
+                                             "figures side by side")
+      ->check(CLI::ExistingFile);
   cmd->footer(R"(Prints, and asserts nothing:
   inner loop    ns per world step of a minimal hand-written kinematic loop with a trivial
                 controller (the machine's limit) and of gnplab's episode loop with the chase
@@ -107,6 +209,9 @@ void addBenchCommand(CLI::App& app, int& status) {
   workload      GENERATIONS generations of the scenario's evolution on 1 and 2 threads and each
                 backend: wall time beside the thesis's 30 minutes per 100, world steps, and the
                 hill-climbing candidates simulated and skipped (proven unchanged by a test)
+  side by side  with --baseline OLD: OLD's bench with the same options first, then this build's,
+                and each figure of both with the speed-up (the main job: --scenario
+                scenarios/default.yaml --generations 200 --backend kinematic))
 Micro figures (fuzzy inference beside fuzzylite, RL updates, GNP transitions): build/gnplab_bench,
 with --benchmark_out=FILE.json for JSON.)");
   cmd->callback([o, &status] {
@@ -114,7 +219,7 @@ with --benchmark_out=FILE.json for JSON.)");
                                                               : std::vector<Backend>{*parseBackend(o->backend)};
     if (o->scenario.empty()) o->scenario = shippedScenario("ch5_gnp_fuzzy_rl.yaml");  // from anywhere, not only the repository
     if (o->out) checkOutputPath(*o->out, {o->scenario});
-    status = bench(o->out, o->scenario, backends, o->generations);
+    status = bench(o->out, o->scenario, backends, o->generations, o->baseline, o->backend);
   });
 }
 
