@@ -42,20 +42,21 @@ void FuzzyRlController::reset(std::uint64_t seed) {
   m_wall = -1;
 }
 
-Observation FuzzyRlController::withStickyWall(const Observation& o, bool update) {
-  if (m_params.wallHysteresisCm <= 0.0) return o;
+const Observation& FuzzyRlController::withStickyWall(const Observation& o, bool update, std::optional<Observation>& sticky) {
+  if (m_params.wallHysteresisCm <= 0.0) return o;  // no copy: a chapter 5 node acts every step
   int wall = static_cast<int>(o.nearestWall);
   if (m_wall >= 0 && o.wallDistancesCm[static_cast<std::size_t>(m_wall)] <= o.wallDistanceCm + m_params.wallHysteresisCm) wall = m_wall;
   if (update) m_wall = wall;
-  Observation sticky = o;
-  sticky.nearestWall = static_cast<Wall>(wall);
-  sticky.wallDistanceCm = o.wallDistancesCm[static_cast<std::size_t>(wall)];
-  sticky.wallAngleDeg = o.wallAnglesDeg[static_cast<std::size_t>(wall)];
-  return sticky;
+  Observation& s = sticky.emplace(o);
+  s.nearestWall = static_cast<Wall>(wall);
+  s.wallDistanceCm = o.wallDistancesCm[static_cast<std::size_t>(wall)];
+  s.wallAngleDeg = o.wallAnglesDeg[static_cast<std::size_t>(wall)];
+  return s;
 }
 
 WheelCommand FuzzyRlController::act(const Observation& raw) {
-  const Observation observation = withStickyWall(raw, true);
+  std::optional<Observation> sticky;
+  const Observation& observation = withStickyWall(raw, true, sticky);
   FuzzyStateSpace::Degrees degrees{};
   const int s = m_space.fuzzify(observation, degrees);
   if (m_learning) ++m_visits[static_cast<std::size_t>(s)];
@@ -103,7 +104,8 @@ std::vector<Artefact> FuzzyRlController::artefacts() const {
 void FuzzyRlController::learn(const Transition& t) {
   if (!m_learning) return;
   FuzzyStateSpace::Degrees degrees{};
-  const int next = m_space.fuzzify(withStickyWall(t.after, false), degrees);
+  std::optional<Observation> sticky;
+  const int next = m_space.fuzzify(withStickyWall(t.after, false, sticky), degrees);
   const int nextAction = t.terminated ? 0 : selectAction(m_learner.row(next), m_policy, m_rng);
   m_learner.update(m_state, m_action, t.reward, next, nextAction, t.terminated);
   if (t.terminated || t.truncated) {

@@ -81,9 +81,10 @@ class FuzzyRlController final : public Controller {
   double lastTurnDeg() const { return m_lastTurn; }
 
  private:
-  /// The observation with the wall inputs read from the remembered wall (wallHysteresisCm);
-  /// `update` moves the memory on (act), without it the same choice is only looked at (learn).
-  Observation withStickyWall(const Observation& o, bool update);
+  /// The observation with the wall inputs read from the remembered wall (wallHysteresisCm):
+  /// `o` itself without hysteresis, else `sticky` filled in. `update` moves the memory on (act),
+  /// without it the same choice is only looked at (learn).
+  const Observation& withStickyWall(const Observation& o, bool update, std::optional<Observation>& sticky);
   /// greedyAction of a state's row. A table that does not learn keeps each row's unique best
   /// action once found (a chapter 5 node consults several rows a step); a row with ties draws,
   /// as greedyAction does, so the results are those of greedyAction.

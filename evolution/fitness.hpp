@@ -59,7 +59,7 @@ struct FitnessConfig {
 ///  2. + 6 at the speed table's speed for the distance;
 ///  3. − 50 within 15 cm of the nearest wall;
 ///  4. − 15 when the robot moved away from the ball.
-inline double wallsPursuitStepFitness(const Observation& before, const Observation& after, double speedTolerance,
+inline double wallsPursuitStepFitness(double ballDistanceBeforeCm, const Observation& after, double speedTolerance,
                                       bool penalties = true) {
   double f = 0.0;
   if (after.wallDistanceCm < 20.0) {
@@ -70,8 +70,12 @@ inline double wallsPursuitStepFitness(const Observation& before, const Observati
   if (isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, speedTolerance)) f += 6.0;
   if (!penalties) return f;
   if (after.wallDistanceCm < 15.0) f -= 50.0;
-  if (after.ballDistanceCm > before.ballDistanceCm) f -= 15.0;
+  if (after.ballDistanceCm > ballDistanceBeforeCm) f -= 15.0;
   return f;
+}
+inline double wallsPursuitStepFitness(const Observation& before, const Observation& after, double speedTolerance,
+                                      bool penalties = true) {
+  return wallsPursuitStepFitness(before.ballDistanceCm, after, speedTolerance, penalties);
 }
 /// Pseudo code 13's end of an episode: 500 − 10·distance from ball.
 constexpr double wallsPursuitFinalFitness(double ballDistanceCm) { return 500.0 - 10.0 * ballDistanceCm; }
@@ -84,7 +88,7 @@ class FitnessAccumulator {
   /// Before the first step: the observation at the start and the step limit.
   void begin(const Observation& start, long maxSteps) {
     m_startDistance = start.ballDistanceCm;
-    m_previous = start;
+    m_previousDistance = start.ballDistanceCm;
     m_maxSteps = maxSteps;
     m_speedSteps = 0;
     m_reachedAt = -1;
@@ -98,10 +102,10 @@ class FitnessAccumulator {
     if (isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, m_config.speedTolerance)) ++m_speedSteps;
     if (m_reachedAt < 0 && after.ballDistanceCm <= m_config.reachDistanceCm) m_reachedAt = m_steps;
     if (m_config.kind == FitnessKind::WallsPursuitSpeed && (m_config.scoreJudgmentCycles || !passed)) {
-      m_sum += wallsPursuitStepFitness(m_previous, after, m_config.speedTolerance, m_config.penalties);
+      m_sum += wallsPursuitStepFitness(m_previousDistance, after, m_config.speedTolerance, m_config.penalties);
       if (avoidanceActed && after.wallDistanceCm < 20.0) m_sum += m_config.avoidanceReward;
     }
-    m_previous = after;
+    m_previousDistance = after.ballDistanceCm;  // all a step needs of the one before (no copy of the observation)
     m_lastDistance = after.ballDistanceCm;
   }
   double fitness() const {
@@ -116,7 +120,7 @@ class FitnessAccumulator {
 
  private:
   FitnessConfig m_config;
-  Observation m_previous;
+  double m_previousDistance = 0.0;
   double m_startDistance = 0.0, m_lastDistance = 0.0, m_sum = 0.0;
   long m_maxSteps = 0, m_speedSteps = 0, m_reachedAt = -1, m_steps = 0;
 };

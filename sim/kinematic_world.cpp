@@ -89,10 +89,10 @@ void KinematicWorld::step(const WheelCommand& command) {
     wheels = toWheels(next, L);
   }
   const Pose from{r.position, m_cos, m_sin};
-  moveRobot(wheels);  // the new heading's cosine and sine are m_cos, m_sin
+  bool touching = moveRobot(wheels);  // the new heading's cosine and sine are m_cos, m_sin
   const Pose to{r.position, m_cos, m_sin};
   moveBall(from, to);
-  const bool touching = keepRobotInside(r.position);  // again: a squeezed ball may have pushed it
+  if (r.position != to.position) touching = keepRobotInside(r.position);  // again: a squeezed ball pushed it
   recordWallContact(m_state, touching, m_field.bodyClearanceCm(r.position, m_cos, m_sin), m_field.collisionRearmCm);
   r.speed = (r.position - from.position).dot(Eigen::Vector2d(to.cos, to.sin));  // what it travelled
   ++m_state.step;
@@ -110,7 +110,7 @@ bool KinematicWorld::keepRobotInside(Eigen::Vector2d& position) const {
          position.y() >= m_field.heightCm - ey - eps;
 }
 
-void KinematicWorld::moveRobot(const WheelCommand& wheels) {
+bool KinematicWorld::moveRobot(const WheelCommand& wheels) {
   RobotState& r = m_state.robot;
   const Drive drive = toDrive(wheels, m_field.wheelSeparationCm);
   const double theta0 = degToRad(r.headingDeg);
@@ -135,7 +135,7 @@ void KinematicWorld::moveRobot(const WheelCommand& wheels) {
   m_turnRad = dTheta;
   r.leftWheel = wheels.left;
   r.rightWheel = wheels.right;
-  keepRobotInside(r.position);
+  return keepRobotInside(r.position);
 }
 
 bool KinematicWorld::keepBallInside() {

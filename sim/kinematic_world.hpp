@@ -61,7 +61,7 @@ class KinematicWorld final : public World {
     double cos = 1.0, sin = 0.0;
   };
   /// Move the robot's square as commanded, kept inside the pitch.
-  void moveRobot(const WheelCommand& wheels);
+  bool moveRobot(const WheelCommand& wheels);  ///< whether it ends touching a wall
   /// Move the ball while the robot goes from `from` to `to` (a squeezed ball pushes it back).
   void moveBall(const Pose& from, const Pose& to);
   /// Keep the robot's square inside the pitch; true when it touches a wall.

@@ -1,6 +1,8 @@
 #pragma once
 /// The World interface every physics backend implements. Everything above sim/
 /// (controllers, rewards, evolution, rendering) sees worlds only through it.
+#include <algorithm>
+#include <cmath>
 #include <string_view>
 
 #include "sim/field.hpp"
@@ -34,10 +36,22 @@ class World {
 /// The left/right pair {common − turn, common + turn}, limited to ±limit as a motor pair with one
 /// budget: the turn (half the difference) is kept first and the common part gets what is left.
 /// For wheel speeds and motor forces alike.
-WheelCommand limitKeepingTurn(double common, double turn, double limit);
+/// (Inline, as saturateWheels: both run every step, and sub-step, of both worlds.)
+inline WheelCommand limitKeepingTurn(double common, double turn, double limit) {
+  const double t = std::clamp(turn, -limit, limit);
+  const double room = limit - std::abs(t);
+  const double c = std::clamp(common, -room, room);
+  return {c - t, c + t};
+}
+
+/// Throws std::invalid_argument naming the command.
+[[noreturn]] void throwNotFinite(const WheelCommand& command);
 
 /// Saturate wheel speeds to ±limit keeping the turn (a shared motor budget: the wheel
 /// difference is kept, the common speed reduced); throws std::invalid_argument on NaN or infinity.
-WheelCommand saturateWheels(const WheelCommand& command, double limit);
+inline WheelCommand saturateWheels(const WheelCommand& command, double limit) {
+  if (!isFinite(command)) throwNotFinite(command);
+  return limitKeepingTurn(0.5 * (command.right + command.left), 0.5 * (command.right - command.left), limit);
+}
 
 }  // namespace gnplab
