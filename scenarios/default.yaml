@@ -6,7 +6,7 @@
 # eight environments instead of four, which generalises far better to the held-out tests, and
 # hill climbing on the fittest of 10 different fitness values every 5 generations instead of
 # the 3 elites (ours), which ends higher in every seed measured. 200 generations of 200
-# individuals on the kinematic backend: about 30 s on 2 cores.
+# individuals on the kinematic backend: about 12 s on 2 cores.
 version: 2
 name: default
 world:

@@ -317,6 +317,28 @@ TEST_F(Resume, TheThreadCountChangesOnlyHowTheRunRan) {
   EXPECT_FALSE(summary["evolution"].contains("threads"));
 }
 
+// The evaluation cache switched off (evolution.evaluation_cache: false) changes only how the
+// run ran: every file but the scenario's own name and key is the same.
+TEST_F(Resume, TheEvaluationCacheSwitchedOffChangesOnlyHowTheRunRan) {
+  const fs::path plain = write("plain.yaml", withFirstValue(readFile(scenario), "evaluation_cache", "false"));
+  const Result r = runGnplab("run " + plain.string() + " --out " + (dir / "plain").string() + " --quiet --checkpoint-every 0");
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto with = outputsWithoutTimes(reference), without = outputsWithoutTimes(dir / "plain");
+  for (auto* files : {&with, &without}) {
+    files->erase("scenario.resolved.yaml");  // its file name and the key
+    auto summary = nlohmann::ordered_json::parse((*files)["summary.json"]);
+    summary.erase("scenario_file");
+    (*files)["summary.json"] = summary.dump(1);
+  }
+  EXPECT_EQ(with.size(), without.size());
+  for (const auto& [name, text] : with) EXPECT_TRUE(text == without[name]) << name << " differs with the cache off";
+  const auto off = nlohmann::json::parse(readFile(dir / "plain" / "summary.json"));
+  const auto on = nlohmann::json::parse(readFile(reference / "summary.json"));
+  EXPECT_EQ(off["execution"]["cache_hits"].get<long>(), 0);
+  EXPECT_GT(on["execution"]["cache_hits"].get<long>(), 0);
+  EXPECT_LT(on["execution"]["world_steps_simulated"].get<long>(), off["execution"]["world_steps_simulated"].get<long>());
+}
+
 // A file the run read (here its trained Fuzzy-RL table) that changes between the kill and the
 // resume: the resume is refused, naming the file, rather than ending as neither run.
 TEST_F(Resume, AResumeRefusesAFileTheRunReadThatHasChangedSince) {

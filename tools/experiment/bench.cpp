@@ -87,9 +87,10 @@ WorkloadTiming timeWorkload(const Scenario& scenario, Backend backend, int threa
   Scenario s = withOverrides(scenario, {.backend = backend, .threads = threads});
   s.evolution->generation.generations = generations;  // not a scenario key of its own: the run is timed, never written
   const EvolutionResult r = runEvolution(s, RunRecording{.keepTraces = false, .traceFolder = {}}, {});
-  WorkloadTiming timing{.wallTimeS = r.evolutionWallTimeS, .worldSteps = r.worldSteps, .bestFitness = r.generations.back().best};
+  WorkloadTiming timing{.wallTimeS = r.evolutionWallTimeS, .worldSteps = r.worldSteps, .simulatedSteps = r.simulatedSteps,
+                        .cacheHits = r.cacheHits, .bestFitness = r.generations.back().best};
   for (const auto& g : r.generations) {
-    timing.hillClimbSimulated += g.hillClimbEvaluations;
+    timing.hillClimbEvaluated += g.hillClimbEvaluations;
     timing.hillClimbSkipped += g.hillClimbSkipped;
   }
   return timing;

@@ -27,8 +27,10 @@ EvaluationTiming timeEvaluation(const Scenario& scenario, Backend backend);
 /// `generations` generations of the scenario's evolution on `backend` and `threads`.
 struct WorkloadTiming {
   double wallTimeS = 0.0;
-  long worldSteps = 0;
-  long hillClimbSimulated = 0, hillClimbSkipped = 0;
+  long worldSteps = 0;      ///< of every evaluation (the cache's answers counted)
+  long simulatedSteps = 0;  ///< of those simulated
+  long cacheHits = 0;       ///< evaluations the cache answered
+  long hillClimbEvaluated = 0, hillClimbSkipped = 0;
   double bestFitness = 0.0;  ///< at the last generation
 };
 WorkloadTiming timeWorkload(const Scenario& scenario, Backend backend, int threads, int generations);

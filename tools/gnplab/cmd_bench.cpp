@@ -161,11 +161,13 @@ int bench(const std::optional<std::filesystem::path>& out, const std::string& sc
   for (const Backend b : backends) {
     for (int t = 1; t <= 2; ++t) {
       const WorkloadTiming r = timeWorkload(scenario, b, t, generations);
-      std::printf("  %-10s %d thread%s %7.2f s  (%.0fx faster than the thesis), %ld world steps, hill climbing: %ld candidates simulated, %ld skipped\n",
+      std::printf("  %-10s %d thread%s %7.2f s  (%.0fx faster than the thesis), %ld world steps (%ld simulated, %ld evaluations "
+                  "answered by the cache), hill climbing: %ld candidates evaluated, %ld skipped\n",
                   std::string(backendName(b)).c_str(), t, t > 1 ? "s" : " ", r.wallTimeS, 1800.0 * generations / 100.0 / r.wallTimeS,
-                  r.worldSteps, r.hillClimbSimulated, r.hillClimbSkipped);
+                  r.worldSteps, r.simulatedSteps, r.cacheHits, r.hillClimbEvaluated, r.hillClimbSkipped);
       workload.push_back({{"backend", backendName(b)}, {"threads", t}, {"generations", generations}, {"wall_time_s", r.wallTimeS},
-                          {"world_steps", r.worldSteps}, {"hill_climb_simulated", r.hillClimbSimulated},
+                          {"world_steps", r.worldSteps}, {"world_steps_simulated", r.simulatedSteps}, {"cache_hits", r.cacheHits},
+                          {"hill_climb_evaluated", r.hillClimbEvaluated},
                           {"hill_climb_skipped", r.hillClimbSkipped}, {"best_fitness", r.bestFitness}});
     }
   }
@@ -207,8 +209,9 @@ void addBenchCommand(CLI::App& app, int& status) {
   evaluation    the scenario's fitness of a random population on 1 and 2 threads: the parallel
                 speed-up, and ns per world step of the whole evaluation
   workload      GENERATIONS generations of the scenario's evolution on 1 and 2 threads and each
-                backend: wall time beside the thesis's 30 minutes per 100, world steps, and the
-                hill-climbing candidates simulated and skipped (proven unchanged by a test)
+                backend: wall time beside the thesis's 30 minutes per 100, world steps (and those
+                simulated: the evaluation cache answers the rest), and the hill-climbing
+                candidates evaluated and skipped (both exact, proven unchanged by tests)
   side by side  with --baseline OLD: OLD's bench with the same options first, then this build's,
                 and each figure of both with the speed-up (the main job: --scenario
                 scenarios/default.yaml --generations 200 --backend kinematic))
