@@ -5,7 +5,11 @@
 
 namespace gnplab::evolution {
 
-EvaluationCache::EvaluationCache(int nodes, std::size_t capacity) : m_nodes(nodes), m_capacity(capacity) { clear(); }
+EvaluationCache::EvaluationCache(int nodes, std::size_t capacityBytes) : m_nodes(nodes), m_capacityBytes(capacityBytes) { clear(); }
+
+std::size_t EvaluationCache::bytes() const {
+  return m_vertices.size() * sizeof(Vertex) + m_children.size() * sizeof(std::int32_t) + m_leaves.size() * sizeof(CachedEvaluation);
+}
 
 void EvaluationCache::clear() {
   m_vertices.assign(1, Vertex{});
@@ -43,7 +47,11 @@ const CachedEvaluation* EvaluationCache::find(std::span<const int> connections, 
 }
 
 void EvaluationCache::insert(std::span<const int> connections, std::span<const int> readOrder, const CachedEvaluation& result) {
-  if (m_vertices.size() + readOrder.size() + 1 > m_capacity) {
+  // At most what this evaluation can add: a vertex per connection read and the leaf, a child
+  // block per connection read (the indices stay far below 2^31: the capacity bounds them).
+  const std::size_t most = (readOrder.size() + 1) * sizeof(Vertex) + readOrder.size() * static_cast<std::size_t>(m_nodes) * sizeof(std::int32_t) +
+                           sizeof(CachedEvaluation);
+  if (bytes() + most > m_capacityBytes) {
     clear();
     ++m_restarts;
   }

@@ -12,8 +12,8 @@
 /// the root; it reaches a leaf only if it agrees with a stored evaluation on everything that
 /// evaluation read, and then it would run the same episodes step for step, whatever their seeds.
 ///
-/// The tree keeps at most `capacity` vertices; full, it starts again empty (the results do not
-/// depend on it, only the hits do). Lookups and insertions are made by one thread, between the
+/// The tree takes at most `capacityBytes` of memory; full, it starts again empty (the results do
+/// not depend on it, only the hits do). Lookups and insertions are made by one thread, between the
 /// parallel batches.
 #include <cstddef>
 #include <cstdint>
@@ -30,8 +30,9 @@ struct CachedEvaluation {
 
 class EvaluationCache {
  public:
-  /// Connections point at nodes 0 … nodes − 1; at most `capacity` vertices are kept.
-  EvaluationCache(int nodes, std::size_t capacity);
+  /// Connections point at nodes 0 … nodes − 1; at most `capacityBytes` are kept (an inner vertex
+  /// costs 8 + 4·nodes bytes, a leaf 24).
+  EvaluationCache(int nodes, std::size_t capacityBytes);
 
   /// The stored evaluation `connections` agrees with on everything it read, or nullptr. With
   /// `read`, a hit also sets read[c] = 1 for each connection c the evaluation read, 0 for the others.
@@ -43,6 +44,8 @@ class EvaluationCache {
   void clear();
 
   std::size_t vertices() const { return m_vertices.size(); }
+  /// The memory the tree holds now.
+  std::size_t bytes() const;
   /// Times the tree was full and started again.
   long restarts() const { return m_restarts; }
 
@@ -55,7 +58,7 @@ class EvaluationCache {
   std::int32_t child(std::int32_t vertex, int value) const;
 
   int m_nodes;
-  std::size_t m_capacity;
+  std::size_t m_capacityBytes;
   std::vector<Vertex> m_vertices;          ///< vertex 0 is the root
   std::vector<std::int32_t> m_children;    ///< per inner vertex, one slot per value: the child, or kNone
   std::vector<CachedEvaluation> m_leaves;

@@ -84,8 +84,8 @@ double GnpEvaluator::guardedRun(Workspace& w, gnp::Individual& individual, std::
   }
 }
 
-void GnpEvaluator::useCache(std::size_t vertices) {
-  m_cache = vertices > 0 ? std::make_unique<EvaluationCache>(m_workspaces.front()->controller.library().size(), vertices) : nullptr;
+void GnpEvaluator::useCache(std::size_t bytes) {
+  m_cache = bytes > 0 ? std::make_unique<EvaluationCache>(m_workspaces.front()->controller.library().size(), bytes) : nullptr;
 }
 
 void GnpEvaluator::collect(std::uint64_t generation, bool hillClimbing) {
@@ -151,7 +151,7 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
   };
   if (!m_session) {
     computeJobs(0, m_todo.size());
-  } else {
+  } else if (!m_todo.empty()) {  // the cache may have answered every job: nothing to hand out
     distributed::Farm::Batch batch;
     batch.n = m_todo.size();
     batch.packetJobs = m_packetJobs;

@@ -69,8 +69,8 @@ class GnpEvaluator {
   double evaluateOne(gnp::Individual& individual, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t index);
   /// Answer from now on each evaluation that agrees, on every connection it reads, with a
   /// deterministic evaluation made before (evaluation_cache.hpp): exact, the results are those
-  /// of simulating. At most `vertices` are kept (each 8 + 4·nodes bytes); 0 turns it off.
-  void useCache(std::size_t vertices);
+  /// of simulating. At most `bytes` are kept; 0 turns it off.
+  void useCache(std::size_t bytes);
   /// Evaluations answered by the cache so far.
   long cacheHits() const { return m_cacheHits; }
   const EvaluationCache* cache() const { return m_cache.get(); }

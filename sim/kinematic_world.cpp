@@ -1,7 +1,9 @@
 #include "sim/kinematic_world.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "sim/angles.hpp"
 
@@ -117,7 +119,7 @@ bool KinematicWorld::moveRobot(const WheelCommand& wheels) {
   const double dTheta = degToRad(drive.turnDeg);
   const double theta1 = theta0 + dTheta;
   const double cos0 = m_cos, sin0 = m_sin;
-  if (theta1 != m_trigAngle) {
+  if (std::bit_cast<std::uint64_t>(theta1) != std::bit_cast<std::uint64_t>(m_trigAngle)) {  // bits: -0 is not +0
     m_cos = std::cos(theta1);
     m_sin = std::sin(theta1);
     m_trigAngle = theta1;

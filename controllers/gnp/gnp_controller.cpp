@@ -161,12 +161,7 @@ int GnpController::visit(int node) {
 
 int GnpController::judge(const CompiledNode& n, const Observation& o) {
   if (n.judge == Judge::NearWall) return o.wallDistanceCm < n.value ? wallNumber(o.nearestWall) : 0;
-  const double x = observationValue(o, n.input);
-  if (n.judge == Judge::Crisp) {
-    int branch = 0;
-    while (branch < n.thresholdCount && x >= n.thresholds[branch]) ++branch;
-    return branch;
-  }
+  const double x = observationValue(o, n.input);  // fuzzy: step() judges the crisp ones inline
   const JudgmentFunction& j = m_library->judgments()[static_cast<std::size_t>(n.function)];
   // Fuzzy judgment (Mabu 2011): P(branch) ∝ the degree of its term. Degrees that are all 0
   // (outside every term) fall back to the term of largest degree, the first.

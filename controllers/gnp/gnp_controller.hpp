@@ -88,6 +88,7 @@ class GnpController final : public Controller {
   /// small record instead of the library's nested vectors (the traversal benchmark: 11.0 ns per
   /// transition before, tests/bench).
   enum class Judge : std::uint8_t { Crisp, Fuzzy, NearWall };
+  static constexpr int kInlineBranches = 8;
   struct CompiledNode {
     NodeKind kind = NodeKind::Start;
     Judge judge = Judge::Crisp;
@@ -103,9 +104,8 @@ class GnpController final : public Controller {
     /// The individual's connections of its first kInlineBranches branches, copied in by
     /// setIndividual: a transition then reads one record (a connection list apart from it put
     /// a second dependent load on every transition's path).
-    std::array<int, 8> next{};
+    std::array<int, kInlineBranches> next{};
   };
-  static constexpr int kInlineBranches = 8;
   static std::vector<CompiledNode> compile(const NodeLibrary& library);
   const CompiledNode& compiled(int node, int sub) const {
     return m_compiled[static_cast<std::size_t>(m_subNodes == 1 ? node : node * m_subNodes + sub)];  // no multiply on plain GNP's path

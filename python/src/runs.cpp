@@ -70,6 +70,7 @@ py::dict generationDict(const evolution::GenerationStats& g) {
   d["best_before_hill_climbing"] = g.bestBeforeHillClimbing;
   d["hill_climb_evaluations"] = g.hillClimbEvaluations;
   d["skipped"] = g.skipped;
+  d["cache_hits"] = g.cacheHits;
   d["wall_time_s"] = g.wallTimeS;
   return d;
 }

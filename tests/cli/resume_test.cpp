@@ -67,6 +67,40 @@ TEST_F(Cli, EvolutionCheckpointsAppendTheirGenerationsAndReadBackExactly) {
   }
 }
 
+// A checkpoint written before generations files had their cache_hits column (13 cells a line) is
+// read, as 0 hits, and a new run into its folder replaces it as any other.
+TEST_F(Cli, ACheckpointFromBeforeTheCacheHitsColumnIsReadAndReplaced) {
+  std::vector<Checkpoint> written;
+  EvolutionControl control;
+  control.checkpointEvery = 2;
+  control.writeCheckpoint = [&](const Checkpoint& c) { written.push_back(c); };
+  const Scenario scenario = shortEvolution(4, 1);
+  (void)runEvolution(scenario, kNoFiles, {}, control);
+  ASSERT_FALSE(written.empty());
+  const fs::path out = dir / "run";
+  EvolutionCheckpointWriter(out).write(written.front());
+  std::string old;
+  std::istringstream lines(readFile(checkpointGenerationsFor(out)));
+  for (std::string line; std::getline(lines, line);) old += line.substr(0, line.rfind(',')) + "\n";
+  ASSERT_EQ(old.rfind(std::string(kGenerationsFileHeaderWithoutHits), 0), 0u);
+  std::string checkpoint = readFile(checkpointPathFor(out));
+  const std::string bytes = "bytes: " + std::to_string(fs::file_size(checkpointGenerationsFor(out)));
+  ASSERT_NE(checkpoint.find(bytes), std::string::npos) << checkpoint;
+  checkpoint.replace(checkpoint.find(bytes), bytes.size(), "bytes: " + std::to_string(old.size()));
+  write(checkpointGenerationsFor(out).filename().string(), old);
+  write(checkpointPathFor(out).filename().string(), checkpoint);
+  const Checkpoint read = readCheckpoint(checkpointPathFor(out).string());
+  ASSERT_EQ(read.generations.size(), written.front().generations.size());
+  for (std::size_t g = 0; g < read.generations.size(); ++g) {
+    EXPECT_EQ(read.generations[g].best, written.front().generations[g].best);
+    EXPECT_EQ(read.generations[g].cacheHits, 0);
+  }
+  const Result r = runGnplab("run " + write("short.yaml", scenario.resolvedYaml).string() + " --out " + out.string() + " --quiet");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_FALSE(fs::exists(checkpointPathFor(out)));
+  EXPECT_FALSE(fs::exists(checkpointGenerationsFor(out)));
+}
+
 /// readCheckpoint refuses the file with an error located in it that says `says`.
 void expectRefusedAt(const fs::path& path, const std::string& says) {
   try {

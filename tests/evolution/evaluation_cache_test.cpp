@@ -53,14 +53,14 @@ TEST(EvaluationCache, RefusesAnEvaluationThatContradictsAStoredOne) {
 }
 
 TEST(EvaluationCache, StartsAgainWhenFull) {
-  EvaluationCache cache(4, 6);
+  EvaluationCache cache(4, 150);  // room for one evaluation of three reads (96 bytes), not two
   cache.insert(std::vector<int>{1, 1, 1}, std::vector<int>{0, 1, 2}, {1.0, 10});
   ASSERT_NE(cache.find(std::vector<int>{1, 1, 1}), nullptr);
   cache.insert(std::vector<int>{2, 2, 2}, std::vector<int>{0, 1, 2}, {2.0, 10});
   EXPECT_EQ(cache.restarts(), 1);
   EXPECT_EQ(cache.find(std::vector<int>{1, 1, 1}), nullptr);
   EXPECT_NE(cache.find(std::vector<int>{2, 2, 2}), nullptr);
-  EXPECT_LE(cache.vertices(), 6u);
+  EXPECT_LE(cache.bytes(), 150u);
 }
 
 const Scenario& chapterFive() {
@@ -92,7 +92,7 @@ TEST(EvaluationCacheInTheEvaluator, AnswersExactlyWhatSimulatingGives) {
     }
     GnpEvaluator plain(problem, *chapterFive().controller.gnp, 2);
     GnpEvaluator cached(problem, *chapterFive().controller.gnp, 2);
-    cached.useCache(1 << 16);
+    cached.useCache(1 << 22);
     std::vector<double> expected, fitness, ignored;
     std::vector<gnp::Individual> a = parents, b = parents;
     plain.evaluate(a, ignored, 1, 1);
@@ -118,7 +118,7 @@ TEST(EvaluationCacheInTheEvaluator, NeverKeepsAnEvaluationThatDrewRandomNumbers)
   e.steps = 100;
   problem.task.environments = {e};
   GnpEvaluator cached(problem, gnp::GnpConfig{library, {}, {}, 6.8}, 1);
-  cached.useCache(1 << 16);
+  cached.useCache(1 << 22);
   Rng rng(5);
   std::vector<gnp::Individual> population;
   for (int i = 0; i < 6; ++i) population.push_back(gnp::randomIndividual(*library, rng));
@@ -140,7 +140,7 @@ TEST(EvaluationCacheInTheEvolution, EvolvesExactlyAsWithoutIt) {
   const auto library = chapterFive().controller.gnp->library;
   const auto evolve = [&](bool cache, int threads) {
     GnpEvaluator evaluator(shortChapterFive(Backend::Kinematic), *chapterFive().controller.gnp, threads);
-    if (cache) evaluator.useCache(1 << 16);
+    if (cache) evaluator.useCache(1 << 22);
     GnpEvolution evolution(config, library, evaluator, 9);
     std::vector<GenerationStats> stats;
     while (!evolution.done()) stats.push_back(evolution.runGeneration());

@@ -31,9 +31,8 @@ namespace {
 /// 2 jobs took 30.2 and 27.9 s, 4 and 8 27.8 and 27.7 s (docs/results.md, MPI).
 constexpr std::size_t kJobsPerThread = 4;
 
-/// The evaluation cache's bound: 2^20 vertices, at most 76 MB with the 17 nodes of chapter 5
-/// (8 + 4·nodes bytes each); the main job's 200 generations stay below it.
-constexpr std::size_t kEvaluationCacheVertices = std::size_t{1} << 20;
+/// The evaluation cache's memory bound (summary.json's execution says what a run used).
+constexpr std::size_t kEvaluationCacheBytes = std::size_t{256} << 20;
 
 /// A worker's twin of rank 0's evaluator.
 class EvaluationService : public distributed::Service {
@@ -92,7 +91,7 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
   const gnp::GnpConfig& prototype = *scenario.controller.gnp;
   evolution::Problem problem{scenario.world, scenario.task, settings.fitness};
   evolution::GnpEvaluator evaluator(problem, prototype, settings.threads);
-  if (settings.evaluationCache) evaluator.useCache(kEvaluationCacheVertices);
+  if (settings.evaluationCache) evaluator.useCache(kEvaluationCacheBytes);
   EvolutionResult result;
   distributed::Farm* farm = distributed::currentFarm();
   if (farm != nullptr && farm->workers() == 0) farm = nullptr;
@@ -141,6 +140,10 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
   result.worldSteps = evaluator.worldSteps();
   result.simulatedSteps = evaluator.simulatedSteps();
   result.cacheHits = evaluator.cacheHits();
+  if (const evolution::EvaluationCache* cache = evaluator.cache()) {
+    result.cacheBytes = static_cast<long>(cache->bytes());
+    result.cacheRestarts = cache->restarts();
+  }
   if (farm) result.traffic = farm->traffic().since(trafficBefore);
   result.faults = allFaults();
 

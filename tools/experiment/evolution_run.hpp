@@ -35,6 +35,8 @@ struct EvolutionResult {
   long worldSteps = 0;                   ///< of the evaluations during evolution (the cache's answers counted as simulated)
   long simulatedSteps = 0;               ///< of them simulated by this run (not restored, not the cache's)
   long cacheHits = 0;                    ///< evaluations the cache answered in this run
+  long cacheBytes = 0;                   ///< the memory the cache held at the end
+  long cacheRestarts = 0;                ///< times it was full and started again
   int threads = 1;                       ///< evaluator threads on each rank
   int ranks = 1;                         ///< MPI ranks the evaluations were spread over (1: none)
   distributed::Farm::Traffic traffic{};  ///< the messages of those evaluations (of this part of a resumed run)

@@ -148,7 +148,7 @@ void removeCheckpoint(const fs::path& target, bool ownRun) {
       throw OutputRefused(files.string() + ": error: is not a checkpoint's files folder gnplab wrote (it has no " +
                           std::string(kCheckpointFilesMarker) + "), so gnplab leaves it; move it away, or choose another --out");
     }
-    if (exists(generations) && !startsWith(generations, kGenerationsFileHeader)) {
+    if (exists(generations) && !startsWith(generations, kGenerationsFileHeader) && !startsWith(generations, kGenerationsFileHeaderWithoutHits)) {
       throw OutputRefused(generations.string() + ": error: is not a checkpoint's generations file gnplab wrote, so gnplab leaves "
                           "it; move it away, or choose another --out");
     }

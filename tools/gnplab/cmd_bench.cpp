@@ -26,8 +26,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-extern "C" char** environ;
-
 /// Run `program` with `args` (no shell) and wait for it; throws std::runtime_error unless it
 /// ran and exited 0.
 void runProgram(const std::string& program, const std::vector<std::string>& args) {
@@ -38,7 +36,7 @@ void runProgram(const std::string& program, const std::vector<std::string>& args
   argv.push_back(nullptr);
   std::fflush(stdout);  // its output follows ours in order
   pid_t pid = 0;
-  if (const int e = posix_spawn(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ); e != 0) {
+  if (const int e = posix_spawn(&pid, program.c_str(), nullptr, nullptr, argv.data(), ::environ); e != 0) {
     throw std::runtime_error("bench: cannot run the baseline " + program + ": " + std::strerror(e));
   }
   int status = 0;
@@ -72,25 +70,25 @@ Json sideBySide(const Json& old, const Json& now) {
     const std::string backend = e.value("backend", "");
     const Json* o = find(old, "inner_loop",
                          [&](const Json& x) { return x.value("loop", "") == e.value("loop", "") && x.value("backend", "") == backend; });
-    if (o) row("inner loop, " + e.value("loop", "") + (backend.empty() ? "" : ", " + backend), "ns", (*o)["ns_per_step"], e["ns_per_step"]);
+    if (o) row("inner loop, " + e.value("loop", "") + (backend.empty() ? "" : ", " + backend), "ns", o->at("ns_per_step"), e.at("ns_per_step"));
   }
   for (const Json& e : now.at("evaluation")) {
-    const std::string backend = e["backend"];
-    if (const Json* o = find(old, "evaluation", [&](const Json& x) { return x["backend"] == backend; })) {
-      row("evaluation, " + backend + ", 1 thread", "s ", (*o)["one_thread_s"], e["one_thread_s"]);
-      row("evaluation, " + backend + ", 2 threads", "s ", (*o)["two_threads_s"], e["two_threads_s"]);
-      std::printf("  %-52s %12.2f %12.2f\n", ("evaluation, " + backend + ", speed-up on 2 threads").c_str(), (*o)["speed_up"].get<double>(),
-                  e["speed_up"].get<double>());
+    const std::string backend = e.at("backend");
+    if (const Json* o = find(old, "evaluation", [&](const Json& x) { return x.value("backend", "") == backend; })) {
+      row("evaluation, " + backend + ", 1 thread", "s ", o->at("one_thread_s"), e.at("one_thread_s"));
+      row("evaluation, " + backend + ", 2 threads", "s ", o->at("two_threads_s"), e.at("two_threads_s"));
+      std::printf("  %-52s %12.2f %12.2f\n", ("evaluation, " + backend + ", speed-up on 2 threads").c_str(), o->at("speed_up").get<double>(),
+                  e.at("speed_up").get<double>());
     }
   }
   for (const Json& e : now.at("workload")) {
     const Json* o = find(old, "workload", [&](const Json& x) {
-      return x["backend"] == e["backend"] && x["threads"] == e["threads"] && x["generations"] == e["generations"];
+      return x.value("backend", "") == e.at("backend") && x.value("threads", 0) == e.at("threads") && x.value("generations", 0) == e.at("generations");
     });
     if (o) {
-      row("workload, " + e["backend"].get<std::string>() + ", " + std::to_string(e["threads"].get<int>()) + " thread(s), " +
-              std::to_string(e["generations"].get<int>()) + " generations",
-          "s ", (*o)["wall_time_s"], e["wall_time_s"]);
+      row("workload, " + e.at("backend").get<std::string>() + ", " + std::to_string(e.at("threads").get<int>()) + " thread(s), " +
+              std::to_string(e.at("generations").get<int>()) + " generations",
+          "s ", o->at("wall_time_s"), e.at("wall_time_s"));
     }
   }
   return rows;
@@ -102,6 +100,13 @@ int bench(const std::optional<std::filesystem::path>& out, const std::string& sc
   if (!baseline.empty()) {  // first, so that neither build runs on a machine the other warmed
     const std::filesystem::path figures = std::filesystem::temp_directory_path() / ("gnplab-bench-baseline-" + std::to_string(getpid()) + ".json");
     std::printf("baseline: %s\n", baseline.c_str());
+    struct Removed {  // whatever happens, the temporary file goes
+      std::filesystem::path path;
+      ~Removed() {
+        std::error_code ignored;
+        std::filesystem::remove(path, ignored);
+      }
+    } removed{figures};
     runProgram(baseline, {"bench", "--scenario", scenarioPath, "--backend", backendOption, "--generations", std::to_string(generations),
                           "--out", figures.string()});
     std::ifstream in(figures);
@@ -110,7 +115,6 @@ int bench(const std::optional<std::filesystem::path>& out, const std::string& sc
     } catch (const Json::exception& e) {
       throw std::runtime_error("bench: the baseline's figures " + figures.string() + " do not parse: " + e.what());
     }
-    std::filesystem::remove(figures);
     std::printf("this build\n");
   }
   Json j;

@@ -92,7 +92,7 @@ std::filesystem::path checkpointGenerationsFor(const std::filesystem::path& outD
 inline constexpr std::string_view kGenerationsFileHeader =
     "generation,best,mean,worst,top1,top2,top3,best_before_hill_climbing,wall_time_s,hill_climbed,hill_climb_evaluations,"
     "hill_climb_skipped,skipped,cache_hits\n";
-/// The same before cache_hits (gnplab 0.x's checkpoints: read as 0 hits).
+/// The same before the cache_hits column (such checkpoints are read as 0 hits).
 inline constexpr std::string_view kGenerationsFileHeaderWithoutHits =
     "generation,best,mean,worst,top1,top2,top3,best_before_hill_climbing,wall_time_s,hill_climbed,hill_climb_evaluations,"
     "hill_climb_skipped,skipped\n";

@@ -118,6 +118,8 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
                     {"wall_time_s", result.evolutionWallTimeS},
                     {"world_steps_simulated", result.simulatedSteps},
                     {"cache_hits", result.cacheHits},
+                    {"cache_megabytes", static_cast<double>(result.cacheBytes) / (1024.0 * 1024.0)},
+                    {"cache_restarts", result.cacheRestarts},
                     {"generations_per_second", result.evolutionWallTimeS > 0 ? e.generation.generations / result.evolutionWallTimeS : 0.0}};
   if (result.ranks > 1) {
     const distributed::Farm::Traffic& t = result.traffic;
