@@ -73,10 +73,6 @@ inline double wallsPursuitStepFitness(double ballDistanceBeforeCm, const Observa
   if (after.ballDistanceCm > ballDistanceBeforeCm) f -= 15.0;
   return f;
 }
-inline double wallsPursuitStepFitness(const Observation& before, const Observation& after, double speedTolerance,
-                                      bool penalties = true) {
-  return wallsPursuitStepFitness(before.ballDistanceCm, after, speedTolerance, penalties);
-}
 /// Pseudo code 13's end of an episode: 500 − 10·distance from ball.
 constexpr double wallsPursuitFinalFitness(double ballDistanceCm) { return 500.0 - 10.0 * ballDistanceCm; }
 

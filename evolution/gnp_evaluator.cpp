@@ -196,13 +196,6 @@ void GnpEvaluator::evaluate(std::vector<gnp::Individual>& population, std::vecto
 
 void GnpEvaluator::evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
                                  std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
-                                 std::uint64_t index) {
-  m_indices.assign(candidates.size(), index);
-  runBatch(candidates, fitness, &used, runSeed, generation, &m_indices, nullptr);
-}
-
-void GnpEvaluator::evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
-                                 std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
                                  const std::vector<std::uint64_t>& indices) {
   runBatch(candidates, fitness, &used, runSeed, generation, &indices, nullptr);
 }

@@ -56,12 +56,9 @@ class GnpEvaluator {
   /// `known`, an individual whose known[i] is set keeps fitness[i] as it is (an elite).
   void evaluate(std::vector<gnp::Individual>& population, std::vector<double>& fitness, std::uint64_t runSeed,
                 std::uint64_t generation, const std::vector<bool>* known = nullptr);
-  /// Hill climbing's candidates, all on the episode seeds of (generation, index), so they are
-  /// compared like with like; used[i] = the connections candidate i's episodes read.
-  void evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
-                     std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
-                     std::uint64_t index);
-  /// The same with candidate i on the seeds of (generation, indices[i]): several climbs in one batch.
+  /// Hill climbing's candidates, candidate i on the episode seeds of (generation, indices[i]), so
+  /// that a climb's candidates are compared like with like and several climbs share one batch;
+  /// used[i] = the connections candidate i's episodes read.
   void evaluateAlike(std::vector<gnp::Individual>& candidates, std::vector<double>& fitness,
                      std::vector<std::vector<std::uint8_t>>& used, std::uint64_t runSeed, std::uint64_t generation,
                      const std::vector<std::uint64_t>& indices);
@@ -119,7 +116,6 @@ class GnpEvaluator {
   std::vector<std::string> m_jobFaults;  ///< per job of the current batch: its fault, or empty
   std::vector<long> m_jobSteps;          ///< per job of the current batch: its world steps
   std::vector<std::size_t> m_todo;       ///< the current batch's jobs: the individuals not known
-  std::vector<std::uint64_t> m_indices;  ///< evaluateAlike's one index, for each candidate
   std::unique_ptr<EvaluationCache> m_cache;
   long m_cacheHits = 0;
   long m_simulated = 0;

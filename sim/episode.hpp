@@ -66,7 +66,7 @@ EpisodeEnd runEpisode(World& world, Agent& agent, long steps, const RewardFuncti
     if (terminated) return {t + 1, true};
     before = after;
     if (placement.kind != BallPlacementKind::None) {
-      if (const auto ball = placement(after, world.field(), rng)) {
+      if (const auto ball = placement(after, field, rng)) {
         world.placeBall(*ball, Eigen::Vector2d::Zero());
         before = observe(state, field);
       }

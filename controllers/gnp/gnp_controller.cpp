@@ -282,9 +282,8 @@ WheelCommand GnpController::act(const Observation& o) {
       step(o);
     }
   }
-  const WheelCommand command = toWheels(m_drive, m_wheelSeparationCm);
-  m_command = command;
-  return command;
+  m_command = toWheels(m_drive, m_wheelSeparationCm);
+  return m_command;
 }
 
 void GnpController::learn(const Transition& t) {

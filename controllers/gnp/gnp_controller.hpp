@@ -149,7 +149,9 @@ class GnpController final : public Controller {
   long m_transitions = 0;
   double m_targetHeadingDeg = 0.0;  ///< AvoidWall: the heading chosen when the node took charge
   int m_actedFunction = -1;         ///< the processing function that acted last in this step; −1: none (the step passed)
-  bool m_avoidanceActed = false;    ///< it is an avoid-wall function
+  /// It is an avoid-wall function: kept, as the fitness asks every step (looking it up in the
+  /// library instead cost 2–3 % of the main job).
+  bool m_avoidanceActed = false;
   bool m_testing = false;           ///< held-out tests: the embedded controllers may learn online
   bool m_recordUse = false;
   std::vector<std::uint8_t> m_used;

@@ -78,15 +78,15 @@ TEST(WallsPursuitFitness, EachTermOfPseudoCode13) {
   const double tol = 0.25;
   // Far from every wall, ball dead ahead, at the table's speed (2.0 beyond 50 cm), closing in.
   const Observation before = at(60, 0, 0, 80, 2.0);
-  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(60, 0, 0, 78, 2.0), tol), 8.0 + 6.0) << "1 (far): ball reward; 2: speed";
-  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(60, 0, 0, 78, 1.0), tol), 8.0) << "2: not the table's speed";
-  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(60, 0, 0, 82, 1.0), tol), 8.0 - 15.0) << "4: moved away from the ball";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before.ballDistanceCm, at(60, 0, 0, 78, 2.0), tol), 8.0 + 6.0) << "1 (far): ball reward; 2: speed";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before.ballDistanceCm, at(60, 0, 0, 78, 1.0), tol), 8.0) << "2: not the table's speed";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before.ballDistanceCm, at(60, 0, 0, 82, 1.0), tol), 8.0 - 15.0) << "4: moved away from the ball";
   // Within 20 cm of a wall: heading away gets 20 + the ball reward, heading towards it nothing.
-  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(18, 120, 90, 78, 1.0), tol), 20.0 + 0.0) << "1 (near, away)";
-  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(18, 90, 0, 78, 1.0), tol), 20.0 + 8.0) << "|angle| = 90 counts as away";
-  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(18, 30, 0, 78, 1.0), tol), 0.0) << "1 (near, towards)";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before.ballDistanceCm, at(18, 120, 90, 78, 1.0), tol), 20.0 + 0.0) << "1 (near, away)";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before.ballDistanceCm, at(18, 90, 0, 78, 1.0), tol), 20.0 + 8.0) << "|angle| = 90 counts as away";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before.ballDistanceCm, at(18, 30, 0, 78, 1.0), tol), 0.0) << "1 (near, towards)";
   // Within 15 cm: −50 on top.
-  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(10, 30, 0, 78, 1.0), tol), -50.0) << "3";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before.ballDistanceCm, at(10, 30, 0, 78, 1.0), tol), -50.0) << "3";
   EXPECT_DOUBLE_EQ(wallsPursuitFinalFitness(12.5), 500.0 - 125.0) << "5: at the end";
   // The accumulator adds the steps and the end.
   FitnessConfig c;
@@ -99,7 +99,7 @@ TEST(WallsPursuitFitness, EachTermOfPseudoCode13) {
   f.add(at(10, 30, 0, 80, 1.5));
   EXPECT_DOUBLE_EQ(f.fitness(), 14.0 + 2 * (-50.0 - 15.0) + 500.0 - 800.0) << "every step is scored";
   // §5.3.3's variants: without rules 3 and 4, and paying for an avoidance node's step near a wall.
-  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before, at(10, 30, 0, 80, 1.0), tol, false), 0.0) << "no −50, no −15";
+  EXPECT_DOUBLE_EQ(wallsPursuitStepFitness(before.ballDistanceCm, at(10, 30, 0, 80, 1.0), tol, false), 0.0) << "no −50, no −15";
   c.avoidanceReward = 20.0;
   FitnessAccumulator a(c);
   a.begin(before, 3);
@@ -186,7 +186,7 @@ TEST(HillClimbing, NeverLowersTheFitnessAndSkipsOnlyWhatCannotMatter) {
   std::vector<gnp::Individual> one{start};
   std::vector<double> f;
   std::vector<std::vector<std::uint8_t>> used;
-  evaluator.evaluateAlike(one, f, used, 7, 1, 0);
+  evaluator.evaluateAlike(one, f, used, 7, 1, std::vector<std::uint64_t>{0});
   EXPECT_GE(fast.fitness, f.front());
   EXPECT_EQ(fast.individual, full.individual) << "skipping never-read connections changes nothing";
   EXPECT_EQ(fast.fitness, full.fitness);

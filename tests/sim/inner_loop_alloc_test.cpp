@@ -109,12 +109,13 @@ TEST(InnerLoop, ChapterFiveEvaluationsAndHillClimbingCandidatesAllocateNothing) 
   std::vector<gnp::Individual> candidates(3, gnp::randomIndividual(*s.controller.gnp->library, rng));
   std::vector<double> fitness;
   std::vector<std::vector<std::uint8_t>> used;
+  const std::vector<std::uint64_t> indices(candidates.size(), 0);
   (void)evaluator.evaluateOne(a, 1, 1, 0);
-  evaluator.evaluateAlike(candidates, fitness, used, 1, 1, 0);  // warm-up: sizes the outputs
+  evaluator.evaluateAlike(candidates, fitness, used, 1, 1, indices);  // warm-up: sizes the outputs
   g_allocations = 0;
   g_counting = true;
   (void)evaluator.evaluateOne(a, 1, 2, 0);
-  evaluator.evaluateAlike(candidates, fitness, used, 1, 2, 0);
+  evaluator.evaluateAlike(candidates, fitness, used, 1, 2, indices);
   g_counting = false;
   EXPECT_EQ(g_allocations, 0);
 }
