@@ -4,6 +4,7 @@
 /// episode's fitness; an individual's fitness is the sum over its training environments.
 #include <cmath>
 
+#include "sim/angles.hpp"
 #include "sim/enum_names.hpp"
 #include "sim/episode.hpp"
 #include "sim/speed_table.hpp"
@@ -46,6 +47,14 @@ struct FitnessConfig {
   /// false: a step that passed in a judgment cycle scores nothing, as in Appendix B's code (where
   /// the robot stands still in it); only with judgment_cycle: stand_still (the scenario checks).
   bool scoreJudgmentCycles = true;
+  /// [ours] Smooth wall avoidance (the thesis's future work, chapter 6), walls_pursuit_speed: each
+  /// step within smoothNearWallCm of a wall costs headingWeight per degree the heading turned in
+  /// it and turnChangeWeight per degree its turn differed from the step before's. The first is
+  /// the turning itself; the second is the change of the wheels' difference, the zig-zag of a
+  /// robot that turns one way, then the other, at the wall. 0 and 0: the thesis's fitness.
+  double smoothHeadingWeight = 0.0;
+  double smoothTurnChangeWeight = 0.0;
+  double smoothNearWallCm = 20.0;
   double speedTolerance = 0.25;             ///< as metrics.speed_tolerance
   double reachDistanceCm = kReachDistanceCm; ///< reached: the ball centre within this distance
 };
@@ -90,6 +99,8 @@ class FitnessAccumulator {
     m_reachedAt = -1;
     m_steps = 0;
     m_sum = 0.0;
+    m_previousHeading = start.robotHeadingDeg;
+    m_previousTurn = 0.0;
   }
   /// After a step; `avoidanceActed`: a wall-avoidance node commanded it (FitnessConfig::avoidanceReward);
   /// `passed`: it passed in a judgment cycle (FitnessConfig::scoreJudgmentCycles).
@@ -100,6 +111,7 @@ class FitnessAccumulator {
     if (m_config.kind == FitnessKind::WallsPursuitSpeed && (m_config.scoreJudgmentCycles || !passed)) {
       m_sum += wallsPursuitStepFitness(m_previousDistance, after, m_config.speedTolerance, m_config.penalties);
       if (avoidanceActed && after.wallDistanceCm < 20.0) m_sum += m_config.avoidanceReward;
+      if (m_config.smoothHeadingWeight != 0.0 || m_config.smoothTurnChangeWeight != 0.0) addSmoothness(after);
     }
     m_previousDistance = after.ballDistanceCm;  // all a step needs of the one before (no copy of the observation)
     m_lastDistance = after.ballDistanceCm;
@@ -115,7 +127,17 @@ class FitnessAccumulator {
   long reachedAt() const { return m_reachedAt; }
 
  private:
+  void addSmoothness(const Observation& after) {
+    const double turn = normalizeDeg180(after.robotHeadingDeg - m_previousHeading);
+    if (after.wallDistanceCm < m_config.smoothNearWallCm) {
+      m_sum -= m_config.smoothHeadingWeight * std::abs(turn) + m_config.smoothTurnChangeWeight * std::abs(turn - m_previousTurn);
+    }
+    m_previousHeading = after.robotHeadingDeg;
+    m_previousTurn = turn;
+  }
+
   FitnessConfig m_config;
+  double m_previousHeading = 0.0, m_previousTurn = 0.0;
   double m_previousDistance = 0.0;
   double m_startDistance = 0.0, m_lastDistance = 0.0, m_sum = 0.0;
   long m_maxSteps = 0, m_speedSteps = 0, m_reachedAt = -1, m_steps = 0;

@@ -99,6 +99,30 @@ void GnpEvaluator::collect(std::uint64_t generation, bool hillClimbing) {
 
 namespace {
 
+/// An individual's own node list in a job.
+void putNodes(distributed::ByteWriter& w, const gnp::NodeLibrary& nodes) {
+  w.put<std::uint64_t>(nodes.nodes().size());
+  for (const gnp::NodeGene& g : nodes.nodes()) {
+    w.put<std::uint8_t>(static_cast<std::uint8_t>(g.kind));
+    w.putVector(g.functions);
+    w.put<int>(g.executionSteps);
+    w.putVector(g.values);
+  }
+}
+
+std::shared_ptr<const gnp::NodeLibrary> getNodes(distributed::ByteReader& r, const gnp::NodeLibrary& run) {
+  const auto count = r.get<std::uint64_t>();
+  if (count > (std::uint64_t{1} << 20)) throw std::runtime_error("a job's node list of " + std::to_string(count) + " nodes");
+  std::vector<gnp::NodeGene> genes(count);
+  for (gnp::NodeGene& g : genes) {
+    g.kind = static_cast<gnp::NodeKind>(r.get<std::uint8_t>());
+    r.getVector(g.functions);
+    g.executionSteps = r.get<int>();
+    r.getVector(g.values);
+  }
+  return run.withNodes(std::move(genes));
+}
+
 std::string jobName(std::uint64_t generation, std::size_t individual, bool hillClimbing) {
   return "generation " + std::to_string(generation) + (hillClimbing ? ", hill-climbing candidate " : ", individual ") +
          std::to_string(individual);
@@ -122,7 +146,7 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (known != nullptr && (*known)[i]) continue;  // a kept elite keeps its fitness
-    if (m_cache) {
+    if (m_cache && !individuals[i].nodes) {  // the cache knows the run's node list only
       if (const CachedEvaluation* hit = m_cache->find(individuals[i].connections, used ? &(*used)[i] : nullptr)) {
         fitness[i] = hit->fitness;  // a deterministic evaluation learns nothing: its values stay
         m_jobSteps[i] = hit->worldSteps;
@@ -140,7 +164,7 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
     if (used) (*used)[i].assign(w.controller.connectionsUsed().begin(), w.controller.connectionsUsed().end());
     if (m_cache) {
       m_jobReads[i].assign(w.controller.readOrder().begin(), w.controller.readOrder().end());
-      m_jobKeep[i] = w.seedIndependent && m_jobFaults[i].empty();
+      m_jobKeep[i] = w.seedIndependent && m_jobFaults[i].empty() && !individuals[i].nodes;
     }
   };
   const auto describe = [&](std::size_t job) { return jobName(generation, m_todo[job], hillClimbing); };
@@ -162,9 +186,11 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
       w.put(generation);
       w.put(indexOf(i));
       w.put<std::uint64_t>(i);
-      w.put<std::uint8_t>(static_cast<std::uint8_t>((hillClimbing ? 1 : 0) | (m_cache ? 2 : 0)));
-      w.putVector(individuals[i].connections);
-      w.putVector(individuals[i].q);
+      const gnp::Individual& ind = individuals[i];
+      w.put<std::uint8_t>(static_cast<std::uint8_t>((hillClimbing ? 1 : 0) | (m_cache ? 2 : 0) | (ind.nodes ? 4 : 0)));
+      w.putVector(ind.connections);
+      w.putVector(ind.q);
+      if (ind.nodes) putNodes(w, *ind.nodes);
     };
     batch.local = computeJobs;
     batch.decode = [&](std::size_t job, distributed::ByteReader& r) {
@@ -176,7 +202,7 @@ void GnpEvaluator::runBatch(std::vector<gnp::Individual>& individuals, std::vect
       m_jobFaults[i] = r.getString();
       if (m_cache) {
         r.getVector(m_jobReads[i]);
-        m_jobKeep[i] = r.get<std::uint8_t>() != 0 && m_jobFaults[i].empty();
+        m_jobKeep[i] = r.get<std::uint8_t>() != 0 && m_jobFaults[i].empty() && !individuals[i].nodes;
       }
     };
     batch.describe = describe;
@@ -218,7 +244,9 @@ void GnpEvaluator::serve(std::size_t count, distributed::ByteReader& jobs, distr
     j.reads = (flags & 2) != 0;
     jobs.getVector(j.genome.connections);
     jobs.getVector(j.genome.q);
-    gnp::checkIndividual(j.genome, m_workspaces.front()->controller.library());
+    const gnp::NodeLibrary& library = m_workspaces.front()->controller.library();
+    j.genome.nodes = (flags & 4) != 0 ? getNodes(jobs, library) : nullptr;
+    gnp::checkIndividual(j.genome, library);
   }
   m_jobFaults.assign(count, {});
   m_jobSteps.assign(count, 0);

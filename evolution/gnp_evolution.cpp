@@ -10,6 +10,7 @@
 
 #include "evolution/gnp_operators.hpp"
 #include "evolution/hill_climbing.hpp"
+#include "evolution/pareto.hpp"
 
 namespace gnplab::evolution {
 
@@ -32,7 +33,12 @@ GnpEvolution::GnpEvolution(EvolutionConfig config, std::shared_ptr<const gnp::No
   }
   if (config.tournament < 1) throw std::invalid_argument("a tournament needs at least one entrant");
   Rng rng(deriveSeed(seed, {kInitialStream}));
-  for (int i = 0; i < config.populationSize(); ++i) m_population.push_back(gnp::randomIndividual(*m_library, rng));
+  const StructureConfig& st = config.structure;
+  if (st.evolvesNodes() && (st.minNodes < 2 || st.maxNodes < st.minNodes)) throw std::invalid_argument("the node bounds need 2 <= min_nodes <= max_nodes");
+  if (st.evolvesNodes() && m_library->subNodes() != 1) throw std::invalid_argument("the node list evolves for plain GNP only (sub_nodes 1)");
+  for (int i = 0; i < config.populationSize(); ++i) {
+    m_population.push_back(st.initialNodes > 0 ? gnp::randomSizedIndividual(*m_library, st.initialNodes, rng) : gnp::randomIndividual(*m_library, rng));
+  }
 }
 
 namespace {
@@ -47,9 +53,28 @@ std::vector<std::size_t> fittestFirst(const std::vector<double>& fitness, std::s
 
 }  // namespace
 
-std::vector<std::size_t> GnpEvolution::ranking() const { return fittestFirst(m_fitness, 0, m_fitness.size()); }
+std::vector<int> GnpEvolution::sizes() const {
+  std::vector<int> out;
+  for (const gnp::Individual& ind : m_evaluated) out.push_back(gnp::reachableCount(ind, *m_library));
+  return out;
+}
+
+std::vector<std::size_t> GnpEvolution::rank(std::size_t first, std::size_t count) const {
+  if (!m_config.structure.sizeObjective) return fittestFirst(m_fitness, first, count);
+  const std::vector<int> all = sizes();
+  ParetoOrder p = paretoOrder(std::span<const double>(m_fitness).subspan(first, count), std::span<const int>(all).subspan(first, count));
+  for (std::size_t& i : p.order) i += first;
+  return p.order;
+}
+
+std::vector<std::size_t> GnpEvolution::ranking() const { return rank(0, m_fitness.size()); }
 
 std::vector<std::size_t> GnpEvolution::islandRanking(int island) const {
+  const auto size = static_cast<std::size_t>(m_config.islandSize());
+  return rank(static_cast<std::size_t>(island) * size, size);
+}
+
+std::vector<std::size_t> GnpEvolution::islandFittest(int island) const {
   const auto size = static_cast<std::size_t>(m_config.islandSize());
   return fittestFirst(m_fitness, static_cast<std::size_t>(island) * size, size);
 }
@@ -91,7 +116,7 @@ GenerationStats GnpEvolution::runGeneration() {
     // Each island's targets; their episode seeds are numbered across the islands.
     std::vector<std::size_t> order;
     for (int k = 0; k < m_config.islands.count; ++k) {
-      const std::vector<std::size_t> ranked = islandRanking(k);
+      const std::vector<std::size_t> ranked = islandFittest(k);
       const std::vector<std::size_t> targets = hillClimbTargets(ranked, m_fitness, m_config.hillClimbElites, m_config.hillClimbDistinct);
       order.insert(order.end(), targets.begin(), targets.end());
     }
@@ -99,6 +124,10 @@ GenerationStats GnpEvolution::runGeneration() {
     for (std::size_t i : order) starts.push_back(m_evaluated[i]);
     std::vector<HillClimbResult> climbed = hillClimbTogether(starts, *m_library, m_evaluator, deriveSeed(m_seed, {kHillClimbStream}),
                                                              static_cast<std::uint64_t>(m_generation), 0, m_config.hillClimbSkipUnused);
+    if (m_config.structure.hillClimbAttributes) {
+      climbAttributes(climbed, *m_library, m_evaluator, m_config.structure.bounds, deriveSeed(m_seed, {kHillClimbStream}),
+                      static_cast<std::uint64_t>(m_generation), 0);
+    }
     for (std::size_t r = 0; r < order.size(); ++r) {  // climb r on the seeds of (generation, r), as climbed one by one
       m_evaluated[order[r]] = std::move(climbed[r].individual);
       m_fitness[order[r]] = climbed[r].fitness;
@@ -106,7 +135,7 @@ GenerationStats GnpEvolution::runGeneration() {
       stats.hillClimbSkipped += climbed[r].skippedEvaluations;
     }
   }
-  const std::vector<std::size_t> order = ranking();
+  const std::vector<std::size_t> order = fittestFirst(m_fitness, 0, m_fitness.size());
   for (std::size_t k = 0; k < stats.top.size(); ++k) {
     stats.top[k] = k < order.size() ? m_fitness[order[k]] : std::numeric_limits<double>::quiet_NaN();
   }
@@ -164,6 +193,14 @@ void GnpEvolution::restore(EvolutionState state) {
   m_fitness.clear();
 }
 
+void GnpEvolution::vary(gnp::Individual& child, Rng& rng) const {
+  const StructureConfig& st = m_config.structure;
+  if (!st.evolvesNodes()) return;  // the thesis's GNP draws nothing more
+  if (rng.uniform01() < st.addProbability) addNode(child, *m_library, st.maxNodes, rng);
+  if (rng.uniform01() < st.deleteProbability) deleteNode(child, *m_library, st.minNodes, rng);
+  mutateAttributes(child, *m_library, st, rng);
+}
+
 void GnpEvolution::breed() {
   m_population.clear();
   m_known.clear();
@@ -181,9 +218,16 @@ void GnpEvolution::breed() {
                 ? deriveSeed(m_seed, {kBreedStream, static_cast<std::uint64_t>(m_generation)})
                 : deriveSeed(m_seed, {kBreedStream, static_cast<std::uint64_t>(m_generation), static_cast<std::uint64_t>(k)}));
     const std::size_t base = static_cast<std::size_t>(k) * size;
-    const std::span<const double> fitness(m_fitness.data() + base, size);
-    const auto parent = [&] { return m_evaluated[base + tournament(fitness, m_config.tournament, rng)]; };
     const std::vector<std::size_t> order = islandRanking(k);
+    // With size as a second objective a tournament compares places in NSGA-II's order (its
+    // crowded comparison), else fitness.
+    std::vector<double> merit;
+    if (m_config.structure.sizeObjective) {
+      merit.resize(size);
+      for (std::size_t place = 0; place < size; ++place) merit[order[place] - base] = -static_cast<double>(place);
+    }
+    const std::span<const double> fitness = merit.empty() ? std::span<const double>(m_fitness.data() + base, size) : std::span<const double>(merit);
+    const auto parent = [&] { return m_evaluated[base + tournament(fitness, m_config.tournament, rng)]; };
     for (int e = 0; e < m_config.elites; ++e) {
       const std::size_t i = order[static_cast<std::size_t>(e) % order.size()];
       m_population.push_back(m_evaluated[i]);
@@ -193,12 +237,15 @@ void GnpEvolution::breed() {
     for (int m = 0; m < m_config.mutants; ++m) {
       gnp::Individual child = parent();
       mutate(child, *m_library, m_config.mutationProbability, rng);
+      vary(child, rng);
       offspring(std::move(child));
     }
     for (int c = 0; c < m_config.crossovers; c += 2) {
       gnp::Individual a = parent();
       gnp::Individual b = parent();
       crossover(a, b, *m_library, m_config.crossoverProbability, rng);
+      vary(a, rng);
+      vary(b, rng);
       offspring(std::move(a));
       if (c + 1 < m_config.crossovers) offspring(std::move(b));
     }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "evolution/gnp_evaluator.hpp"
+#include "evolution/node_operators.hpp"
 #include "sim/enum_names.hpp"
 
 namespace gnplab::evolution {
@@ -61,6 +62,8 @@ struct EvolutionConfig {
   bool hillClimbDistinct = false;
   bool hillClimbSkipUnused = true;  ///< skip candidates for connections never read (exact; see hill_climbing.hpp)
   IslandConfig islands;             ///< hill climbing climbs the fittest `hillClimbElites` of each island
+  /// [ours] The thesis's future work (chapter 6): node count, attributes and functions evolve too.
+  StructureConfig structure;
 
   int islandSize() const { return elites + mutants + crossovers; }
   /// Every individual of every island: island k holds [k·islandSize(), (k+1)·islandSize()).
@@ -121,8 +124,13 @@ class GnpEvolution {
   /// The population evaluated last and its fitness.
   const std::vector<gnp::Individual>& population() const { return m_evaluated; }
   const std::vector<double>& fitness() const { return m_fitness; }
-  /// Indices of the evaluated population from the fittest down (ties: lower index first).
+  /// Indices of the evaluated population, best first: from the fittest down (ties: lower index
+  /// first), or with size as a second objective in NSGA-II's order (pareto.hpp).
   std::vector<std::size_t> ranking() const;
+  /// Per individual of the evaluated population: its size, the nodes reachable from its start
+  /// node (it included). A node no path reaches can never run: it costs nothing, and may carry
+  /// material that a later mutation connects (GNP's unused nodes).
+  std::vector<int> sizes() const;
 
   /// The state to resume from; only between generations of an unfinished run (!done(), at
   /// least one generation run).
@@ -133,8 +141,14 @@ class GnpEvolution {
   void restore(EvolutionState state);
 
  private:
-  /// Island k's indices into the evaluated population, fittest first (ties: lower index first).
+  /// Island k's indices into the evaluated population, best first (as ranking()).
   std::vector<std::size_t> islandRanking(int island) const;
+  /// Island k's indices, fittest first (ties: lower index first), whatever the objectives.
+  std::vector<std::size_t> islandFittest(int island) const;
+  /// first … first + count − 1 ranked as ranking() does.
+  std::vector<std::size_t> rank(std::size_t first, std::size_t count) const;
+  /// The node operators on one bred individual.
+  void vary(gnp::Individual& child, Rng& rng) const;
   /// The ring's migration after generation m_generation.
   void migrate();
   void breed();

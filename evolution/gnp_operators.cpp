@@ -2,16 +2,22 @@
 
 #include <utility>
 
+#include "evolution/node_operators.hpp"
+
 namespace gnplab::evolution {
 
-void mutate(gnp::Individual& ind, const gnp::NodeLibrary& library, double pm, Rng& rng) {
-  const auto others = static_cast<std::uint64_t>(library.size() - 1);
+void mutate(gnp::Individual& ind, const gnp::NodeLibrary& run, double pm, Rng& rng) {
+  const auto others = static_cast<std::uint64_t>(gnp::nodesOf(ind, run).size() - 1);
   for (int& c : ind.connections) {
     if (rng.uniform01() < pm) c = 1 + static_cast<int>(rng.below(others));
   }
 }
 
 void crossover(gnp::Individual& a, gnp::Individual& b, const gnp::NodeLibrary& library, double pc, Rng& rng) {
+  if (a.nodes || b.nodes) {
+    crossoverNodes(a, b, library, pc, rng);
+    return;
+  }
   const int subs = library.subNodes();
   for (int node = 1; node < library.size(); ++node) {
     if (!(rng.uniform01() < pc)) continue;

@@ -12,7 +12,8 @@ namespace gnplab::evolution {
 void mutate(gnp::Individual& individual, const gnp::NodeLibrary& library, double pm, Rng& rng);
 
 /// Each node is chosen with probability pc and the two individuals swap that node's genes:
-/// the connections of all its sub-nodes, and its sub-node values.
+/// the connections of all its sub-nodes, and its sub-node values (individuals with their own
+/// node lists: crossoverNodes, which swaps the nodes themselves).
 void crossover(gnp::Individual& a, gnp::Individual& b, const gnp::NodeLibrary& library, double pc, Rng& rng);
 
 /// The index of the fittest of `size` individuals drawn uniformly with replacement (ties:

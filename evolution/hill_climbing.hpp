@@ -14,6 +14,7 @@
 
 #include "controllers/gnp/individual.hpp"
 #include "evolution/gnp_evaluator.hpp"
+#include "evolution/node_operators.hpp"
 
 namespace gnplab::evolution {
 
@@ -22,6 +23,7 @@ struct HillClimbResult {
   double fitness = 0.0;
   long evaluations = 0;        ///< candidates simulated
   long skippedEvaluations = 0; ///< candidates not simulated: their connection was never read
+  std::vector<std::uint8_t> used;  ///< per connection: read by the result's episodes
 };
 
 /// Which individuals a generation climbs, given them `ranked` fittest first: the first `count`
@@ -42,5 +44,13 @@ HillClimbResult hillClimb(const gnp::Individual& start, const gnp::NodeLibrary& 
 std::vector<HillClimbResult> hillClimbTogether(const std::vector<gnp::Individual>& starts, const gnp::NodeLibrary& library,
                                                GnpEvaluator& evaluator, std::uint64_t runSeed, std::uint64_t generation,
                                                std::uint64_t firstIndex, bool skipUnused = true);
+
+/// Pseudo code 14 extended to the node attributes [ours] (individuals with their own node lists,
+/// after hillClimbTogether): node by node, each attribute of a node the climb's episodes ran tries
+/// one step either way (attributeSteps); the best candidate that is strictly fitter replaces the
+/// climb's individual. One batch per node holds every climb's candidates; climb r runs on the
+/// seeds of (generation, firstIndex + r), as its connection climb did.
+void climbAttributes(std::vector<HillClimbResult>& climbs, const gnp::NodeLibrary& library, GnpEvaluator& evaluator,
+                     const AttributeBounds& bounds, std::uint64_t runSeed, std::uint64_t generation, std::uint64_t firstIndex);
 
 }  // namespace gnplab::evolution

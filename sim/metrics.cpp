@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sim/angles.hpp"
 #include "sim/speed_table.hpp"
 
 namespace gnplab {
@@ -14,6 +15,10 @@ MetricsAccumulator::MetricsAccumulator(const MetricsConfig& options, long expect
 void MetricsAccumulator::add(const Observation& after, const WorldState& state) {
   const bool desired = isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, m_options.speedTolerance);
   const bool nearWall = after.wallDistanceCm < m_options.wallCloseCm;
+  const RobotState& robot = state.robot;
+  const double headingChange = m_previous ? std::abs(normalizeDeg180(robot.headingDeg - m_previousRobot.headingDeg)) : 0.0;
+  const double wheelChange =
+      m_previous ? 0.5 * (std::abs(robot.leftWheel - m_previousRobot.leftWheel) + std::abs(robot.rightWheel - m_previousRobot.rightWheel)) : 0.0;
   Sums* spans[3] = {&m_all, &m_window, state.step >= m_lateFrom ? &m_late : nullptr};
   for (Sums* s : spans) {
     if (s == nullptr) continue;
@@ -27,7 +32,12 @@ void MetricsAccumulator::add(const Observation& after, const WorldState& state) 
     s->wallClose += nearWall;
     s->wallContact += state.touchingWall;
     if (s->reachedAfter < 0 && after.ballDistanceCm <= m_options.reachDistanceCm) s->reachedAfter = s->steps;
+    s->changes += m_previous;
+    s->headingChange += headingChange;
+    s->wheelChange += wheelChange;
   }
+  m_previous = true;
+  m_previousRobot = robot;
   m_collisions = state.wallCollisions;
   m_lastDistance = after.ballDistanceCm;
   if (m_options.windowSteps > 0 && m_window.steps == m_options.windowSteps) closeWindow();
@@ -55,6 +65,10 @@ SpanMetrics MetricsAccumulator::close(const Sums& s) const {
   out.wallContactSteps = s.wallContact;
   out.finalBallDistanceCm = m_lastDistance;
   out.stepsToReachBall = s.reachedAfter;
+  if (s.changes > 0) {
+    out.meanAbsHeadingChangeDeg = s.headingChange / static_cast<double>(s.changes);
+    out.meanAbsWheelChange = s.wheelChange / static_cast<double>(s.changes);
+  }
   return out;
 }
 

@@ -35,6 +35,11 @@ struct SpanMetrics {
   long wallContactSteps = 0;        ///< steps ending with the robot touching a wall: a robot pinned against one collides once but touches for long
   double finalBallDistanceCm = 0.0; ///< distance from ball after the span's last step, cm
   long stepsToReachBall = -1;       ///< steps from the span's start until the ball is first reached; −1 = never
+  /// Smoothness (the thesis's future work, chapter 6): the mean change per step of the heading,
+  /// |Δheading| in degrees, and of the wheels, (|Δleft| + |Δright|) / 2 in cm/step (the ground
+  /// speeds the world reports: what the robot did, after its limits), over the steps after the first.
+  double meanAbsHeadingChangeDeg = 0.0;
+  double meanAbsWheelChange = 0.0;
 };
 
 /// One metric of a span, by name: the single list that JSON, CSV, sweep statistics and the
@@ -46,7 +51,7 @@ struct SpanMetricInfo {
   bool integer;            ///< a count: written without a fraction
 };
 
-inline constexpr std::array<SpanMetricInfo, 7> kSpanMetrics{{
+inline constexpr std::array<SpanMetricInfo, 9> kSpanMetrics{{
     {"mean_abs_ball_angle_deg", "|angle| (deg)", [](const SpanMetrics& m) { return m.meanAbsBallAngleDeg; }, false},
     {"desired_speed_fraction", "desired speed", [](const SpanMetrics& m) { return m.desiredSpeedFraction; }, false},
     {"wall_close_steps", "near wall", [](const SpanMetrics& m) { return static_cast<double>(m.wallCloseSteps); }, true},
@@ -58,6 +63,8 @@ inline constexpr std::array<SpanMetricInfo, 7> kSpanMetrics{{
        return m.stepsToReachBall < 0 ? std::numeric_limits<double>::quiet_NaN() : static_cast<double>(m.stepsToReachBall);
      },
      true},
+    {"mean_abs_heading_change_deg", "|dheading| (deg)", [](const SpanMetrics& m) { return m.meanAbsHeadingChangeDeg; }, false},
+    {"mean_abs_wheel_change", "|dwheel|", [](const SpanMetrics& m) { return m.meanAbsWheelChange; }, false},
 }};
 
 /// The position of a metric in kSpanMetrics (a compile-time constant for the names above).
@@ -122,6 +129,9 @@ class MetricsAccumulator {
     long collisionsAtStart = 0;
     long firstStep = 1;
     long reachedAfter = -1;  ///< steps of the span until the ball was first reached
+    long changes = 0;        ///< steps with a previous one to change from
+    double headingChange = 0.0;
+    double wheelChange = 0.0;
   };
   /// The metrics of a span (all zero for a span with no steps).
   SpanMetrics close(const Sums& sums) const;
@@ -134,6 +144,8 @@ class MetricsAccumulator {
   long m_lateFrom;
   long m_collisions = 0;
   double m_lastDistance = 0.0;
+  bool m_previous = false;  ///< a step has been sampled: the next one has changes
+  RobotState m_previousRobot;
   std::vector<SpanMetrics> m_windows;
 };
 

@@ -37,7 +37,7 @@ gnplab_test_executable(gnplab_unit_tests unit
   controllers/rl/td_learner_test.cpp
   evolution/gnp_evolution_test.cpp
   evolution/hill_climbing_test.cpp
-  evolution/evaluation_cache_test.cpp
+  evolution/evaluation_cache_test.cpp evolution/node_operators_test.cpp
   evolution/parallel_evaluator_test.cpp
   scenario/fuzzy_config_test.cpp
   scenario/input_file_test.cpp
@@ -63,7 +63,7 @@ gnplab_test_executable(gnplab_cli_tests "cli;slow"
   cli/cli_test.cpp
   cli/hardening_test.cpp
   cli/output_paths_test.cpp
-  cli/resume_test.cpp
+  cli/resume_test.cpp cli/future_work_test.cpp
 )
 gnplab_test_executable(gnplab_golden_tests golden golden/golden_test.cpp)
 

@@ -25,25 +25,11 @@ std::string nodeId(int n) {
 
 }  // namespace
 
-std::string toDot(const Individual& ind, const NodeLibrary& library, const std::string& title) {
+std::string toDot(const Individual& ind, const NodeLibrary& run, const std::string& title) {
+  const NodeLibrary& library = nodesOf(ind, run);
   const int subs = library.subNodes();
   const auto target = [&](int n, int s, int b) { return ind.connections[static_cast<std::size_t>(library.connectionOffset(n, s) + b)]; };
-  std::vector<bool> reached(static_cast<std::size_t>(library.size()), false);
-  std::vector<int> stack{0};
-  reached[0] = true;
-  while (!stack.empty()) {
-    const int n = stack.back();
-    stack.pop_back();
-    for (int s = 0; s < (n == 0 ? 1 : subs); ++s) {
-      for (int b = 0; b < library.branches(n, s); ++b) {
-        const int t = target(n, s, b);
-        if (!reached[static_cast<std::size_t>(t)]) {
-          reached[static_cast<std::size_t>(t)] = true;
-          stack.push_back(t);
-        }
-      }
-    }
-  }
+  const std::vector<bool> reached = reachableNodes(ind, run);
   int unused = 0;
   for (bool r : reached) unused += r ? 0 : 1;
   std::string dot = "digraph gnp {\n  graph [rankdir=TB, fontname=\"Helvetica\", labelloc=t, label=" +

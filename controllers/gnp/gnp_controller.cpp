@@ -22,37 +22,41 @@ std::vector<std::unique_ptr<Controller>> makeControllers(const NodeLibrary& libr
 
 }  // namespace
 
-std::vector<GnpController::CompiledNode> GnpController::compile(const NodeLibrary& library) {
-  std::vector<CompiledNode> out;
-  for (int node = 0; node < library.size(); ++node) {
-    for (int sub = 0; sub < library.subNodes(); ++sub) {
+void GnpController::compile(const NodeLibrary& nodes) {
+  m_compiled.clear();
+  for (int node = 0; node < nodes.size(); ++node) {
+    const NodeGene& gene = nodes.nodes()[static_cast<std::size_t>(node)];
+    for (int sub = 0; sub < nodes.subNodes(); ++sub) {
+      // The node's own attributes for its first sub-node, its function's for the others.
+      const bool own = sub == 0;
       CompiledNode n;
-      n.kind = library.nodes()[static_cast<std::size_t>(node)].kind;
-      n.offset = library.connectionOffset(node, sub);
-      n.function = node == 0 ? 0 : static_cast<int>(library.function(node, sub));
+      n.kind = gene.kind;
+      n.offset = nodes.connectionOffset(node, sub);
+      n.function = node == 0 ? 0 : static_cast<int>(nodes.function(node, sub));
       if (n.kind == NodeKind::Judgment) {
-        const JudgmentFunction& j = library.judgments()[static_cast<std::size_t>(n.function)];
+        const JudgmentFunction& j = nodes.judgments()[static_cast<std::size_t>(n.function)];
         n.input = j.input;
         if (j.nearWallCm) {
           n.judge = Judge::NearWall;
-          n.value = *j.nearWallCm;
+          n.value = own ? gene.values[0] : *j.nearWallCm;
         } else if (j.fuzzy) {
           n.judge = Judge::Fuzzy;
         } else {
-          n.thresholds = j.thresholds.data();
+          n.thresholds = own ? gene.values.data() : j.thresholds.data();
           n.thresholdCount = static_cast<int>(j.thresholds.size());
         }
       } else if (n.kind == NodeKind::Processing) {
-        const ProcessingFunction& p = library.processing()[static_cast<std::size_t>(n.function)];
+        const ProcessingFunction& p = nodes.processing()[static_cast<std::size_t>(n.function)];
         n.action = p.kind;
-        n.executionSteps = p.executionSteps;
-        n.value = p.kind == ActionKind::Turn ? p.turnDeg : p.speed;
+        n.executionSteps = own ? gene.executionSteps : p.executionSteps;
+        const double functionValue = p.kind == ActionKind::Turn ? p.turnDeg : p.kind == ActionKind::AvoidWall ? p.maxTurnDeg : p.speed;
+        n.value = own && !gene.values.empty() ? gene.values[0] : functionValue;
       }
-      n.branches = library.branches(node, sub);
-      out.push_back(n);
+      n.branches = nodes.branches(node, sub);
+      m_compiled.push_back(n);
     }
   }
-  return out;
+  m_compiledFor = &nodes;
 }
 
 void GnpController::wire() {
@@ -69,13 +73,13 @@ GnpController::GnpController(GnpConfig config)
   if (!m_library) throw std::invalid_argument("a GNP controller needs a node list");
   checkIndividual(m_individual, *m_library);
   m_controllers = makeControllers(*m_library);
-  m_compiled = compile(*m_library);
+  compile(nodesOf(m_individual, *m_library));
   m_subNodes = m_library->subNodes();
   wire();
 }
 
 GnpController::GnpController(const GnpController& other)
-    : Controller(other), m_library(other.m_library), m_compiled(other.m_compiled), m_subNodes(other.m_subNodes),
+    : Controller(other), m_library(other.m_library), m_compiled(other.m_compiled), m_compiledFor(other.m_compiledFor), m_subNodes(other.m_subNodes),
       m_individual(other.m_individual), m_learning(other.m_learning),
       m_wheelSeparationCm(other.m_wheelSeparationCm), m_testing(other.m_testing) {
   for (const auto& c : other.m_controllers) m_controllers.push_back(c ? c->clone() : nullptr);
@@ -84,10 +88,16 @@ GnpController::GnpController(const GnpController& other)
 void GnpController::setIndividual(const Individual& individual) {
   m_individual.connections.assign(individual.connections.begin(), individual.connections.end());
   m_individual.q.assign(individual.q.begin(), individual.q.end());
+  if (individual.nodes != m_individual.nodes) {
+    m_individual.nodes = individual.nodes;
+    const NodeLibrary& nodes = nodesOf(m_individual, *m_library);
+    if (&nodes != m_compiledFor) compile(nodes);
+  }
   wire();
   if (m_recordUse) {
-    std::fill(m_used.begin(), m_used.end(), 0);
+    m_used.assign(m_individual.connections.size(), 0);
     m_readOrder.clear();
+    m_readOrder.reserve(m_individual.connections.size());
   }
 }
 
@@ -194,7 +204,7 @@ void GnpController::processOther(const CompiledNode& n, const Observation& o) {
     }
     case ActionKind::AvoidWall: {
       const double error = normalizeDeg180(m_targetHeadingDeg - o.robotHeadingDeg);  // positive: turn left
-      m_drive.turnDeg = std::clamp(error, -p.maxTurnDeg, p.maxTurnDeg);
+      m_drive.turnDeg = std::clamp(error, -n.value, n.value);
       break;
     }
   }

@@ -44,15 +44,18 @@ class GnpController final : public Controller {
   /// only in held-out tests, where one asks to (a Fuzzy-RL node's test_learn), and that is not kept.
   LearnedState learnedState() const override { return {m_individual.q, {}}; }
   void restoreLearnedState(const LearnedState& state) override;
-  int partCount() const override { return m_library->size(); }
+  int partCount() const override { return nodes().size(); }
   int partInCharge() const override { return m_inCharge; }
-  std::string partName(int part) const override { return m_library->nodeLabel(part); }
+  std::string partName(int part) const override { return nodes().nodeLabel(part); }
 
-  /// Run another individual of the same library (its values too), reusing the buffers: an
-  /// evaluator switches individuals without allocating.
+  /// Run another individual of the same library (its values and node list too), reusing the
+  /// buffers: an evaluator switches individuals of one node list without allocating.
   void setIndividual(const Individual& individual);
   const Individual& individual() const { return m_individual; }
+  /// The run's library: the functions, the time model.
   const NodeLibrary& library() const { return *m_library; }
+  /// The node list the individual runs (its own, or the run's).
+  const NodeLibrary& nodes() const { return *m_compiledFor; }
   /// The node that set the last command (the node log); −1 before the first step.
   int nodeInCharge() const { return m_inCharge; }
   /// Whether no processing node acted in the last step: in the execution-time model a judgment
@@ -98,7 +101,7 @@ class GnpController final : public Controller {
     int function = 0;           ///< into the library's judgments or processing
     ActionKind action = ActionKind::Turn;  ///< Processing
     int executionSteps = 1;                ///< Processing
-    double value = 0.0;         ///< Processing: Turn's degrees, SetSpeed's speed; NearWall: its distance, cm
+    double value = 0.0;         ///< Turn's degrees, SetSpeed's speed, AvoidWall's largest turn; NearWall: its distance, cm
     const double* thresholds = nullptr;  ///< Crisp: ascending, thresholdCount of them
     int branches = 1;
     /// The individual's connections of its first kInlineBranches branches, copied in by
@@ -106,7 +109,8 @@ class GnpController final : public Controller {
     /// a second dependent load on every transition's path).
     std::array<int, kInlineBranches> next{};
   };
-  static std::vector<CompiledNode> compile(const NodeLibrary& library);
+  /// Read `nodes` into m_compiled (reusing its buffer).
+  void compile(const NodeLibrary& nodes);
   const CompiledNode& compiled(int node, int sub) const {
     return m_compiled[static_cast<std::size_t>(m_subNodes == 1 ? node : node * m_subNodes + sub)];  // no multiply on plain GNP's path
   }
@@ -129,6 +133,7 @@ class GnpController final : public Controller {
 
   std::shared_ptr<const NodeLibrary> m_library;
   std::vector<CompiledNode> m_compiled;  ///< per (node, sub-node): node · S + sub
+  const NodeLibrary* m_compiledFor = nullptr;  ///< the node list m_compiled is of (kept alive by m_library or m_individual.nodes)
   int m_subNodes = 1;
   Individual m_individual;
   GnpLearningConfig m_learning;

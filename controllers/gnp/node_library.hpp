@@ -2,6 +2,8 @@
 /// Genetic Network Programming (thesis §2.3, §3.4): the node list that every individual of a run shares.
 /// Node 0 is the start node; then the judgment and processing nodes. Same ID, same function:
 /// evolution changes only the connections (and, with GNP-RL, the learned sub-node values).
+/// The thesis's future work (chapter 6) evolves the node list too: an individual may then carry
+/// its own (Individual::nodes, made by withNodes), sharing the run's functions.
 ///
 /// With GNP-RL (thesis §2.4, §3.4) every node holds S sub-nodes: the node's own function and the next
 /// S − 1 functions of its kind in the library's function list [ours]; a learner picks the
@@ -73,10 +75,19 @@ constexpr double avoidanceHeadingDeg(Wall wall, double angleFromWallDeg) {
   return away >= 360.0 ? away - 360.0 : away;
 }
 
-/// One node of the shared list.
+/// One node of a node list.
 struct NodeGene {
   NodeKind kind = NodeKind::Start;
   std::vector<int> functions;  ///< per sub-node: an index into judgments or processing
+  /// The node's own attributes, of its first sub-node's function (further GNP-RL sub-nodes run
+  /// their functions' own). They start as the function's (NodeLibrary::attributesOf) and differ
+  /// only where evolution changed them (evolution/node_mutation.hpp):
+  int executionSteps = 1;      ///< processing: the §5.1 time model's steps in charge
+  /// A crisp judgment's thresholds, a wall judgment's {distance cm}, Turn's {degrees},
+  /// SetSpeed's {speed}, AvoidWall's {largest turn}; empty for the other functions.
+  std::vector<double> values;
+
+  bool operator==(const NodeGene&) const = default;
 };
 
 /// The two time models of thesis §2.3, §3.4.
@@ -117,12 +128,22 @@ class NodeLibrary {
   NodeLibrary(std::vector<JudgmentFunction> judgments, std::vector<int> judgmentCounts,
               std::vector<ProcessingFunction> processing, std::vector<int> processingCounts, int subNodes, TimeConfig time);
 
+  /// The same functions and time model with another node list (sub-nodes as this one's);
+  /// throws std::invalid_argument when it is not a valid one (a start node first, functions of
+  /// the node's kind, attributes of the function's shape, at least one processing node).
+  std::shared_ptr<const NodeLibrary> withNodes(std::vector<NodeGene> nodes) const;
+  /// A node of function f of the kind with that function's own attributes (sub-nodes as the
+  /// library's: f and the next functions of its kind).
+  NodeGene gene(NodeKind kind, int function) const;
+  /// Whether `other` runs the same functions (it was made by withNodes of this one or its twin).
+  bool sharesFunctions(const NodeLibrary& other) const { return m_functions == other.m_functions; }
+
   const std::vector<NodeGene>& nodes() const { return m_nodes; }
   int size() const { return static_cast<int>(m_nodes.size()); }
   int subNodes() const { return m_subNodes; }
   const TimeConfig& time() const { return m_time; }
-  const std::vector<JudgmentFunction>& judgments() const { return m_judgments; }
-  const std::vector<ProcessingFunction>& processing() const { return m_processing; }
+  const std::vector<JudgmentFunction>& judgments() const { return m_functions->judgments; }
+  const std::vector<ProcessingFunction>& processing() const { return m_functions->processing; }
 
   /// The function of sub-node s of node n: an index into judgments() or processing().
   std::size_t function(int node, int sub) const {
@@ -140,8 +161,15 @@ class NodeLibrary {
   const std::string& functionName(int node, int sub) const;
 
  private:
-  std::vector<JudgmentFunction> m_judgments;
-  std::vector<ProcessingFunction> m_processing;
+  struct Functions {
+    std::vector<JudgmentFunction> judgments;
+    std::vector<ProcessingFunction> processing;
+  };
+  NodeLibrary(std::shared_ptr<const Functions> functions, std::vector<NodeGene> nodes, int subNodes, TimeConfig time);
+  void check() const;  ///< withNodes's checks
+  void layOut();       ///< the connection offsets
+
+  std::shared_ptr<const Functions> m_functions;
   std::vector<NodeGene> m_nodes;
   std::vector<int> m_offsets;  ///< per (node, sub), then the total
   int m_subNodes;

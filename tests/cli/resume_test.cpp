@@ -219,20 +219,6 @@ std::string resumeScenarioText() {
   return text;
 }
 
-/// Wait until the run has written a checkpoint of at least `done` generations (or, with
-/// `key` training_episodes_done, training episodes).
-bool waitForCheckpoint(const fs::path& path, int done, const std::string& key = "generations_done") {
-  for (int i = 0; i < 60000; ++i) {
-    if (fs::exists(path)) {
-      const std::string text = readFile(path);
-      const std::size_t at = text.find(key + ": ");
-      if (at != std::string::npos && std::atoi(text.c_str() + at + key.size() + 2) >= done) return true;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return false;
-}
-
 /// Each test gets a fresh folder; the uninterrupted reference run is made once for all
 /// (sharedReferenceRun: once for every test process of the build).
 class Resume : public Cli {

@@ -13,6 +13,8 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <chrono>
 #include <vector>
 
 #include "render/image.hpp"
@@ -64,6 +66,8 @@ inline int waitGnplab(pid_t pid) {
   if (::waitpid(pid, &raw, 0) != pid) return -1000;
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : WIFSIGNALED(raw) ? -WTERMSIG(raw) : -1000;
 }
+
+
 
 #if GNPLAB_WITH_RENDER
 inline Image readPng(const fs::path& p) {
@@ -140,5 +144,19 @@ class Cli : public ::testing::Test {
   }
   fs::path dir;
 };
+
+/// Wait until the run has written a checkpoint of at least `done` generations (or, with
+/// `key` training_episodes_done, training episodes).
+inline bool waitForCheckpoint(const fs::path& path, int done, const std::string& key = "generations_done") {
+  for (int i = 0; i < 60000; ++i) {
+    if (fs::exists(path)) {
+      const std::string text = readFile(path);
+      const std::size_t at = text.find(key + ": ");
+      if (at != std::string::npos && std::atoi(text.c_str() + at + key.size() + 2) >= done) return true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
 
 }  // namespace gnplab::test

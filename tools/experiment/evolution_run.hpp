@@ -42,6 +42,11 @@ struct EvolutionResult {
   distributed::Farm::Traffic traffic{};  ///< the messages of those evaluations (of this part of a resumed run)
   std::vector<evolution::EvaluationFault> faults;  ///< evaluations the physics guard stopped (skipped)
   bool interrupted = false;  ///< stopped on request before its last generation (generations.size() were run)
+  /// Where the node count evolves: the last population's fitness, size (reachable nodes) and front
+  /// (pareto.hpp; 0 the non-dominated), per individual. Empty otherwise.
+  std::vector<double> finalFitness;
+  std::vector<int> finalSizes;
+  std::vector<int> finalFront;
 };
 
 /// Called after every generation (progress, generations.csv).

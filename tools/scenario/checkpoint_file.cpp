@@ -68,11 +68,12 @@ long readCountItem(const ConfigNode& item, long min = 0) {
 }
 
 // A span's metrics as one flow sequence, in the order of SpanMetrics's fields.
-constexpr const char* kSpanComment = "start_step, steps, |ball angle|, desired speed, wall close, collisions, contact, ball distance, steps to ball";
+constexpr const char* kSpanComment = "start_step, steps, |ball angle|, desired speed, wall close, collisions, contact, ball distance, steps to ball, |heading change|, |wheel change|";
 
 SpanMetrics readSpan(const ConfigNode& node) {
   const std::vector<ConfigNode> v = node.items();
-  if (v.size() != 9) node.failHere(std::string("expected 9 numbers: ") + kSpanComment);
+  // 9: written before the smoothness metrics, which then read as 0.
+  if (v.size() != 11 && v.size() != 9) node.failHere(std::string("expected 11 numbers: ") + kSpanComment);
   SpanMetrics m;
   m.startStep = readCountItem(v[0]);
   m.steps = readCountItem(v[1]);
@@ -83,6 +84,10 @@ SpanMetrics readSpan(const ConfigNode& node) {
   m.wallContactSteps = readCountItem(v[6]);
   m.finalBallDistanceCm = readNumber(v[7]);
   m.stepsToReachBall = readCountItem(v[8], -1);  // −1: never reached
+  if (v.size() == 11) {
+    m.meanAbsHeadingChangeDeg = readNumber(v[9]);
+    m.meanAbsWheelChange = readNumber(v[10]);
+  }
   return m;
 }
 
@@ -115,7 +120,8 @@ void appendSpan(std::string& out, const SpanMetrics& m) {
   for (long v : {m.startStep, m.steps}) out += std::to_string(v) + ", ";
   for (double v : {m.meanAbsBallAngleDeg, m.desiredSpeedFraction}) out += yamlNumber(v) + ", ";
   for (long v : {m.wallCloseSteps, m.wallCollisions, m.wallContactSteps}) out += std::to_string(v) + ", ";
-  out += yamlNumber(m.finalBallDistanceCm) + ", " + std::to_string(m.stepsToReachBall) + ']';
+  out += yamlNumber(m.finalBallDistanceCm) + ", " + std::to_string(m.stepsToReachBall) + ", ";
+  out += yamlNumber(m.meanAbsHeadingChangeDeg) + ", " + yamlNumber(m.meanAbsWheelChange) + ']';
 }
 
 std::string trainingYaml(const TrainingProgress& t, std::span<const std::string> episodeLines) {
@@ -385,6 +391,20 @@ std::string populationYaml(const Checkpoint& c) {
     appendFlowSequence(out, ind.connections);
     out += ", q: ";
     appendFlowSequence(out, ind.q);
+    if (ind.nodes) {  // its own node list: per node kind, functions, execution steps, values
+      out += ", nodes: [";
+      bool first = true;
+      for (const gnp::NodeGene& g : ind.nodes->nodes()) {
+        out += first ? "{kind: " : ", {kind: ";
+        first = false;
+        out += std::to_string(static_cast<int>(g.kind)) + ", functions: ";
+        appendFlowSequence(out, g.functions);
+        out += ", execution_steps: " + std::to_string(g.executionSteps) + ", values: ";
+        appendFlowSequence(out, g.values);
+        out += "}";
+      }
+      out += "]";
+    }
     out += "}\n";
   }
   return out;
@@ -608,6 +628,24 @@ Checkpoint readCheckpoint(const std::string& path, Scenario* scenarioRead) {
       ind.connections.push_back(static_cast<int>(v));
     }
     for (const ConfigNode& q : item.sequence("q")) ind.q.push_back(readFinite(q));
+    if (item.has("nodes")) {
+      std::vector<gnp::NodeGene> genes;
+      for (const ConfigNode& n : item.sequence("nodes")) {
+        if (!n.isMap()) n.failHere("expected a mapping {kind, functions, execution_steps, values}");
+        gnp::NodeGene g;
+        g.kind = static_cast<gnp::NodeKind>(n.integer("kind", 0, 0, 2));
+        for (const ConfigNode& f : n.sequence("functions")) g.functions.push_back(static_cast<int>(f.asNumber(0, 1e6)));
+        g.executionSteps = static_cast<int>(n.integer("execution_steps", 1, 1, 1000000));
+        for (const ConfigNode& v : n.sequence("values")) g.values.push_back(readFinite(v));
+        n.finish();
+        genes.push_back(std::move(g));
+      }
+      try {
+        ind.nodes = library.withNodes(std::move(genes));
+      } catch (const std::invalid_argument& e) {
+        item.fail("nodes", std::string("not a node list of the scenario's functions: ") + e.what());
+      }
+    }
     try {
       gnp::checkIndividual(ind, library);
     } catch (const std::invalid_argument& e) {

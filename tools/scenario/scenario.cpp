@@ -303,6 +303,36 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
     islands.topology = i.choice("topology", islands.topology, evolution::kIslandTopologyNames);
     i.finish();
   }
+  if (n.has("evolve_nodes")) {
+    // The thesis's future work (chapter 6): the node list evolves too (evolution/node_operators.hpp).
+    const ConfigNode v = n.map("evolve_nodes");
+    evolution::StructureConfig& st = g.structure;
+    st.minNodes = static_cast<int>(v.integer("min_nodes", st.minNodes, 2, 10'000));
+    st.maxNodes = static_cast<int>(v.integer("max_nodes", st.maxNodes, st.minNodes, 10'000));
+    st.initialNodes = static_cast<int>(v.integer("initial_nodes", st.initialNodes, 0, st.maxNodes));
+    if (st.initialNodes > 0 && st.initialNodes < st.minNodes) v.fail("initial_nodes", "is below min_nodes (0: the scenario's node list)");
+    st.addProbability = v.number("add_probability", st.addProbability, 0.0, 1.0);
+    st.deleteProbability = v.number("delete_probability", st.deleteProbability, 0.0, 1.0);
+    st.attributeProbability = v.number("attribute_probability", st.attributeProbability, 0.0, 1.0);
+    st.functionProbability = v.number("function_probability", st.functionProbability, 0.0, 1.0);
+    st.sizeObjective = v.flag("size_objective", st.sizeObjective);
+    st.hillClimbAttributes = v.flag("hill_climb_attributes", st.hillClimbAttributes);
+    if (st.hillClimbAttributes && g.hillClimbEvery <= 0) v.fail("hill_climb_attributes", "needs hill_climbing (every > 0)");
+    evolution::AttributeBounds& b = st.bounds;
+    b.maxSpeed = s.world.field.maxWheelSpeed;
+    const ConfigNode bn = v.map("bounds");
+    b.maxExecutionSteps = static_cast<int>(bn.integer("max_execution_steps", b.maxExecutionSteps, 1, 1000));
+    b.thresholdSd = bn.number("threshold_sd", b.thresholdSd, 0.0, 1e6);
+    b.thresholdRange = bn.number("threshold_range", b.thresholdRange, 0.0, 1e6);
+    b.turnSd = bn.number("turn_sd", b.turnSd, 0.0, 180.0);
+    b.maxTurnDeg = bn.number("turn_limit_deg", b.maxTurnDeg, 1.0, 180.0);
+    b.speedSd = bn.number("speed_sd", b.speedSd, 0.0, 100.0);
+    b.maxSpeed = bn.number("speed_limit", b.maxSpeed, 0.0, s.world.field.maxWheelSpeed);
+    bn.finish();
+    if (!st.evolvesNodes()) v.failHere("evolves nothing: give initial_nodes, a probability, size_objective or hill_climb_attributes");
+    if (s.controller.gnp && s.controller.gnp->library->subNodes() != 1) v.failHere("the node list evolves for plain GNP only (controller.sub_nodes: 1)");
+    v.finish();
+  }
   e.threads = static_cast<int>(n.integer("threads", e.threads, 0, 256));
   e.evaluationCache = n.flag("evaluation_cache", e.evaluationCache);
   const ConfigNode f = n.map("fitness");
@@ -313,7 +343,7 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
     }
   }
   if (e.fitness.kind != evolution::FitnessKind::WallsPursuitSpeed) {
-    for (const char* key : {"penalties", "avoidance_reward", "score_judgment_cycles"}) {
+    for (const char* key : {"penalties", "avoidance_reward", "score_judgment_cycles", "smoothness"}) {
       if (f.has(key)) f.fail(key, "only walls_pursuit_speed takes it (the §5.3.3 variants of Pseudo code 13)");
     }
   } else {
@@ -328,6 +358,13 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
                                       "must be scored there");
     }
     e.fitness.avoidanceReward = f.number("avoidance_reward", e.fitness.avoidanceReward, -kHuge, kHuge);
+    if (f.has("smoothness")) {  // [ours] smooth wall avoidance, the thesis's future work
+      const ConfigNode sm = f.map("smoothness");
+      e.fitness.smoothHeadingWeight = sm.number("heading_weight", e.fitness.smoothHeadingWeight, 0.0, kHuge);
+      e.fitness.smoothTurnChangeWeight = sm.number("turn_change_weight", e.fitness.smoothTurnChangeWeight, 0.0, kHuge);
+      e.fitness.smoothNearWallCm = sm.number("near_wall_cm", e.fitness.smoothNearWallCm, 0.0, 1e6);
+      sm.finish();
+    }
   }
   if (e.fitness.kind == evolution::FitnessKind::BallPursuitSpeed) {
     e.fitness.speedStepWeight = f.number("speed_step_weight", e.fitness.speedStepWeight, -kHuge, kHuge);

@@ -1,5 +1,8 @@
 #include "tools/experiment/report/evolution_report.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "controllers/gnp/dot.hpp"
 #include "render/graph_image.hpp"
 #include "render/offscreen_context.hpp"
@@ -50,8 +53,32 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
   writePng(outDir / "fitness.png", renderPlot(context, plot, scenario.render.plot));
   writeFileAtomically(outDir / "fitness.csv", plotCsv(plot));
   for (const char* name : {"fitness.png", "fitness.csv"}) written.push_back(outDir / name);
+  if (!result.finalSizes.empty()) {
+    // Size against fitness, the last population: every individual, and its non-dominated front.
+    LinePlot front;
+    front.title = "nodes against fitness, generation " + std::to_string(result.generations.size()) + " (" +
+                  std::string(backendName(scenario.world.backend)) + ")";
+    front.xLabel = "nodes (start node included)";
+    front.yLabel = "fitness";
+    PlotSeries all{.name = "population", .points = true, .lines = false}, best{.name = "non-dominated front", .points = true};
+    std::vector<std::pair<int, double>> points;
+    for (std::size_t i = 0; i < result.finalSizes.size(); ++i) {
+      if (!std::isfinite(result.finalFitness[i])) continue;
+      all.x.push_back(result.finalSizes[i]);
+      all.y.push_back(result.finalFitness[i]);
+      if (result.finalFront[i] == 0) points.emplace_back(result.finalSizes[i], result.finalFitness[i]);
+    }
+    std::sort(points.begin(), points.end());
+    for (const auto& [x, y] : points) {
+      best.x.push_back(x);
+      best.y.push_back(y);
+    }
+    front.series = {all, best};
+    writePng(outDir / "front.png", renderPlot(context, front, scenario.render.plot));
+    written.push_back(outDir / "front.png");
+  }
   const gnp::NodeLibrary& library = *scenario.controller.gnp->library;
-  if (library.connectionCount() > kMaxDrawnEdges) return written;  // too large to lay out in bounded time (validate warns)
+  if (gnp::nodesOf(result.tested.front().individual, library).connectionCount() > kMaxDrawnEdges) return written;  // too large to lay out in bounded time (validate warns)
   const std::vector<std::uint8_t> graph =
       renderDotPng(gnp::toDot(result.tested.front().individual, library, individualTitle(scenario, result.tested.front())));
   writeFileAtomically(outDir / "individual.png", std::string_view(reinterpret_cast<const char*>(graph.data()), graph.size()));

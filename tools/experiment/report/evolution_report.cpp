@@ -50,17 +50,36 @@ std::string nodesByWallCsv(const RunResult& run, const gnp::NodeLibrary& library
   return out + "\n";
 }
 
-std::string testedIndividualsCsv(const EvolutionResult& result) {
+std::string testedIndividualsCsv(const EvolutionResult& result, const gnp::NodeLibrary& run) {
   std::string out = "rank,fitness_rank,individual,fitness,score";
   for (const SpanMetricInfo& m : kSpanMetrics) out.append(",test_").append(m.name);
-  out += ",chosen\n";
+  out += ",nodes,chosen\n";
   for (std::size_t r = 0; r < result.tested.size(); ++r) {
     const TestedIndividual& t = result.tested[r];
     out += std::to_string(r + 1) + "," + std::to_string(t.fitnessRank) + "," + std::to_string(t.index);
     appendCsvNumber(out, t.fitness);
     appendCsvNumber(out, t.score);
     for (double v : t.test) appendCsvNumber(out, v);
+    out.append(",").append(std::to_string(gnp::nodesOf(t.individual, run).size()));
     out += r == 0 ? ",yes\n" : ",no\n";
+  }
+  return out;
+}
+
+std::string frontCsv(const EvolutionResult& result) {
+  std::string out = "individual,nodes,fitness,front,score\n";
+  for (std::size_t i = 0; i < result.finalSizes.size(); ++i) {
+    out.append(std::to_string(i)).append(",").append(std::to_string(result.finalSizes[i]));
+    appendCsvNumber(out, result.finalFitness[i]);
+    out.append(",").append(std::to_string(result.finalFront[i])).append(",");
+    for (const TestedIndividual& t : result.tested) {
+      if (t.index == i) {
+        out.pop_back();
+        appendCsvNumber(out, t.score);
+        break;
+      }
+    }
+    out += "\n";
   }
   return out;
 }
@@ -85,12 +104,14 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
     writeFileAtomically(outDir / name, content);
     written.push_back(outDir / name);
   };
-  const gnp::NodeLibrary& library = *scenario.controller.gnp->library;
+  const gnp::NodeLibrary& run = *scenario.controller.gnp->library;
   const TestedIndividual& chosen = result.tested.front();
+  const gnp::NodeLibrary& library = gnp::nodesOf(chosen.individual, run);  // the chosen one's nodes
   write("scenario.resolved.yaml", scenario.resolvedYaml);
-  write("individual.yaml", gnpIndividualYaml(chosen.individual, library, chosen.fitness));
-  write("individual.dot", gnp::toDot(chosen.individual, library, individualTitle(scenario, chosen)));
-  write("tested_individuals.csv", testedIndividualsCsv(result));
+  write("individual.yaml", gnpIndividualYaml(chosen.individual, run, chosen.fitness));
+  write("individual.dot", gnp::toDot(chosen.individual, run, individualTitle(scenario, chosen)));
+  write("tested_individuals.csv", testedIndividualsCsv(result, run));
+  if (!result.finalSizes.empty()) write("front.csv", frontCsv(result));
   write("nodes_by_wall.csv", nodesByWallCsv(result.chosenRun, library));
   if (scenario.metrics.windowSteps > 0) write("windows.csv", windowsCsv(result.chosenRun));
   Json j = summaryJsonHead(scenario);

@@ -18,7 +18,10 @@ std::string individualTitle(const Scenario& scenario, const TestedIndividual& t)
 /// last row (node −1, judgment_cycle) counts the steps in which no node acted.
 std::string nodesByWallCsv(const RunResult& run, const gnp::NodeLibrary& library);
 /// Table 3.5's file: the re-tested individuals, ranked.
-std::string testedIndividualsCsv(const EvolutionResult& result);
+std::string testedIndividualsCsv(const EvolutionResult& result, const gnp::NodeLibrary& run);
+/// Where the node list evolves: every individual of the last population with its size, fitness,
+/// front (0: non-dominated) and, if it was re-tested, its held-out score.
+std::string frontCsv(const EvolutionResult& result);
 /// One line of generations.csv, newline included (the header: kGenerationsCsvHeader).
 std::string generationCsvLine(const evolution::GenerationStats& stats);
 inline constexpr std::string_view kGenerationsCsvHeader =

@@ -1,0 +1,55 @@
+# A wall-avoidance graph evolved alone, to run as one node of another GNP
+# (future_other_nodes_gnp.yaml): chapter 5's wall judgment, four avoidance nodes and speed
+# node, two of each, without the ball-angle judgment and the pursuit node, evolved on chapter
+# 5's task and fitness. Its chosen individual is trained/future_wall_avoidance_gnp.yaml.
+version: 2
+name: future_wall_avoidance_graph
+world:
+  backend: kinematic
+controller:
+  type: gnp
+  # A judgment-only cycle that hits max_judgments passes the step straight on at the robot's
+  # speed: repeating the last command instead lets a cycle spin the robot in place for ever
+  # (ours; with repeat_command evolution found such spinners, safe from walls and useless).
+  time: {model: execution_time, max_judgments: 8, judgment_cycle: straight_on}
+  judgments:
+    - {name: near_wall, near_wall_cm: 20, nodes: 2}
+  processing:
+    - {name: avoid_wall1, avoid_wall: 1, execution_steps: 5, nodes: 2}
+    - {name: avoid_wall2, avoid_wall: 2, execution_steps: 5, nodes: 2}
+    - {name: avoid_wall3, avoid_wall: 3, execution_steps: 5, nodes: 2}
+    - {name: avoid_wall4, avoid_wall: 4, execution_steps: 5, nodes: 2}
+    - {name: speed_control, speed_table: true, execution_steps: 1, nodes: 2}
+task:
+  environments:   # Appendix B: robot (x, y, speed, heading) → ball at rest near each wall
+    - {name: wall1, robot: {x: 110, y: 130, speed: 1.5, heading_deg: 180}, ball: {x: 110, y: 175}, steps: 200}
+    - {name: wall2, robot: {x: 170, y: 90, speed: 1.5, heading_deg: 270}, ball: {x: 215, y: 90}, steps: 200}
+    - {name: wall3, robot: {x: 110, y: 50, speed: 1.5, heading_deg: 180}, ball: {x: 110, y: 5}, steps: 200}
+    - {name: wall4, robot: {x: 50, y: 90, speed: 1.5, heading_deg: 90}, ball: {x: 5, y: 90}, steps: 200}
+  # Held out: the ball near each wall at other places, the robot heading elsewhere, and random starts.
+  test_environments:
+    - {name: near_wall1, robot: {x: 60, y: 120, speed: 1.5, heading_deg: 45}, ball: {x: 160, y: 172}, steps: 300}
+    - {name: near_wall2, robot: {x: 150, y: 40, speed: 1.5, heading_deg: 0}, ball: {x: 212, y: 130}, steps: 300}
+    - {name: near_wall3, robot: {x: 160, y: 60, speed: 1.5, heading_deg: 225}, ball: {x: 50, y: 8}, steps: 300}
+    - {name: near_wall4, robot: {x: 70, y: 140, speed: 1.5, heading_deg: 180}, ball: {x: 8, y: 40}, steps: 300}
+  random_test_environments: {count: 6, seed: 7, steps: 300, robot_speed: 1.5}   # moving, as in training
+evolution:
+  generations: 200
+  elites: 3
+  mutants: 77
+  crossovers: 120
+  tournament: 5
+  mutation_probability: 0.1
+  crossover_probability: 0.5
+  reevaluate_elites: false   # a greedy trained node makes the elites deterministic
+  hill_climbing: {every: 5, elites: 3}
+  fitness: {name: walls_pursuit_speed}
+  choose: {top: 5, by: walls_pursuit_score}
+metrics:
+  wall_close_cm: 15
+  in_charge_near_wall_cm: 20   # the node log: near a wall as the near_wall judgment sees it
+output:
+  test_trace_images: true
+  fitness_plot: top3       # Figures 5.12, 5.13
+run:
+  seed: 1
