@@ -64,7 +64,15 @@ std::vector<std::size_t> GnpEvolution::rank(std::size_t first, std::size_t count
   const std::vector<int> all = sizes();
   ParetoOrder p = paretoOrder(std::span<const double>(m_fitness).subspan(first, count), std::span<const int>(all).subspan(first, count));
   for (std::size_t& i : p.order) i += first;
-  return p.order;
+  // Copies of a point (one fitness, one size: a kept elite's clones) go after every distinct
+  // point, or they fill the elites and the front stops moving.
+  std::vector<std::size_t> distinct, copies;
+  for (std::size_t i : p.order) {
+    const bool copy = std::any_of(distinct.begin(), distinct.end(), [&](std::size_t k) { return m_fitness[k] == m_fitness[i] && all[k] == all[i]; });
+    (copy ? copies : distinct).push_back(i);
+  }
+  distinct.insert(distinct.end(), copies.begin(), copies.end());
+  return distinct;
 }
 
 std::vector<std::size_t> GnpEvolution::ranking() const { return rank(0, m_fitness.size()); }

@@ -125,7 +125,10 @@ class GnpEvolution {
   const std::vector<gnp::Individual>& population() const { return m_evaluated; }
   const std::vector<double>& fitness() const { return m_fitness; }
   /// Indices of the evaluated population, best first: from the fittest down (ties: lower index
-  /// first), or with size as a second objective in NSGA-II's order (pareto.hpp).
+  /// first), or with size as a second objective in NSGA-II's order (pareto.hpp), copies of a
+  /// point (the same fitness and size) after all distinct points: without that, clones of a
+  /// kept elite filled the elites and the front from 3 nodes stalled (best fitness at
+  /// generation 200, seeds 1–5: 3471, −4328, −4003, 2636, −2765 before; 6717, 5054, 5371, 4093, 4293 after).
   std::vector<std::size_t> ranking() const;
   /// Per individual of the evaluated population: its size, the nodes reachable from its start
   /// node (it included). A node no path reaches can never run: it costs nothing, and may carry

@@ -19,7 +19,8 @@ struct ParetoOrder {
 /// Whether (fitness a, size a) dominates (fitness b, size b): no worse in both, better in one.
 constexpr bool dominates(double fa, int sa, double fb, int sb) { return fa >= fb && sa <= sb && (fa > fb || sa < sb); }
 
-/// The order of `fitness.size()` individuals (a skipped one, fitness −∞, is dominated by all).
+/// The order of `fitness.size()` individuals (a skipped one, fitness −∞, loses to every
+/// individual of its size or smaller).
 ParetoOrder paretoOrder(std::span<const double> fitness, std::span<const int> sizes);
 
 }  // namespace gnplab::evolution

@@ -2,8 +2,11 @@
 # smoothness term in the fitness: within 20 cm of a wall, a step costs 0.2 per degree the
 # robot turned and 1 per degree its turn changed from the step before. Turning away is still
 # paid (Pseudo code 13's +20 for heading away from a wall is far larger than a 25-degree turn's
-# 5), but a robot that swings back and forth at a wall pays for every swing. Every summary
-# measures smoothness: mean |heading change| and mean |wheel change| per step.
+# 5), but a robot that swings back and forth at a wall pays for every swing. The term alone
+# changes little: the nodes turn as their functions say, and evolution can only choose which
+# runs. So the node attributes evolve too (future_evolved_attributes.yaml's operator and hill
+# climbing: an avoidance node's largest turn, the execution steps, the thresholds). Every
+# summary measures smoothness: mean |heading change| and mean |wheel change| per step.
 version: 2
 name: future_smooth
 world:
@@ -69,6 +72,9 @@ evolution:
   crossover_probability: 0.5
   reevaluate_elites: false   # a greedy trained node makes the elites deterministic
   hill_climbing: {every: 5, elites: 3}
+  evolve_nodes:                  # what the robot turns by must be free to change (see above)
+    attribute_probability: 0.05
+    hill_climb_attributes: true
   fitness:
     name: walls_pursuit_speed
     # Near a wall (20 cm, Pseudo code 13's zone), each degree turned costs 0.2 and each degree

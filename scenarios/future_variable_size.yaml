@@ -6,7 +6,7 @@
 # then crowding) keeps the elites and decides the tournaments, so the whole front survives, from
 # one processing node to the fittest. It starts from 3 nodes; future_variable_size_17.yaml from
 # the thesis's 17. front.png and front.csv show the last population's front; the re-tests measure
-# each of its points on the held-out tests.
+# each of its points on the held-out tests, and the best of them is chosen.
 version: 2
 name: future_variable_size
 world:
@@ -80,7 +80,7 @@ evolution:
     delete_probability: 0.2
     size_objective: true    # fitness up, reachable nodes down: a Pareto front
   fitness: {name: walls_pursuit_speed}
-  choose: {top: 20, by: walls_pursuit_score}   # each point of the front once
+  choose: {top: 20, by: walls_pursuit_score}   # each point of the front re-tested once
 metrics:
   wall_close_cm: 15
   in_charge_near_wall_cm: 20   # the node log: near a wall as the near_wall judgment sees it

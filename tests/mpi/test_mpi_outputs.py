@@ -55,6 +55,21 @@ def test_islands_are_the_same_on_any_rank_count(islands, tmp_path, ranks):
     assert_same_outputs(single, tmp_path / "run")
 
 
+def test_evolving_node_lists_are_the_same_on_two_ranks(tmp_path):
+    """Individuals with their own node lists travel in the jobs (their nodes, functions and
+    attributes) and come back to the single process's outputs."""
+    text = SHORT_EVOLUTION.read_text().replace("  tournament: 3\n", "  tournament: 3\n  evolve_nodes: {initial_nodes: 4, add_probability: 0.3, "
+                                               "delete_probability: 0.2, attribute_probability: 0.1, function_probability: 0.05, "
+                                               "size_objective: true, hill_climb_attributes: true}\n")
+    text = text.replace("../../../scenarios/trained/", f"{SOURCE}/scenarios/trained/")
+    path = tmp_path / "nodes.yaml"
+    path.write_text(text)
+    check(gnplab("run", path, "--out", tmp_path / "single", "--threads", 1, "--quiet"))
+    assert "own_nodes: true" in (tmp_path / "single" / "individual.yaml").read_text()
+    check(mpirun(2, "run", path, "--out", tmp_path / "run", "--threads", 1, "--quiet"))
+    assert_same_outputs(tmp_path / "single", tmp_path / "run")
+
+
 def test_a_sweep_with_transfer_is_the_same_on_three_ranks(tmp_path):
     args = ["sweep", SHORT_EVOLUTION, SOURCE / "scenarios/sec3_3_fuzzy_rl.yaml", "--seeds", 2, "--backend", "both", "--transfer",
             "--threads", 1, "--quiet"]

@@ -82,8 +82,9 @@ inline std::string shortTrainingText(int episodes, const std::string& backend, c
 /// threads, cache: a run may be resumed on another thread count). Nothing else may differ.
 inline std::map<std::string, std::string> outputsWithoutTimes(const fs::path& dir) {
   std::map<std::string, std::string> files;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_directory()) continue;  // front/: its files by their relative names
+    const std::string name = fs::relative(e.path(), dir).string();
     std::string text = readFile(e.path());
     if (name == "generations.csv") {
       std::string cut;

@@ -176,9 +176,12 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
   if (!result.interrupted) measureOnly.stopRequested = control.stopRequested;
   for (std::size_t r = 0; r < top; ++r) {
     TestedIndividual& t = result.tested[r];
-    t.fitnessRank = static_cast<int>(r + 1);
     t.index = order[r];
     t.fitness = evolution.fitness()[t.index];
+    // Its place by fitness (NSGA-II's order is not one by fitness).
+    t.fitnessRank = settings.generation.structure.sizeObjective
+                        ? 1 + static_cast<int>(std::count_if(evolution.fitness().begin(), evolution.fitness().end(), [&](double f) { return f > t.fitness; }))
+                        : static_cast<int>(r + 1);
     t.individual = evolution.population()[t.index];
     gnp::GnpController controller = controllerFor(scenario, t.individual);
     try {

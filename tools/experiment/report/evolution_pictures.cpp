@@ -58,7 +58,7 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
     LinePlot front;
     front.title = "nodes against fitness, generation " + std::to_string(result.generations.size()) + " (" +
                   std::string(backendName(scenario.world.backend)) + ")";
-    front.xLabel = "nodes (start node included)";
+    front.xLabel = "nodes reachable from the start node (it included)";
     front.yLabel = "fitness";
     PlotSeries all{.name = "population", .points = true, .lines = false}, best{.name = "non-dominated front", .points = true};
     std::vector<std::pair<int, double>> points;
@@ -76,6 +76,13 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
     front.series = {all, best};
     writePng(outDir / "front.png", renderPlot(context, front, scenario.render.plot));
     written.push_back(outDir / "front.png");
+    for (const TestedIndividual& t : result.tested) {
+      if (gnp::nodesOf(t.individual, *scenario.controller.gnp->library).connectionCount() > kMaxDrawnEdges) continue;
+      const std::vector<std::uint8_t> png = renderDotPng(gnp::toDot(t.individual, *scenario.controller.gnp->library, frontTitle(scenario, t)));
+      const std::filesystem::path file = outDir / "front" / ("individual_" + std::to_string(t.index) + ".png");
+      writeFileAtomically(file, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+      written.push_back(file);
+    }
   }
   const gnp::NodeLibrary& library = *scenario.controller.gnp->library;
   if (gnp::nodesOf(result.tested.front().individual, library).connectionCount() > kMaxDrawnEdges) return written;  // too large to lay out in bounded time (validate warns)

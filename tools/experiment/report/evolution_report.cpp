@@ -92,6 +92,11 @@ constexpr std::size_t kFaultsListed = 20;  ///< summary.json lists the first ski
 
 }  // namespace
 
+std::string frontTitle(const Scenario& scenario, const TestedIndividual& t) {
+  return scenario.name + " | front: individual " + std::to_string(t.index) + " (fitness " + numberText(std::round(t.fitness * 100) / 100) +
+         ", held-out score " + numberText(std::round(t.score * 1000) / 1000) + ")";
+}
+
 std::string individualTitle(const Scenario& scenario, const TestedIndividual& t) {
   return scenario.name + " | chosen individual " + std::to_string(t.index) + " (fitness rank " + std::to_string(t.fitnessRank) +
          ", fitness " + numberText(std::round(t.fitness * 100) / 100) + ")";
@@ -111,7 +116,16 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
   write("individual.yaml", gnpIndividualYaml(chosen.individual, run, chosen.fitness));
   write("individual.dot", gnp::toDot(chosen.individual, run, individualTitle(scenario, chosen)));
   write("tested_individuals.csv", testedIndividualsCsv(result, run));
-  if (!result.finalSizes.empty()) write("front.csv", frontCsv(result));
+  if (!result.finalSizes.empty()) {
+    write("front.csv", frontCsv(result));
+    // Every re-tested individual, to run or inspect: front/individual_<index in front.csv>.
+    std::filesystem::create_directories(outDir / "front");
+    for (const TestedIndividual& t : result.tested) {
+      const std::string stem = "front/individual_" + std::to_string(t.index);
+      write(stem + ".yaml", gnpIndividualYaml(t.individual, run, t.fitness));
+      write(stem + ".dot", gnp::toDot(t.individual, run, frontTitle(scenario, t)));
+    }
+  }
   write("nodes_by_wall.csv", nodesByWallCsv(result.chosenRun, library));
   if (scenario.metrics.windowSteps > 0) write("windows.csv", windowsCsv(result.chosenRun));
   Json j = summaryJsonHead(scenario);
@@ -149,7 +163,8 @@ std::vector<std::filesystem::path> writeEvolutionOutputs(const Scenario& scenari
   }
   j["choose_by"] = enumName(kChoiceMeasureNames, e.choose);
   j["chosen"] = {{"individual", chosen.index}, {"fitness_rank", chosen.fitnessRank}, {"fitness", chosen.fitness},
-                 {"score", chosen.score}, {"test_metrics", metricsJson(chosen.test)}};
+                 {"score", chosen.score}, {"nodes", library.size()}, {"reachable_nodes", gnp::reachableCount(chosen.individual, run)},
+                 {"test_metrics", metricsJson(chosen.test)}};
   // Which node was in charge near each wall in the held-out tests (the node log, summarised).
   const auto byWall = result.chosenRun.partStepsByWall(true);
   Json nearWalls = Json::object();

@@ -12,6 +12,8 @@ namespace gnplab {
 
 /// The title of the chosen individual's graph: "NAME | chosen individual I (fitness rank R, fitness F)".
 std::string individualTitle(const Scenario& scenario, const TestedIndividual& t);
+/// The title of a re-tested front point's graph picture (front/individual_N.png).
+std::string frontTitle(const Scenario& scenario, const TestedIndividual& t);
 
 /// nodes_by_wall.csv: per node, the steps it was in charge with the robot near no wall and
 /// within metrics.in_charge_near_wall_cm of each wall, in the held-out tests and in training; a
