@@ -108,11 +108,12 @@ class FitnessAccumulator {
     ++m_steps;
     if (isDesiredSpeed(after.robotSpeed, after.ballDistanceCm, m_config.speedTolerance)) ++m_speedSteps;
     if (m_reachedAt < 0 && after.ballDistanceCm <= m_config.reachDistanceCm) m_reachedAt = m_steps;
-    if (m_config.kind == FitnessKind::WallsPursuitSpeed && (m_config.scoreJudgmentCycles || !passed)) {
+    const bool scored = m_config.kind == FitnessKind::WallsPursuitSpeed && (m_config.scoreJudgmentCycles || !passed);
+    if (scored) {
       m_sum += wallsPursuitStepFitness(m_previousDistance, after, m_config.speedTolerance, m_config.penalties);
       if (avoidanceActed && after.wallDistanceCm < 20.0) m_sum += m_config.avoidanceReward;
-      if (m_config.smoothHeadingWeight != 0.0 || m_config.smoothTurnChangeWeight != 0.0) addSmoothness(after);
     }
+    if (m_config.smoothHeadingWeight != 0.0 || m_config.smoothTurnChangeWeight != 0.0) addSmoothness(after, scored);
     m_previousDistance = after.ballDistanceCm;  // all a step needs of the one before (no copy of the observation)
     m_lastDistance = after.ballDistanceCm;
   }
@@ -127,9 +128,10 @@ class FitnessAccumulator {
   long reachedAt() const { return m_reachedAt; }
 
  private:
-  void addSmoothness(const Observation& after) {
+  /// Every step updates the turn; a scored one near a wall pays for it.
+  void addSmoothness(const Observation& after, bool scored) {
     const double turn = normalizeDeg180(after.robotHeadingDeg - m_previousHeading);
-    if (after.wallDistanceCm < m_config.smoothNearWallCm) {
+    if (scored && after.wallDistanceCm < m_config.smoothNearWallCm) {
       m_sum -= m_config.smoothHeadingWeight * std::abs(turn) + m_config.smoothTurnChangeWeight * std::abs(turn - m_previousTurn);
     }
     m_previousHeading = after.robotHeadingDeg;

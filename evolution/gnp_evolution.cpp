@@ -59,8 +59,11 @@ std::vector<int> GnpEvolution::sizes() const {
   return out;
 }
 
-std::vector<std::size_t> GnpEvolution::rank(std::size_t first, std::size_t count) const {
-  if (!m_config.structure.sizeObjective) return fittestFirst(m_fitness, first, count);
+std::vector<std::size_t> GnpEvolution::rank(std::size_t first, std::size_t count, std::size_t* distinctPoints) const {
+  if (!m_config.structure.sizeObjective) {
+    if (distinctPoints) *distinctPoints = count;
+    return fittestFirst(m_fitness, first, count);
+  }
   const std::vector<int> all = sizes();
   ParetoOrder p = paretoOrder(std::span<const double>(m_fitness).subspan(first, count), std::span<const int>(all).subspan(first, count));
   for (std::size_t& i : p.order) i += first;
@@ -71,15 +74,23 @@ std::vector<std::size_t> GnpEvolution::rank(std::size_t first, std::size_t count
     const bool copy = std::any_of(distinct.begin(), distinct.end(), [&](std::size_t k) { return m_fitness[k] == m_fitness[i] && all[k] == all[i]; });
     (copy ? copies : distinct).push_back(i);
   }
+  if (distinctPoints) *distinctPoints = distinct.size();
   distinct.insert(distinct.end(), copies.begin(), copies.end());
   return distinct;
 }
 
-std::vector<std::size_t> GnpEvolution::ranking() const { return rank(0, m_fitness.size()); }
+std::vector<std::size_t> GnpEvolution::ranking() const { return rank(0, m_fitness.size(), nullptr); }
+
+std::vector<std::size_t> GnpEvolution::distinctRanking() const {
+  std::size_t distinct = 0;
+  std::vector<std::size_t> order = rank(0, m_fitness.size(), &distinct);
+  order.resize(distinct);
+  return order;
+}
 
 std::vector<std::size_t> GnpEvolution::islandRanking(int island) const {
   const auto size = static_cast<std::size_t>(m_config.islandSize());
-  return rank(static_cast<std::size_t>(island) * size, size);
+  return rank(static_cast<std::size_t>(island) * size, size, nullptr);
 }
 
 std::vector<std::size_t> GnpEvolution::islandFittest(int island) const {
@@ -100,7 +111,7 @@ void GnpEvolution::migrate() {
   for (int k = 0; k < count; ++k) {
     const std::vector<std::size_t>& destination = ranked[static_cast<std::size_t>((k + 1) % count)];
     for (std::size_t j = 0; j < migrants; ++j) {
-      const std::size_t place = destination[destination.size() - 1 - j];  // its least fit
+      const std::size_t place = destination[destination.size() - 1 - j];  // its last (least fit, or last in NSGA-II's order)
       std::tie(m_evaluated[place], m_fitness[place]) = leaving[static_cast<std::size_t>(k) * migrants + j];
     }
   }

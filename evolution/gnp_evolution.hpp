@@ -130,6 +130,8 @@ class GnpEvolution {
   /// kept elite filled the elites and the front from 3 nodes stalled (best fitness at
   /// generation 200, seeds 1–5: 3471, −4328, −4003, 2636, −2765 before; 6717, 5054, 5371, 4093, 4293 after).
   std::vector<std::size_t> ranking() const;
+  /// ranking() without the copies: with size as an objective, each point (fitness, size) once.
+  std::vector<std::size_t> distinctRanking() const;
   /// Per individual of the evaluated population: its size, the nodes reachable from its start
   /// node (it included). A node no path reaches can never run: it costs nothing, and may carry
   /// material that a later mutation connects (GNP's unused nodes).
@@ -148,8 +150,9 @@ class GnpEvolution {
   std::vector<std::size_t> islandRanking(int island) const;
   /// Island k's indices, fittest first (ties: lower index first), whatever the objectives.
   std::vector<std::size_t> islandFittest(int island) const;
-  /// first … first + count − 1 ranked as ranking() does.
-  std::vector<std::size_t> rank(std::size_t first, std::size_t count) const;
+  /// first … first + count − 1 ranked as ranking() does; `distinctPoints`, if given, is set to
+  /// how many come before the copies.
+  std::vector<std::size_t> rank(std::size_t first, std::size_t count, std::size_t* distinctPoints) const;
   /// The node operators on one bred individual.
   void vary(gnp::Individual& child, Rng& rng) const;
   /// The ring's migration after generation m_generation.

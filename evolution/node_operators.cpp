@@ -45,7 +45,9 @@ void join(Individual& ind, std::vector<EditNode> nodes, const NodeLibrary& run) 
     ind.q.insert(ind.q.end(), n.q.begin(), n.q.end());
     genes.push_back(std::move(n.gene));
   }
-  ind.nodes = run.withNodes(std::move(genes));
+  // Back to the run's list where the edits undid themselves: the evaluation cache, which knows
+  // only that list, answers for such an individual again.
+  ind.nodes = genes == run.nodes() ? nullptr : run.withNodes(std::move(genes));
 }
 
 /// The number of connections a gene has.
@@ -77,25 +79,33 @@ struct ValueRange {
   double lo, hi, sd;
 };
 
-/// Where value i of gene g may be (AttributeBounds).
+/// Where value i of gene g may be (AttributeBounds), always including its function's own value.
 ValueRange valueRange(const NodeGene& g, const NodeLibrary& run, std::size_t i, const AttributeBounds& b) {
+  const auto around = [](double own, double lo, double hi, double sd) { return ValueRange{std::min(lo, own), std::max(hi, own), sd}; };
   if (g.kind == NodeKind::Judgment) {
     const gnp::JudgmentFunction& j = run.judgments()[static_cast<std::size_t>(g.functions[0])];
     const double own = j.nearWallCm ? *j.nearWallCm : j.thresholds[i];
-    return {j.nearWallCm ? std::max(1.0, own - b.thresholdRange) : own - b.thresholdRange, own + b.thresholdRange, b.thresholdSd};
+    return around(own, j.nearWallCm ? std::max(1.0, own - b.thresholdRange) : own - b.thresholdRange, own + b.thresholdRange, b.thresholdSd);
   }
-  switch (run.processing()[static_cast<std::size_t>(g.functions[0])].kind) {
-    case ActionKind::Turn: return {-b.maxTurnDeg, b.maxTurnDeg, b.turnSd};
-    case ActionKind::AvoidWall: return {1.0, b.maxTurnDeg, b.turnSd};
-    case ActionKind::SetSpeed: return {-b.maxSpeed, b.maxSpeed, b.speedSd};
+  const gnp::ProcessingFunction& p = run.processing()[static_cast<std::size_t>(g.functions[0])];
+  switch (p.kind) {
+    case ActionKind::Turn: return around(p.turnDeg, -b.maxTurnDeg, b.maxTurnDeg, b.turnSd);
+    case ActionKind::AvoidWall: return around(p.maxTurnDeg, 1.0, b.maxTurnDeg, b.turnSd);
+    case ActionKind::SetSpeed: return around(p.speed, -b.maxSpeed, b.maxSpeed, b.speedSd);
     case ActionKind::SpeedTable:
     case ActionKind::Controller: break;
   }
   throw std::logic_error("a function without attribute values");
 }
 
-/// Set value i of g to v if that keeps the thresholds ascending; whether it did.
+/// The most execution steps node g may take: the bound, or its function's own if more.
+int maxExecutionSteps(const NodeGene& g, const NodeLibrary& run, const AttributeBounds& b) {
+  return std::max(b.maxExecutionSteps, run.processing()[static_cast<std::size_t>(g.functions[0])].executionSteps);
+}
+
+/// Set value i of g to v if that keeps the thresholds ascending; whether it changed.
 bool setValue(NodeGene& g, std::size_t i, double v) {
+  if (v == g.values[i]) return false;
   if (g.kind == NodeKind::Judgment) {
     if ((i > 0 && !(v > g.values[i - 1])) || (i + 1 < g.values.size() && !(v < g.values[i + 1]))) return false;
   }
@@ -103,16 +113,18 @@ bool setValue(NodeGene& g, std::size_t i, double v) {
   return true;
 }
 
-/// Give node n another function of its kind (attributes the new function's, branches resized).
-void changeFunction(EditNode& n, const NodeLibrary& run, int size, Rng& rng) {
+/// Give node n another function of its kind (attributes the new function's, branches resized);
+/// whether there was another.
+bool changeFunction(EditNode& n, const NodeLibrary& run, int size, Rng& rng) {
   const std::size_t count = n.gene.kind == NodeKind::Judgment ? run.judgments().size() : run.processing().size();
-  if (count < 2) return;
+  if (count < 2) return false;
   int f = static_cast<int>(rng.below(count - 1));
   if (f >= n.gene.functions[0]) ++f;  // another one
   n.gene = run.gene(n.gene.kind, f);
   const auto branches = static_cast<std::size_t>(branchesOf(n.gene, run));
   while (n.next.size() < branches) n.next.push_back(randomTarget(size, rng));
   n.next.resize(branches);
+  return true;
 }
 
 }  // namespace
@@ -161,20 +173,20 @@ bool deleteNode(Individual& ind, const NodeLibrary& run, int minNodes, Rng& rng)
 }
 
 void mutateAttributes(Individual& ind, const NodeLibrary& run, const StructureConfig& config, Rng& rng) {
+  if (!(config.attributeProbability > 0) && !(config.functionProbability > 0)) return;  // draws nothing either way
   std::vector<EditNode> nodes = split(ind, run);
   const int size = static_cast<int>(nodes.size());
   bool changed = false;
   for (std::size_t n = 1; n < nodes.size(); ++n) {
     EditNode& e = nodes[n];
     if (config.functionProbability > 0 && rng.uniform01() < config.functionProbability) {
-      changeFunction(e, run, size, rng);
-      changed = true;
+      changed = changeFunction(e, run, size, rng) || changed;
     }
     if (!(config.attributeProbability > 0)) continue;
     if (e.gene.kind == NodeKind::Processing && rng.uniform01() < config.attributeProbability) {
-      const int steps = e.gene.executionSteps + (rng.below(2) == 0 ? -1 : 1);
-      e.gene.executionSteps = std::clamp(steps, 1, config.bounds.maxExecutionSteps);
-      changed = true;
+      const int steps = std::clamp(e.gene.executionSteps + (rng.below(2) == 0 ? -1 : 1), 1, maxExecutionSteps(e.gene, run, config.bounds));
+      changed = changed || steps != e.gene.executionSteps;
+      e.gene.executionSteps = steps;
     }
     for (std::size_t i = 0; i < e.gene.values.size(); ++i) {
       if (!(rng.uniform01() < config.attributeProbability)) continue;
@@ -228,7 +240,7 @@ std::vector<Individual> attributeSteps(const Individual& ind, const NodeLibrary&
   if (e.gene.kind == NodeKind::Processing) {
     for (int step : {-1, 1}) {
       const int steps = e.gene.executionSteps + step;
-      if (steps < 1 || steps > bounds.maxExecutionSteps) continue;
+      if (steps < 1 || steps > maxExecutionSteps(e.gene, run, bounds)) continue;
       NodeGene g = e.gene;
       g.executionSteps = steps;
       variant(std::move(g));
@@ -239,7 +251,7 @@ std::vector<Individual> attributeSteps(const Individual& ind, const NodeLibrary&
     for (double sign : {-1.0, 1.0}) {
       const double v = std::clamp(e.gene.values[i] + sign * r.sd, r.lo, r.hi);
       NodeGene g = e.gene;
-      if (v == g.values[i] || !setValue(g, i, v)) continue;
+      if (!setValue(g, i, v)) continue;
       variant(std::move(g));
     }
   }

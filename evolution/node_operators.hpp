@@ -9,9 +9,10 @@
 ///  - deleteNode: one node other than the start node; the connections into it are redirected to
 ///    where it led (its first branch; to a random other node where that was itself), so no
 ///    connection dangles and a path through it still goes on; the nodes after it move down.
-///  - mutateAttributes: each attribute of each node changes with its probability within its
-///    bounds (AttributeBounds), and each node's function with another probability, to another
-///    of its kind (its attributes then the new function's, its branches resized).
+///  - mutateAttributes: each node's function changes with one probability, to another of its kind
+///    (its attributes then the new function's, its branches resized), and each of its attributes
+///    with another, within its bounds (AttributeBounds).
+/// An edit that leaves the run's node list as it was gives the individual back the run's list.
 ///  - crossoverNodes: GNP's node-swapping crossover for individuals of different sizes: each node
 ///    both have swaps, with its attributes and connections, unless that would leave either
 ///    without a processing node; a connection past the receiver's last node is redrawn.
@@ -21,9 +22,10 @@
 namespace gnplab::evolution {
 
 /// How far evolved attributes may move [ours]. A threshold is relative to its function's value:
-/// the designer's threshold is a good guess, evolution tunes it.
+/// the designer's threshold is a good guess, evolution tunes it. Every range includes the
+/// function's own value.
 struct AttributeBounds {
-  int maxExecutionSteps = 10;     ///< execution steps: ±1 per mutation, within 1 … this
+  int maxExecutionSteps = 10;     ///< execution steps: ±1 per mutation, within 1 … this (or the function's own, if more)
   double thresholdSd = 5.0;       ///< a crisp threshold or wall distance: + N(0, sd), in the input's units
   double thresholdRange = 30.0;   ///< … and within ± this of its function's value (wall distance: above 1)
   double turnSd = 5.0;            ///< Turn degrees, AvoidWall's largest turn: + N(0, sd)

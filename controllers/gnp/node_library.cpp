@@ -90,6 +90,7 @@ void NodeLibrary::check() const {
   for (std::size_t n = 0; n < m_nodes.size(); ++n) {
     const NodeGene& g = m_nodes[n];
     if (g.functions.size() != static_cast<std::size_t>(m_subNodes)) fail(n, "expected " + std::to_string(m_subNodes) + " sub-node functions");
+    if (g.kind != NodeKind::Start && g.kind != NodeKind::Judgment && g.kind != NodeKind::Processing) fail(n, "not a kind of node");
     if (n > 0 && g.kind == NodeKind::Start) fail(n, "only node 0 is a start node");
     if (g.kind == NodeKind::Start) continue;
     processingNode = processingNode || g.kind == NodeKind::Processing;

@@ -80,8 +80,8 @@ struct NodeGene {
   NodeKind kind = NodeKind::Start;
   std::vector<int> functions;  ///< per sub-node: an index into judgments or processing
   /// The node's own attributes, of its first sub-node's function (further GNP-RL sub-nodes run
-  /// their functions' own). They start as the function's (NodeLibrary::attributesOf) and differ
-  /// only where evolution changed them (evolution/node_mutation.hpp):
+  /// their functions' own). They start as the function's (NodeLibrary::gene) and differ only
+  /// where evolution changed them (evolution/node_operators.hpp):
   int executionSteps = 1;      ///< processing: the §5.1 time model's steps in charge
   /// A crisp judgment's thresholds, a wall judgment's {distance cm}, Turn's {degrees},
   /// SetSpeed's {speed}, AvoidWall's {largest turn}; empty for the other functions.

@@ -17,13 +17,15 @@ namespace {
 
 using namespace gnplab::test;
 
-/// A scenario of the future work, shortened: 4 generations of 20 individuals, no test traces.
+/// A scenario of the future work, shortened: 3 generations of 12 individuals, one climbed, no
+/// test traces.
 std::string shortened(const std::string& name) {
   std::string text = loadScenario(kShippedScenarios + name).resolvedYaml;
-  text = withValue(text, "  generations", "4");
-  text = withValue(text, "  elites", "4");
-  text = withValue(text, "  mutants", "8");
-  text = withValue(text, "  crossovers", "8");
+  text = withValue(text, "  generations", "3");
+  text = withValue(text, "  elites", "2");
+  text = withValue(text, "  mutants", "5");
+  text = withValue(text, "  crossovers", "5");
+  text = std::regex_replace(text, std::regex("hill_climbing: \\{every: 5, elites: 3"), "hill_climbing: {every: 5, elites: 1");
   text = std::regex_replace(text, std::regex("choose: \\{top: [0-9]+"), "choose: {top: 3");
   text = withValue(text, "  test_trace_images", "false");
   return text;

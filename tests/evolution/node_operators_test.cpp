@@ -129,7 +129,7 @@ TEST(NodeOperators, AttributesStayWithinTheirBoundsAndThresholdsAscending) {
   bool moved = false;
   for (int k = 0; k < 500; ++k) {
     mutateAttributes(ind, *lib, config, rng);
-    for (const gnp::NodeGene& g : ind.nodes->nodes()) {
+    for (const gnp::NodeGene& g : gnp::nodesOf(ind, *lib).nodes()) {
       EXPECT_GE(g.executionSteps, 1);
       EXPECT_LE(g.executionSteps, 4);
       if (g.kind == NodeKind::Judgment) {
@@ -154,9 +154,36 @@ TEST(NodeOperators, AttributesStayWithinTheirBoundsAndThresholdsAscending) {
   for (const Individual& s : steps) {
     EXPECT_EQ(s.connections, ind.connections);
     int changed = 0;
-    for (std::size_t n = 0; n < s.nodes->nodes().size(); ++n) changed += !(s.nodes->nodes()[n] == ind.nodes->nodes()[n]);
+    const auto& before = gnp::nodesOf(ind, *lib).nodes();
+    const auto& after = gnp::nodesOf(s, *lib).nodes();
+    for (std::size_t n = 0; n < after.size(); ++n) changed += !(after[n] == before[n]);
     EXPECT_EQ(changed, 1);
   }
+}
+
+// An edit that changes nothing leaves the run's node list, and one that undoes itself gives it
+// back: the evaluation cache, which knows only that list, answers for such individuals.
+TEST(NodeOperators, AnIndividualKeepsOrGetsBackTheRunsListWhereNothingChanged) {
+  const auto lib = pursuitLibrary(1);
+  Rng rng(8);
+  {  // one function of each kind: a function change finds no other
+    using namespace gnp;
+    JudgmentFunction angle{"angle", ObservationSource::BallAngle, {0}, std::nullopt, {"l", "r"}, std::nullopt};
+    std::vector<ProcessingFunction> p{{"left", ActionKind::Turn, 10, 0, {}, {}, 1}};
+    const auto single = std::make_shared<const NodeLibrary>(std::vector<JudgmentFunction>{angle}, std::vector<int>{2}, p, std::vector<int>{2}, 1,
+                                                            TimeConfig{});
+    StructureConfig functions;
+    functions.functionProbability = 1.0;
+    Individual ind = randomIndividual(*single, rng);
+    mutateAttributes(ind, *single, functions, rng);
+    EXPECT_EQ(ind.nodes, nullptr) << "no function changed: the run's list";
+  }
+  Individual a = gnp::randomIndividual(*lib, rng), b = gnp::randomIndividual(*lib, rng);
+  a.nodes = lib->withNodes(lib->nodes());  // own lists equal to the run's
+  b.nodes = lib->withNodes(lib->nodes());
+  crossoverNodes(a, b, *lib, 1.0, rng);  // every node swapped, lists still the run's
+  EXPECT_EQ(a.nodes, nullptr);
+  EXPECT_EQ(b.nodes, nullptr);
 }
 
 TEST(NodeOperators, AFunctionChangeResizesTheBranches) {
@@ -243,7 +270,8 @@ TEST(NodeEvolution, TheSameOnOneAndTwoThreadsAndResumedFromItsState) {
   EXPECT_EQ(popOne, popTwo);
   EXPECT_EQ(popOne, popResumed);
   EXPECT_EQ(sizesOne, sizesResumed);
-  EXPECT_TRUE(std::any_of(popOne.begin(), popOne.end(), [&](const Individual& i) { return i.nodes->size() > 4; })) << "nodes were added";
+  EXPECT_TRUE(std::any_of(popOne.begin(), popOne.end(), [&](const Individual& i) { return gnp::nodesOf(i, *lib).size() > 4; }))
+      << "nodes were added";
   for (const Individual& ind : popOne) expectValid(ind, *lib, 2, 15);
   EXPECT_GE(one.back().best, one.front().best);
 }

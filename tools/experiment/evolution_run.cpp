@@ -155,19 +155,8 @@ EvolutionResult runEvolution(const Scenario& scenario, const RunRecording& recor
 
   // Re-test the fittest on the held-out tests, all on the same episode seeds, and rank them by
   // the measurement (ties: the fitter first).
-  std::vector<std::size_t> order = evolution.ranking();
-  if (settings.generation.structure.sizeObjective) {
-    // The front holds many copies of a point (one size, one fitness): re-test each point once.
-    const std::vector<int> sizes = evolution.sizes();
-    std::vector<std::size_t> distinct;
-    for (std::size_t i : order) {
-      const bool seen = std::any_of(distinct.begin(), distinct.end(), [&](std::size_t k) {
-        return sizes[k] == sizes[i] && evolution.fitness()[k] == evolution.fitness()[i];
-      });
-      if (!seen) distinct.push_back(i);
-    }
-    order = std::move(distinct);
-  }
+  // With size as an objective the front holds many copies of a point: each is re-tested once.
+  const std::vector<std::size_t> order = evolution.distinctRanking();
   const std::size_t top = std::min(order.size(), static_cast<std::size_t>(settings.top));
   result.tested.resize(top);
   // A stop asked for while the fittest of a finished evolution are re-tested ends the run

@@ -49,7 +49,8 @@ class PrintingObserver final : public RunObserver {
       const EvolutionSettings& e = *scenario.evolution;
       m_generations = e.generation.generations;
       std::cerr << "gnplab: evolving " << scenario.name << " (" << backendName(scenario.world.backend) << ", "
-                << scenario.controller.gnp->library->size() << " nodes, population " << e.generation.populationSize() << ", "
+                << (e.generation.structure.initialNodes > 0 ? e.generation.structure.initialNodes : scenario.controller.gnp->library->size())
+                << (e.generation.structure.changesSize() ? " nodes at first" : " nodes") << ", population " << e.generation.populationSize() << ", "
                 << m_generations << " generations, " << scenario.task.environments.size() << " environment(s), seed " << scenario.seed
                 << "); generations.csv grows in " << staging.string() << '\n';
       if (resumedFrom) std::cerr << "gnplab: resuming after generation " << resumedFrom->state.generation << " from " << checkpoint << '\n';

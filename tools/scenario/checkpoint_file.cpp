@@ -72,8 +72,10 @@ constexpr const char* kSpanComment = "start_step, steps, |ball angle|, desired s
 
 SpanMetrics readSpan(const ConfigNode& node) {
   const std::vector<ConfigNode> v = node.items();
-  // 9: written before the smoothness metrics, which then read as 0.
-  if (v.size() != 11 && v.size() != 9) node.failHere(std::string("expected 11 numbers: ") + kSpanComment);
+  if (v.size() != 11) {
+    node.failHere(std::string("expected 11 numbers: ") + kSpanComment +
+                  (v.size() == 9 ? " (a checkpoint from before the smoothness metrics: run the scenario again)" : ""));
+  }
   SpanMetrics m;
   m.startStep = readCountItem(v[0]);
   m.steps = readCountItem(v[1]);
@@ -84,10 +86,8 @@ SpanMetrics readSpan(const ConfigNode& node) {
   m.wallContactSteps = readCountItem(v[6]);
   m.finalBallDistanceCm = readNumber(v[7]);
   m.stepsToReachBall = readCountItem(v[8], -1);  // −1: never reached
-  if (v.size() == 11) {
-    m.meanAbsHeadingChangeDeg = readNumber(v[9]);
-    m.meanAbsWheelChange = readNumber(v[10]);
-  }
+  m.meanAbsHeadingChangeDeg = readNumber(v[9]);
+  m.meanAbsWheelChange = readNumber(v[10]);
   return m;
 }
 
@@ -634,7 +634,7 @@ Checkpoint readCheckpoint(const std::string& path, Scenario* scenarioRead) {
         if (!n.isMap()) n.failHere("expected a mapping {kind, functions, execution_steps, values}");
         gnp::NodeGene g;
         g.kind = static_cast<gnp::NodeKind>(n.integer("kind", 0, 0, 2));
-        for (const ConfigNode& f : n.sequence("functions")) g.functions.push_back(static_cast<int>(f.asNumber(0, 1e6)));
+        for (const ConfigNode& f : n.sequence("functions")) g.functions.push_back(static_cast<int>(readCountItem(f)));
         g.executionSteps = static_cast<int>(n.integer("execution_steps", 1, 1, 1000000));
         for (const ConfigNode& v : n.sequence("values")) g.values.push_back(readFinite(v));
         n.finish();

@@ -331,6 +331,11 @@ EvolutionSettings readEvolution(const ConfigNode& n, const Scenario& s) {
     bn.finish();
     if (!st.evolvesNodes()) v.failHere("evolves nothing: give initial_nodes, a probability, size_objective or hill_climb_attributes");
     if (s.controller.gnp && s.controller.gnp->library->subNodes() != 1) v.failHere("the node list evolves for plain GNP only (controller.sub_nodes: 1)");
+    if (const int size = s.controller.gnp ? s.controller.gnp->library->size() : 0;
+        st.initialNodes == 0 && s.controller.gnp && (size < st.minNodes || size > st.maxNodes)) {
+      v.failHere("the scenario's node list has " + std::to_string(size) + " nodes, outside min_nodes " + std::to_string(st.minNodes) +
+                 " to max_nodes " + std::to_string(st.maxNodes) + " (or give initial_nodes)");
+    }
     v.finish();
   }
   e.threads = static_cast<int>(n.integer("threads", e.threads, 0, 256));

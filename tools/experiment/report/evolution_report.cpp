@@ -53,21 +53,21 @@ std::string nodesByWallCsv(const RunResult& run, const gnp::NodeLibrary& library
 std::string testedIndividualsCsv(const EvolutionResult& result, const gnp::NodeLibrary& run) {
   std::string out = "rank,fitness_rank,individual,fitness,score";
   for (const SpanMetricInfo& m : kSpanMetrics) out.append(",test_").append(m.name);
-  out += ",nodes,chosen\n";
+  out += ",reachable_nodes,chosen\n";
   for (std::size_t r = 0; r < result.tested.size(); ++r) {
     const TestedIndividual& t = result.tested[r];
     out += std::to_string(r + 1) + "," + std::to_string(t.fitnessRank) + "," + std::to_string(t.index);
     appendCsvNumber(out, t.fitness);
     appendCsvNumber(out, t.score);
     for (double v : t.test) appendCsvNumber(out, v);
-    out.append(",").append(std::to_string(gnp::nodesOf(t.individual, run).size()));
+    out.append(",").append(std::to_string(gnp::reachableCount(t.individual, run)));
     out += r == 0 ? ",yes\n" : ",no\n";
   }
   return out;
 }
 
 std::string frontCsv(const EvolutionResult& result) {
-  std::string out = "individual,nodes,fitness,front,score\n";
+  std::string out = "individual,reachable_nodes,fitness,front,score\n";
   for (std::size_t i = 0; i < result.finalSizes.size(); ++i) {
     out.append(std::to_string(i)).append(",").append(std::to_string(result.finalSizes[i]));
     appendCsvNumber(out, result.finalFitness[i]);
