@@ -1,4 +1,4 @@
-# The thesis's future work (chapter 6): evolve more node attributes than the connections.
+# The thesis's future work (chapter 6): evolve node attributes and functions as well as the connections.
 # Chapter 5's 17 nodes and everything else of ch5_gnp_fuzzy_rl.yaml, and besides the connections:
 #  - execution times: a processing node's steps in charge, +-1 per mutation, within 1 to 10;
 #  - judgment thresholds: the ball-angle regions and the wall judgment's 20 cm, a normal step of

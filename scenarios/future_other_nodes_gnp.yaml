@@ -1,8 +1,9 @@
 # The thesis's future work (chapter 6): a GNP individual as a processing node. ch5_gnp_fuzzy_rl.yaml
 # with its eight wall-avoidance nodes replaced by two nodes that each run a whole saved GNP
 # graph: the wall-avoidance individual evolved alone by future_wall_avoidance_graph.yaml
-# (trained/future_wall_avoidance_gnp.yaml; its own node list given here, as individual files
-# need). In charge for 5 steps, as the thesis's avoidance nodes; it sets speed and turn.
+# (trained/future_wall_avoidance_gnp.yaml; the embedded graph's node list is repeated here, as an
+# individual file stores only function names and connections). In charge for 5 steps, as the
+# thesis's avoidance nodes; it sets speed and turn.
 version: 2
 name: future_other_nodes_gnp
 world:

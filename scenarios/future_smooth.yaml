@@ -4,8 +4,9 @@
 # paid (Pseudo code 13's +20 for heading away from a wall is far larger than a 25-degree turn's
 # 5), but a robot that swings back and forth at a wall pays for every swing. The term alone
 # changes little: the nodes turn as their functions say, and evolution can only choose which
-# runs. So the node attributes evolve too (future_evolved_attributes.yaml's operator and hill
-# climbing: an avoidance node's largest turn, the execution steps, the thresholds). Every
+# runs. So the node attributes evolve too (future_evolved_attributes.yaml's attribute operator
+# and hill climbing, without its function changes: an avoidance node's largest turn, the
+# execution steps, the thresholds). Every
 # summary measures smoothness: mean |heading change| and mean |wheel change| per step.
 version: 2
 name: future_smooth

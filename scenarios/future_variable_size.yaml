@@ -5,8 +5,9 @@
 # reachable from the start node, is a second objective beside fitness. NSGA-II's order (fronts,
 # then crowding) keeps the elites and decides the tournaments, so the whole front survives, from
 # one processing node to the fittest. It starts from 3 nodes; future_variable_size_17.yaml from
-# the thesis's 17. front.png and front.csv show the last population's front; the re-tests measure
-# each of its points on the held-out tests, and the best of them is chosen.
+# the thesis's 17. front.csv and front.png show the last population (size against fitness) and
+# its front; the first 20 distinct points of NSGA-II's order (the front, then the next) are
+# re-tested on the held-out tests, and the best of them is chosen.
 version: 2
 name: future_variable_size
 world:
@@ -80,7 +81,7 @@ evolution:
     delete_probability: 0.2
     size_objective: true    # fitness up, reachable nodes down: a Pareto front
   fitness: {name: walls_pursuit_speed}
-  choose: {top: 20, by: walls_pursuit_score}   # each point of the front re-tested once
+  choose: {top: 20, by: walls_pursuit_score}   # 20 distinct points, each re-tested once
 metrics:
   wall_close_cm: 15
   in_charge_near_wall_cm: 20   # the node log: near a wall as the near_wall judgment sees it

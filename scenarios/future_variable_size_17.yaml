@@ -73,7 +73,7 @@ evolution:
     delete_probability: 0.2
     size_objective: true    # fitness up, reachable nodes down: a Pareto front
   fitness: {name: walls_pursuit_speed}
-  choose: {top: 20, by: walls_pursuit_score}   # each point of the front re-tested once
+  choose: {top: 20, by: walls_pursuit_score}   # 20 distinct points, each re-tested once
 metrics:
   wall_close_cm: 15
   in_charge_near_wall_cm: 20   # the node log: near a wall as the near_wall judgment sees it

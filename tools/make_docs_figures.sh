@@ -68,4 +68,28 @@ $G compare scenarios/fig3_6_fuzzy_pursuit.yaml --replay "$W/fig3_6/trace.csv" --
 cp "$W/replay_fig3_6/overlay_trace.png" docs/fidelity_fig3_6_replay.png
 $G compare-methods scenarios/suites/thesis_methods.yaml --seeds 3 --out "$W/methods" --quiet   # 13 min
 cp "$W/methods/methods.png" docs/methods.png
+# The thesis's future work (docs/results.md): the methods on the suite, and per-seed runs of the
+# size and smoothness experiments (the two smoothness variants are future_smooth.yaml without its
+# evolve_nodes and without its smoothness); tools/check_future_work.py "$W" prints the tables.
+$G compare-methods scenarios/suites/future_work.yaml --seeds 5 --backend kinematic --out "$W/future" --quiet   # 1 min
+$G compare-methods scenarios/suites/future_work.yaml --seeds 2 --backend box2d --out "$W/future_box2d" --quiet   # 20 min
+sed '/^  evolve_nodes:/,/^    hill_climb_attributes:/d' scenarios/future_smooth.yaml > scenarios/.future_smooth_term_only.yaml
+sed '/^    smoothness:/d; s/^    # .*//' scenarios/future_smooth.yaml > scenarios/.future_smooth_attributes_only.yaml
+for seed in 1 2 3 4 5; do
+  for s in ch5_gnp_fuzzy_rl future_variable_size future_variable_size_17 future_smooth; do
+    $G run "scenarios/$s.yaml" --seed "$seed" --out "$W/future_runs/$s.$seed" --quiet
+  done
+  for s in term_only attributes_only; do
+    $G run "scenarios/.future_smooth_$s.yaml" --seed "$seed" --out "$W/future_runs/future_smooth_$s.$seed" --quiet
+  done
+done
+rm scenarios/.future_smooth_term_only.yaml scenarios/.future_smooth_attributes_only.yaml
+cp "$W/future_runs/future_variable_size.1/front.png" docs/future_variable_size_front.png
+cp "$W/future_runs/future_variable_size.1/individual.png" docs/future_variable_size_individual.png
+cp "$W/future_runs/future_variable_size.1/front/individual_3.png" docs/future_variable_size_smallest.png
+for k in 1 2 3 4; do
+  $G render "$W/future_runs/ch5_gnp_fuzzy_rl.2/test_trace_near_wall$k.csv" "$W/future_runs/future_smooth.2/test_trace_near_wall$k.csv" \
+    --label "chapter 5" --label smooth --width-px 600 --caption "held out, near Wall $k, seed 2" --out "docs/future_smooth_near_wall$k.png"
+done
+tools/check_future_work.py "$W"
 echo "docs/ figures regenerated" >&2
