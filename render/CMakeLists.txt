@@ -8,8 +8,21 @@ add_library(gnplab_render
   offscreen_context.cpp
   plot.cpp
   png.cpp
+  replay_page.cpp
   trace_image.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp
 )
+# The replay page's template, script and styles, compiled in (the page is one self-contained file).
+set(GNPLAB_REPLAY_ASSETS page.html replay.js replay.css)
+list(TRANSFORM GNPLAB_REPLAY_ASSETS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/replay/)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp -DNAMESPACE=gnplab::replay_assets
+          "-DENTRIES=kPageHtml=${CMAKE_CURRENT_SOURCE_DIR}/replay/page.html|kScript=${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.js|kStyle=${CMAKE_CURRENT_SOURCE_DIR}/replay/replay.css"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${GNPLAB_REPLAY_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the replay page's assets"
+  VERBATIM)
 gnplab_layer(gnplab_render render)
-target_link_libraries(gnplab_render PUBLIC gnplab_sim PRIVATE PkgConfig::OSMESA PkgConfig::GVC PNG::PNG)
+target_link_libraries(gnplab_render PUBLIC gnplab_sim PRIVATE PkgConfig::OSMESA PkgConfig::GVC PNG::PNG $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_include_directories(gnplab_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})

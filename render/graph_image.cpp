@@ -28,9 +28,8 @@ GVC_t* graphvizContext() {
   return context;
 }
 
-}  // namespace
-
-std::vector<std::uint8_t> renderDotPng(std::string_view dot) {
+/// The graph laid out by dot and rendered in a Graphviz output format.
+std::vector<std::uint8_t> renderDot(std::string_view dot, const char* format) {
   // Graphviz keeps global state (its error buffer, the cgraph discipline): one drawing at a time.
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
@@ -46,16 +45,31 @@ std::vector<std::uint8_t> renderDotPng(std::string_view dot) {
   if (gvLayout(gvc, graph.get(), "dot") != 0) throw RenderError("Graphviz: the dot layout failed");
   char* data = nullptr;
   unsigned int length = 0;
-  const int rendered = gvRenderData(gvc, graph.get(), "png", &data, &length);
+  const int rendered = gvRenderData(gvc, graph.get(), format, &data, &length);
   std::vector<std::uint8_t> png;
   if (rendered == 0 && data != nullptr) png.assign(data, data + length);
   gvFreeRenderData(data);
   gvFreeLayout(gvc, graph.get());
   if (png.empty()) {
-    throw RenderError("Graphviz: cannot render PNG (is the gd or cairo plugin installed?)" +
+    throw RenderError("Graphviz: cannot render " + std::string(format) + " (is the cairo plugin installed?)" +
                       (g_graphvizMessages.empty() ? std::string() : ": " + g_graphvizMessages));
   }
   return png;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> renderDotPng(std::string_view dot) { return renderDot(dot, "png"); }
+
+std::string renderDotSvg(std::string_view dot) {
+  const std::vector<std::uint8_t> svg = renderDot(dot, "svg");
+  return {svg.begin(), svg.end()};
+}
+
+int dotEdgeCount(std::string_view dot) {
+  int n = 0;
+  for (std::size_t at = dot.find("->"); at != std::string_view::npos; at = dot.find("->", at + 2)) ++n;
+  return n;
 }
 
 }  // namespace gnplab

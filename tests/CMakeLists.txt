@@ -97,6 +97,21 @@ if(GNPLAB_WITH_MPI AND TARGET gnplab)
     endforeach()
   endif()
 endif()
+# The replay page in a real browser (tests/replay, pytest, Debian's chromium over the DevTools
+# protocol): it loads with no request and no message, plays to its end, keeps its scripting
+# contract and draws the robot where the trace picture does. Where chromium is absent the test
+# says so and is reported as skipped.
+if(GNPLAB_WITH_RENDER AND TARGET gnplab AND Python3_Interpreter_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy, matplotlib" RESULT_VARIABLE GNPLAB_NO_REPLAY_PYTHON OUTPUT_QUIET ERROR_QUIET)
+  if(GNPLAB_NO_REPLAY_PYTHON)
+    message(STATUS "gnplab: the replay page's browser tests need pytest, numpy and matplotlib for ${Python3_EXECUTABLE}: not added")
+  else()
+    add_test(NAME replay.browser COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider test_replay_browser.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/replay)
+    set_tests_properties(replay.browser PROPERTIES LABELS "replay;slow" SKIP_REGULAR_EXPRESSION "chromium not found"
+                         ENVIRONMENT "GNPLAB_EXE=$<TARGET_FILE:gnplab>;GNPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endif()
+endif()
 if(GNPLAB_INSTALL AND NOT GNPLAB_SANITIZE AND NOT GNPLAB_FUZZ AND NOT GNPLAB_TSAN)
   add_test(NAME package.consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/package-test

@@ -36,6 +36,7 @@ add_library(gnplab_experiment
   experiment/report/compare_report.cpp
   experiment/report/evolution_report.cpp
   experiment/report/methods_report.cpp
+  experiment/report/replay_report.cpp
   experiment/report/run_report.cpp
   experiment/report/sweep_report.cpp
   experiment/run.cpp
@@ -53,6 +54,7 @@ if(GNPLAB_WITH_RENDER)
     experiment/report/compare_pictures.cpp
     experiment/report/evolution_pictures.cpp
     experiment/report/methods_pictures.cpp
+    experiment/report/replay_pictures.cpp
     experiment/report/run_pictures.cpp
     experiment/report/sweep_pictures.cpp)
 else()
@@ -69,6 +71,7 @@ add_executable(gnplab
   gnplab/cmd_compare_methods.cpp
   gnplab/cmd_export_fll.cpp
   gnplab/cmd_render.cpp
+  gnplab/cmd_replay.cpp
   gnplab/cmd_run.cpp
   gnplab/cmd_sweep.cpp
   gnplab/cmd_validate.cpp

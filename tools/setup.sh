@@ -17,6 +17,7 @@ PACKAGES=(
   python3
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
   libopenmpi-dev openmpi-bin
+  chromium
 )
 
 missing=()

@@ -85,7 +85,8 @@ TEST_F(Cli, ANodeListEvolutionKilledResumesOnOneThreadToTheUninterruptedOutputs)
   text = withValue(text, "    hill_climb_attributes", "true");
   const fs::path scenario = write("resumed.yaml", text);
   const fs::path reference = dir / "reference", out = dir / "killed";
-  ASSERT_EQ(runGnplab("run " + scenario.string() + " --out " + reference.string() + " --quiet --threads 2 --checkpoint-every 0").status, 0);
+  const Result first = runGnplab("run " + scenario.string() + " --out " + reference.string() + " --quiet --threads 2 --checkpoint-every 0");
+  ASSERT_EQ(first.status, 0) << first.output;
   const pid_t pid = spawnGnplab({"run", scenario.string(), "--out", out.string(), "--checkpoint-every", "3", "--threads", "2"}, dir / "k.log");
   ASSERT_TRUE(waitForCheckpoint(checkpointPathFor(out), 3)) << readFile(dir / "k.log");
   ::kill(pid, SIGKILL);

@@ -10,6 +10,7 @@
 #include "tools/scenario/output_folder.hpp"
 #include "tools/experiment/report/run_report.hpp"
 #include "tools/experiment/report/evolution_report.hpp"
+#include "tools/experiment/report/replay_report.hpp"
 
 namespace gnplab {
 
@@ -78,6 +79,7 @@ void evolve(FolderRun& out, OutputFolder& folder, const RunRecording& recording,
   auto written = writeEvolutionOutputs(scenario, result, folder.staging());
   written.push_back(folder.staging() / "generations.csv");
   drawPictures([&] { return writeEvolutionPictures(scenario, result, folder.staging()); }, written, out.outputs);
+  drawPictures([&] { return writeRunReplay(scenario, folder.staging()); }, written, out.outputs);
   if (!result.interrupted && observer.stopRequested()) throw RunStopped("while the pictures were drawn");
   out.outputs.written = folder.commit(written);
   if (result.interrupted) {
@@ -106,6 +108,7 @@ void train(FolderRun& out, OutputFolder& folder, const RunRecording& recording, 
   const RunResult& result = *out.run;
   auto written = writeRunOutputs(scenario, result, folder.staging());
   drawPictures([&] { return writeRunPictures(scenario, result, folder.staging()); }, written, out.outputs);
+  drawPictures([&] { return writeRunReplay(scenario, folder.staging()); }, written, out.outputs);
   if (!result.interrupted && observer.stopRequested()) throw RunStopped("while the pictures were drawn");
   out.outputs.written = folder.commit(written);
   if (result.interrupted) {

@@ -24,6 +24,7 @@ struct UsageError : std::runtime_error {
 void addRunCommand(CLI::App& app, int& status);
 void addValidateCommand(CLI::App& app, int& status);
 void addRenderCommand(CLI::App& app, int& status);
+void addReplayCommand(CLI::App& app, int& status);
 void addSweepCommand(CLI::App& app, int& status);
 void addCompareCommand(CLI::App& app, int& status);
 void addCalibrateCommand(CLI::App& app, int& status);

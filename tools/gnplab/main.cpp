@@ -215,6 +215,7 @@ int main(int argc, char** argv) {
   addRunCommand(app, status);
   addValidateCommand(app, status);
   addRenderCommand(app, status);
+  addReplayCommand(app, status);
   addSweepCommand(app, status);
   addCompareCommand(app, status);
   addCalibrateCommand(app, status);

@@ -249,6 +249,7 @@ OutputConfig readOutput(const ConfigNode& n) {
   o.tracePng = n.flag("trace_png", o.tracePng);
   o.windowPlot = n.flag("window_plot", o.windowPlot);
   o.testTraceImages = n.flag("test_trace_images", o.testTraceImages);
+  o.replay = n.flag("replay", o.replay);
   o.fitnessTop3 = n.choice("fitness_plot", o.fitnessTop3, kFitnessPlotNames);
   n.finish();
   return o;

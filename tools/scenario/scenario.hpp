@@ -33,6 +33,7 @@ struct OutputConfig {
   bool windowPlot = true;   ///< windows_ball_angle.png and .csv, when windows are on
   bool testTraceImages = false;  ///< one image per test environment and a contact sheet of them all
   bool fitnessTop3 = false;      ///< fitness.png: the three fittest (Figs. 5.12, 5.13) instead of best, mean, worst (Fig. 3.20)
+  bool replay = true;            ///< replay.html: the traces animated (needs trace_csv)
 };
 
 /// How pictures are drawn.

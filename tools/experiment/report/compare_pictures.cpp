@@ -4,6 +4,7 @@
 #include "render/offscreen_context.hpp"
 #include "render/trace_image.hpp"
 #include "tools/experiment/report/pictures.hpp"
+#include "tools/experiment/report/replay_report.hpp"
 
 namespace gnplab {
 
@@ -48,6 +49,26 @@ std::vector<std::filesystem::path> writeComparePictures(const Scenario& scenario
   };
   deviationPlot("deviation.png", "robot position deviation", &StepDeviation::robotCm);
   deviationPlot("deviation_ball.png", "ball position deviation", &StepDeviation::ballCm);
+  // The page: each episode's runs (and the recording) shown together, the deviation beside.
+  ReplayInputs page;
+  page.page.title = scenario.name + " | kinematic against box2d | " + result.basis;
+  page.page.field = scenario.world.field;
+  page.page.pitch = scenario.render.trace;
+  for (std::size_t i = 0; i < result.summaries.size(); ++i) {
+    const std::string& env = result.runs[0].episodes[i].environment;
+    const DeviationSummary& d = result.summaries[i];
+    const std::vector<std::pair<std::string, std::string>> deviation{
+        {"robot RMS apart (cm)", compareCell(d.robotRmsCm)}, {"robot max apart (cm)", compareCell(d.robotMaxCm)},
+        {"heading RMS apart (deg)", compareCell(d.headingRmsDeg)}, {"ball RMS apart (cm)", compareCell(d.ballRmsCm)},
+        {"robots apart from step", d.firstStepRobotApart < 0 ? "never" : std::to_string(d.firstStepRobotApart)}};
+    if (result.recording) page.page.traces.push_back({"recording", env, *result.recording, {}, deviation});
+    for (std::size_t k = 0; k < 2; ++k) {
+      page.page.traces.push_back({std::string(backendName(kComparedBackends[k])), env, result.runs[k].episodes[i].trace, {}, deviation});
+    }
+  }
+  page.page.metrics = {{"scenario", scenario.name}, {"compared", result.basis}, {"episodes", std::to_string(result.summaries.size())}};
+  writeReplayPage(outDir / "replay.html", std::move(page));
+  written.push_back(outDir / "replay.html");
   return written;
 }
 

@@ -4,6 +4,7 @@
 #include "tools/experiment/report/compare_report.hpp"
 #include "tools/experiment/report/evolution_report.hpp"
 #include "tools/experiment/report/methods_report.hpp"
+#include "tools/experiment/report/replay_report.hpp"
 #include "tools/experiment/report/run_report.hpp"
 #include "tools/experiment/report/sweep_report.hpp"
 
@@ -16,6 +17,8 @@ Paths writeEvolutionPictures(const Scenario&, const EvolutionResult&, const std:
 Paths writeSweepPictures(const SweepResult&, const std::filesystem::path&) { throw PicturesNotBuilt(); }
 Paths writeComparePictures(const Scenario&, const CompareResult&, const std::filesystem::path&) { throw PicturesNotBuilt(); }
 Paths writeMethodsPictures(const MethodsFile&, const SweepResult&, const std::filesystem::path&) { throw PicturesNotBuilt(); }
+void writeReplayPage(const std::filesystem::path&, ReplayInputs) { throw PicturesNotBuilt(); }
+Paths writeRunReplay(const Scenario&, const std::filesystem::path&) { throw PicturesNotBuilt(); }
 Paths writeCalibrationPictures(const CalibrationReport&, const TraceImageConfig&, const std::filesystem::path&) { throw PicturesNotBuilt(); }
 
 }  // namespace gnplab
