@@ -25,7 +25,7 @@ if(TARGET gnplab_render)
   list(APPEND GNPLAB_HEADER_FOLDERS render)
 endif()
 if(NOT TARGET gnplab_render)
-  install(FILES ${PROJECT_SOURCE_DIR}/render/picture_config.hpp ${PROJECT_SOURCE_DIR}/render/render_error.hpp
+  install(FILES ${PROJECT_SOURCE_DIR}/render/picture_config.hpp ${PROJECT_SOURCE_DIR}/render/render_error.hpp ${PROJECT_SOURCE_DIR}/render/replay_page.hpp
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gnplab/render)
   set(GNPLAB_HEADER_EXCLUDES PATTERN "pictures.hpp" EXCLUDE)
 endif()

@@ -3,12 +3,14 @@
 add_library(gnplab_render
   canvas.cpp
   contact_sheet.cpp
+  font.cpp
   graph_image.cpp
   heat_map.cpp
   offscreen_context.cpp
   plot.cpp
   png.cpp
   replay_page.cpp
+  svg.cpp
   trace_image.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/replay_assets.cpp
 )
@@ -24,5 +26,4 @@ add_custom_command(
   COMMENT "Embedding the replay page's assets"
   VERBATIM)
 gnplab_layer(gnplab_render render)
-target_link_libraries(gnplab_render PUBLIC gnplab_sim PRIVATE PkgConfig::OSMESA PkgConfig::GVC PNG::PNG $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-target_include_directories(gnplab_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(gnplab_render PUBLIC gnplab_sim PRIVATE PkgConfig::OSMESA PkgConfig::GVC PkgConfig::FREETYPE PkgConfig::FONTCONFIG PNG::PNG $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

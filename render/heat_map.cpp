@@ -19,7 +19,7 @@ constexpr Rgba kNever{214, 39, 40};          ///< the outline of a zero cell
 
 }  // namespace
 
-Image renderHeatMap(OffscreenContext& context, const HeatMap& map) {
+Drawing drawHeatMap(const HeatMap& map) {
   const int rows = static_cast<int>(map.rowLabels.size()), cols = static_cast<int>(map.columnLabels.size());
   if (rows == 0 || cols == 0 || map.values.size() != map.rowLabels.size() * map.columnLabels.size()) {
     throw std::invalid_argument("a heat map's values must fill its grid");
@@ -35,7 +35,7 @@ Image renderHeatMap(OffscreenContext& context, const HeatMap& map) {
   const int width = static_cast<int>(std::ceil(std::max(left + cols * kCellW + kGap, textW)));
   const double lineH = textH + kGap / 2;
   const int height = static_cast<int>(std::ceil(top + rows * kCellH + kGap + static_cast<double>(map.caption.size()) * lineH + kGap));
-  Canvas canvas(context, width, height);
+  Canvas canvas(width, height);
   canvas.clear(colors::kPaper);
   canvas.text(kGap, kGap, map.title, kText, colors::kInk);
   const double maxValue = *std::max_element(map.values.begin(), map.values.end());
@@ -63,5 +63,7 @@ Image renderHeatMap(OffscreenContext& context, const HeatMap& map) {
   }
   return canvas.finish();
 }
+
+Image renderHeatMap(OffscreenContext& context, const HeatMap& map) { return rasterise(context, drawHeatMap(map)); }
 
 }  // namespace gnplab

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "render/canvas.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_context.hpp"
 
@@ -18,7 +19,9 @@ struct HeatMap {
   std::vector<std::string> caption;  ///< lines under the grid
 };
 
-/// Throws RenderError (and std::invalid_argument when values do not fill the grid).
+/// The map's drawing; throws std::invalid_argument when values do not fill the grid.
+Drawing drawHeatMap(const HeatMap& map);
+/// Drawn by OSMesa. Throws RenderError (and std::invalid_argument as drawHeatMap).
 Image renderHeatMap(OffscreenContext& context, const HeatMap& map);
 
 }  // namespace gnplab

@@ -1,8 +1,8 @@
 #pragma once
 /// An OSMesa off-screen OpenGL context: rendering without a display or a GPU.
 ///
-/// Thread safety: a context is drawn on by one Canvas at a time (a Canvas holds the
-/// context's lock for its lifetime). Threads that render in parallel each own a context.
+/// Thread safety: a context rasterises one drawing at a time (rasterise holds the context's
+/// lock). Threads that render in parallel each own a context.
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -13,6 +13,8 @@
 #include "render/picture_config.hpp"
 
 namespace gnplab {
+
+struct Drawing;
 
 /// "is W x H px: drawing it takes about G GB of memory and S s" for an image large enough that
 /// its cost deserves a warning (more than 50 million pixels; measured: about 12.5 bytes and 75 ns
@@ -34,7 +36,7 @@ class OffscreenContext {
   const char* rendererName();
 
  private:
-  friend class Canvas;
+  friend Image rasterise(OffscreenContext& context, const Drawing& drawing);
   struct Native;
   /// Bind a width × height colour buffer to the calling thread; throws RenderError.
   void bind(int width, int height);

@@ -25,6 +25,12 @@ struct TraceImageConfig {
   std::string caption;         ///< a line under the pitch (scenario, backend, controller, seed, steps)
 };
 
+/// Which files a picture is written as: the PNG (rasterised by OSMesa), the SVG (vector, for
+/// papers: the same shapes, text as text) or both, side by side (fitness.png and fitness.svg).
+enum class PictureFormat { Png, Svg, Both };
+inline constexpr bool writesPng(PictureFormat f) { return f != PictureFormat::Svg; }
+inline constexpr bool writesSvg(PictureFormat f) { return f != PictureFormat::Png; }
+
 /// A plot's size.
 struct PlotConfig {
   int widthPx = 800;

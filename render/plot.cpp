@@ -99,6 +99,68 @@ PlotLayout::PlotLayout(const LinePlot& plot, const PlotConfig& options) {
   m_right = options.widthPx - std::max(2.0 * kGap + 8.0, 0.5 * Canvas::textWidth(lastTick, kText) + 2.0 * kGap);
   m_top = std::ceil(kGap + (plot.title.empty() ? 0.0 : textH + 2 * kGap) + (plot.markers.empty() ? 0.0 : textH + kGap));
   m_bottom = std::floor(options.heightPx - (kGap + textH + kGap + (plot.xLabel.empty() ? 0.0 : textH + kGap)));
+
+  if (plot.series.size() > 1 || (plot.series.size() == 1 && !plot.series[0].name.empty())) {
+    const double line = 12.0 * kText;
+    double width = 0.0;
+    for (const PlotSeries& s : plot.series) width = std::max(width, Canvas::textWidth(s.name, kText));
+    const double w = width + 40.0 + kGap, h = line * static_cast<double>(plot.series.size()) + kGap;
+    for (int corner = 0; corner < 4 && !m_legend; ++corner) {
+      const double x0 = corner % 2 == 0 ? m_right - kGap - w : m_left + kGap, y0 = corner < 2 ? m_top + kGap : m_bottom - kGap - h;
+      LegendBox box{x0, y0, x0 + w, y0 + h, false, {}};
+      for (std::size_t i = 0; i < plot.series.size(); ++i) box.entries.emplace_back(x0, y0 + kGap + line * static_cast<double>(i));
+      if (!coversData(plot, box)) m_legend = std::move(box);
+    }
+    if (!m_legend) {
+      // Under the title, above the event markers' labels.
+      const double top = std::ceil(kGap + (plot.title.empty() ? 0.0 : textH + 2 * kGap));
+      LegendBox box{m_left, top, m_right, top, true, {}};
+      double x = m_left, y = top;
+      for (const PlotSeries& s : plot.series) {
+        const double entry = 34.0 + Canvas::textWidth(s.name, kText) + 2.0 * kGap;
+        if (x > m_left && x + entry > m_right) x = m_left, y += line;
+        box.entries.emplace_back(x, y);
+        x += entry;
+      }
+      box.y1 = y + line;
+      m_top = std::ceil(m_top + (box.y1 - top) + kGap);
+      m_legend = std::move(box);
+    }
+  }
+}
+
+bool PlotLayout::coversData(const LinePlot& plot, const LegendBox& box) const {
+  const double pad = 4.0;  // a line's half width and a dot's radius, and a little air
+  const auto inside = [&](const Eigen::Vector2d& p) {
+    return p.x() >= box.x0 - pad && p.x() <= box.x1 + pad && p.y() >= box.y0 - pad && p.y() <= box.y1 + pad;
+  };
+  const auto segmentInside = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const int samples = std::max(1, static_cast<int>((b - a).norm() / 2.0));
+    for (int i = 0; i <= samples; ++i) {
+      if (inside(a + (b - a) * (static_cast<double>(i) / samples))) return true;
+    }
+    return false;
+  };
+  for (const PlotSeries& s : plot.series) {
+    const std::size_t count = std::min(s.x.size(), s.y.size());
+    Eigen::Vector2d last(0.0, 0.0);
+    bool joined = false;  // the point before was drawn: a line joins it to this one
+    for (std::size_t k = 0; k < count; ++k) {
+      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) {
+        joined = false;
+        continue;
+      }
+      const Eigen::Vector2d p = toPixel(s.x[k], s.y[k]);
+      if (inside(p) || (s.lines && joined && segmentInside(last, p))) return true;
+      if (k < s.yError.size() && std::isfinite(s.yError[k]) &&
+          segmentInside(toPixel(s.x[k], s.y[k] - s.yError[k]), toPixel(s.x[k], s.y[k] + s.yError[k]))) {
+        return true;
+      }
+      last = p;
+      joined = true;
+    }
+  }
+  return false;
 }
 
 Eigen::Vector2d PlotLayout::toPixel(double x, double y) const {
@@ -111,8 +173,12 @@ Rgba seriesColor(const LinePlot& plot, std::size_t i) {
 }
 
 Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotConfig& options) {
+  return rasterise(context, drawPlot(plot, options));
+}
+
+Drawing drawPlot(const LinePlot& plot, const PlotConfig& options) {
   const PlotLayout L(plot, options);
-  Canvas canvas(context, options.widthPx, options.heightPx);
+  Canvas canvas(options.widthPx, options.heightPx);
   canvas.clear(colors::kPaper);
   const double textH = Canvas::textHeight(kText);
   const PlotAxis& ax = L.xAxis();
@@ -158,6 +224,7 @@ Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotConf
       points.push_back(std::isfinite(s.x[k]) && std::isfinite(s.y[k]) ? L.toPixel(s.x[k], s.y[k])
                                                                       : Eigen::Vector2d(NAN, NAN));
     }
+    canvas.beginGroup("series: " + s.name);
     if (s.lines) canvas.polyline(points, 2.0, seriesColor(plot, i));
     for (std::size_t k = 0; k < std::min(count, s.yError.size()); ++k) {
       if (!points[k].allFinite() || !std::isfinite(s.yError[k])) continue;
@@ -172,6 +239,7 @@ Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotConf
         if (p.allFinite()) canvas.disc(p, 3.5, seriesColor(plot, i));
       }
     }
+    canvas.endGroup();
   }
 
   // Title, axis labels, legend.
@@ -181,18 +249,15 @@ Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotConf
                 TextAlign::Centre);
   }
   if (!plot.yLabel.empty()) canvas.textVertical(kGap + 0.5 * textH, 0.5 * (L.top() + L.bottom()), plot.yLabel, kText, colors::kInk);
-  if (plot.series.size() > 1 || (plot.series.size() == 1 && !plot.series[0].name.empty())) {
-    double width = 0.0;
-    for (const PlotSeries& s : plot.series) width = std::max(width, Canvas::textWidth(s.name, kText));
-    const double line = 12.0 * kText;
-    const double x1 = L.right() - kGap, x0 = x1 - width - 40;
-    const double y0 = L.top() + kGap, y1 = y0 + line * static_cast<double>(plot.series.size()) + kGap;
-    canvas.fillRect(x0 - 1, y0 - 1, x1 + 1, y1 + 1, colors::kPlotGrid);
-    canvas.fillRect(x0, y0, x1, y1, colors::kWhite);
+  if (const std::optional<LegendBox>& box = L.legend()) {
+    if (!box->outside) {
+      canvas.fillRect(box->x0 - 1, box->y0 - 1, box->x1 + 1, box->y1 + 1, colors::kPlotGrid);
+      canvas.fillRect(box->x0, box->y0, box->x1, box->y1, colors::kWhite);
+    }
     for (std::size_t i = 0; i < plot.series.size(); ++i) {
-      const double y = y0 + kGap + line * static_cast<double>(i);
-      canvas.line({x0 + 6, y + 0.5 * textH}, {x0 + 28, y + 0.5 * textH}, 3.0, seriesColor(plot, i));
-      canvas.text(x0 + 34, y, plot.series[i].name, kText, colors::kInk);
+      const Eigen::Vector2d& at = box->entries[i];
+      canvas.line({at.x() + 6, at.y() + 0.5 * textH}, {at.x() + 28, at.y() + 0.5 * textH}, 3.0, seriesColor(plot, i));
+      canvas.text(at.x() + 34, at.y(), plot.series[i].name, kText, colors::kInk);
     }
   }
   return canvas.finish();

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "render/canvas.hpp"
 #include "render/color.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_context.hpp"
@@ -51,6 +52,16 @@ PlotAxis niceAxis(double lo, double hi, int targetTicks = 6);
 /// The text of a tick value with as many decimals as the step needs.
 std::string tickLabel(double value, double step);
 
+/// Where a plot's legend goes: the first of the plot area's corners (top right, top left,
+/// bottom right, bottom left) where it covers no point or line of the data, its entries one
+/// under the other; if every corner would, above the plot area (which is lowered for it), its
+/// entries side by side in as many rows as they need.
+struct LegendBox {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool outside = false;
+  std::vector<Eigen::Vector2d> entries;  ///< the top-left corner of each series' entry
+};
+
 /// Where things land in a plot image. Pixel coordinates: origin top-left, y down.
 class PlotLayout {
  public:
@@ -62,16 +73,24 @@ class PlotLayout {
   double right() const { return m_right; }
   double top() const { return m_top; }
   double bottom() const { return m_bottom; }
+  /// The legend's box, if the plot has a legend (more than one series, or one with a name).
+  const std::optional<LegendBox>& legend() const { return m_legend; }
 
  private:
+  /// Whether a box covers a point or a line of the data.
+  bool coversData(const LinePlot& plot, const LegendBox& box) const;
+
   PlotAxis m_x, m_y;
   double m_left, m_right, m_top, m_bottom;
+  std::optional<LegendBox> m_legend;
 };
 
 /// The colour series i is drawn in.
 Rgba seriesColor(const LinePlot& plot, std::size_t i);
 
-/// Draw the plot. Throws RenderError.
+/// The plot as a drawing (each series a group named "series: NAME").
+Drawing drawPlot(const LinePlot& plot, const PlotConfig& options = {});
+/// The same drawn by OSMesa. Throws RenderError.
 Image renderPlot(OffscreenContext& context, const LinePlot& plot, const PlotConfig& options = {});
 
 /// The data behind a plot as CSV: series,x,y (one row per point), then marker rows.

@@ -73,9 +73,13 @@ Rgba ballTrailColor(int layer, int layerCount) {
 
 Image renderTraceImage(OffscreenContext& context, const Field& field, std::span<const TraceLayer> layers,
                        const TraceImageConfig& options) {
+  return rasterise(context, drawTraceImage(field, layers, options));
+}
+
+Drawing drawTraceImage(const Field& field, std::span<const TraceLayer> layers, const TraceImageConfig& options) {
   const int n = static_cast<int>(layers.size());
   const TraceImageLayout layout(field, options, n);
-  Canvas canvas(context, layout.width(), layout.height());
+  Canvas canvas(layout.width(), layout.height());
   canvas.clear(colors::kPaper);
 
   const Eigen::Vector2d p00 = layout.toPixel({0.0, 0.0});
@@ -122,15 +126,19 @@ Image renderTraceImage(OffscreenContext& context, const Field& field, std::span<
   const int every = std::max(1, options.dotEvery);
   for (int i = 0; i < n; ++i) {
     const Trace& t = *layers[static_cast<std::size_t>(i)].trace;
+    canvas.beginGroup("robot: " + layers[static_cast<std::size_t>(i)].label);
     for (std::size_t k = 0; k < t.rows.size(); k += static_cast<std::size_t>(every)) {
       canvas.disc(layout.toPixel({t.rows[k].robotX, t.rows[k].robotY}), r, robotTrailColor(i, n));
     }
+    canvas.endGroup();
   }
   for (int i = 0; i < n; ++i) {
     const Trace& t = *layers[static_cast<std::size_t>(i)].trace;
+    canvas.beginGroup("ball: " + layers[static_cast<std::size_t>(i)].label);
     for (std::size_t k = 0; k < t.rows.size(); k += static_cast<std::size_t>(every)) {
       canvas.disc(layout.toPixel({t.rows[k].ballX, t.rows[k].ballY}), r, ballTrailColor(i, n));
     }
+    canvas.endGroup();
   }
   const double half = field.robotHalfCm();
   for (int i = 0; i < n; ++i) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/canvas.hpp"
 #include "render/color.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_context.hpp"
@@ -51,7 +52,9 @@ class TraceImageLayout {
 Rgba robotTrailColor(int layer, int layerCount);
 Rgba ballTrailColor(int layer, int layerCount);
 
-/// Draw the traces on the pitch. Throws RenderError.
+/// The traces on the pitch, as a drawing (each trail a group named "robot: LABEL" or "ball: LABEL").
+Drawing drawTraceImage(const Field& field, std::span<const TraceLayer> layers, const TraceImageConfig& options);
+/// The same drawn by OSMesa. Throws RenderError.
 Image renderTraceImage(OffscreenContext& context, const Field& field, std::span<const TraceLayer> layers,
                        const TraceImageConfig& options);
 

@@ -48,7 +48,7 @@ gnplab_test_executable(gnplab_unit_tests unit
   experiment/step_env_test.cpp
 )
 if(GNPLAB_WITH_RENDER)
-  target_sources(gnplab_unit_tests PRIVATE render/heat_map_test.cpp render/plot_test.cpp render/png_test.cpp render/trace_image_test.cpp)
+  target_sources(gnplab_unit_tests PRIVATE render/heat_map_test.cpp render/plot_test.cpp render/png_test.cpp render/svg_test.cpp render/trace_image_test.cpp)
 endif()
 gnplab_test_executable(gnplab_behaviour_tests "behaviour;slow"
   controllers/fuzzy_pursuit_test.cpp
@@ -106,6 +106,11 @@ if(GNPLAB_WITH_RENDER AND TARGET gnplab AND Python3_Interpreter_FOUND)
   if(GNPLAB_NO_REPLAY_PYTHON)
     message(STATUS "gnplab: the replay page's browser tests need pytest, numpy and matplotlib for ${Python3_EXECUTABLE}: not added")
   else()
+    # Every picture's SVG twin parses and holds its PNG's series (tests/figures, pytest).
+    add_test(NAME figures.svg COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider test_svg_figures.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/figures)
+    set_tests_properties(figures.svg PROPERTIES LABELS "figures"
+                         ENVIRONMENT "GNPLAB_EXE=$<TARGET_FILE:gnplab>;GNPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
     add_test(NAME replay.browser COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider test_replay_browser.py
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/replay)
     set_tests_properties(replay.browser PROPERTIES LABELS "replay;slow" SKIP_REGULAR_EXPRESSION "chromium not found"

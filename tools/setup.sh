@@ -11,7 +11,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 PACKAGES=(
   g++ cmake make pkg-config
-  libbox2d-dev libeigen3-dev libyaml-cpp-dev libpng-dev libosmesa6-dev libstb-dev
+  libbox2d-dev libeigen3-dev libyaml-cpp-dev libpng-dev libosmesa6-dev libfreetype-dev libfontconfig-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev libfuzzylite-dev libcli11-dev nlohmann-json3-dev
   libgraphviz-dev
   python3

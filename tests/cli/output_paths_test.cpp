@@ -108,7 +108,7 @@ TEST_F(Cli, ValidateNamesTheTraceImageSizeTheRunDrawsAndWarnsOfALargeOnesCost) {
   const fs::path large = write("large.yaml", "version: 2\nrender: {px_per_cm: 40}\n");
   const Result costly = runGnplab("validate " + large.string());
   EXPECT_EQ(costly.status, 0) << costly.output;
-  EXPECT_NE(costly.output.find("warning: render: trace.png is 8966 x 7378 px: drawing it takes about 0.8 GB of memory and 5 s"),
+  EXPECT_NE(costly.output.find("warning: render: trace.png is 8969 x 7378 px: drawing it takes about 0.8 GB of memory and 5 s"),
             std::string::npos)
       << costly.output;
 }

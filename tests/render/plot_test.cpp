@@ -98,10 +98,10 @@ TEST(Canvas, LongLabelsKeepTheirLastGlyph) {
   const double scale = 2.0;
   for (const std::string label : {"20000", "88888888", "WWWWWWWWWWWW"}) {
     const int width = static_cast<int>(Canvas::textWidth(label, scale)) + 20;
-    Canvas canvas(context, width, 40);
+    Canvas canvas(width, 40);
     canvas.clear(colors::kWhite);
     canvas.text(10, 10, label, scale, colors::kBlack);
-    const Image image = canvas.finish();
+    const Image image = rasterise(context, canvas.finish());
     const int glyph = static_cast<int>(Canvas::textWidth(label.substr(0, label.size() - 1), scale));
     int ink = 0;  // dark pixels in the last glyph's columns
     for (int y = 0; y < image.height; ++y) {

@@ -80,7 +80,7 @@ void addCompareCommand(CLI::App& app, int& status) {
   cmd->add_option("scenario", o->scenario, "the scenario file (its world: pitch and both backends' parameters)")->required();
   cmd->add_option("--out", o->out, "output folder (created if needed)")->required();
   cmd->add_option("--replay", o->replay, "replay this trace.csv's wheel commands open loop instead of running the controller");
-  addScenarioOverrides(*cmd, o->overrides, kEveryOverride, "where the controller learns or evolves (default: the scenario's)");
+  addScenarioOverrides(*cmd, o->overrides, kEveryOverride | kFormatOption, "where the controller learns or evolves (default: the scenario's)");
   cmd->add_option("--apart-cm", o->config.apartCm, "robots further apart than this have diverged (default 5)")->check(CLI::Range(0.0, 1000.0));
   cmd->add_flag("--quiet", o->quiet, "print nothing but errors");
   cmd->footer(R"(Closed loop (default): a scenario with held-out tests learns or evolves on its backend, then

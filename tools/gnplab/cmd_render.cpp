@@ -28,6 +28,7 @@ struct RenderOptions {
   long from = 0;
   long to = std::numeric_limits<long>::max();
   std::string caption;
+  std::string format = "png";
 };
 
 int render(const RenderOptions& o) {
@@ -69,8 +70,9 @@ int render(const RenderOptions& o) {
     std::cerr << "gnplab: warning: " << o.out.string() << " " << cost << '\n';
   }
   OffscreenContext context;
-  writePng(o.out, renderTraceImage(context, field, layers, options));
-  std::cout << o.out.string() << '\n';
+  std::vector<std::filesystem::path> written;
+  writeFigure(context, o.out, drawTraceImage(field, layers, options), *parseEnum(kPictureFormatNames, o.format), written);
+  for (const auto& path : written) std::cout << path.string() << '\n';
   return kExitOk;
 #endif
 }
@@ -91,6 +93,7 @@ void addRenderCommand(CLI::App& app, int& status) {
   cmd->add_option("--from", o->from, "draw only the steps from this one")->check(CLI::NonNegativeNumber);
   cmd->add_option("--to", o->to, "draw only the steps up to this one")->check(CLI::NonNegativeNumber);
   cmd->add_option("--scenario", o->scenario, "take the pitch size and render settings from a scenario");
+  cmd->add_option("--format", o->format, "png (default), svg (vector, beside: FILE.svg) or both")->check(CLI::IsMember({"png", "svg", "both"}));
   cmd->footer("Redraws traces written by gnplab run. Several traces go into one image, each in its own\n"
               "colour with a legend (e.g. the kinematic and Box2D runs of one scenario).");
   cmd->callback([o, &status] { status = render(*o); });

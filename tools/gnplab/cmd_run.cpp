@@ -170,8 +170,8 @@ int run(const RunOptions& o) {
   FolderRun result;
   if (!o.resume.empty()) {
     const ScenarioOverrides& v = o.overrides;
-    if (v.seed || v.backend || v.steps) {
-      throw UsageError("--seed, --backend and --steps cannot change a run being resumed (" + checkpointPathFor(o.resume).string() + ")");
+    if (v.seed || v.backend || v.steps || v.format) {
+      throw UsageError("--seed, --backend, --steps and --format cannot change a run being resumed (" + checkpointPathFor(o.resume).string() + ")");
     }
     if (!o.out.empty() && checkpointPathFor(o.out) != checkpointPathFor(o.resume)) {
       throw UsageError("--out must be the folder being resumed (" + o.resume.string() + ") or left out");
@@ -204,7 +204,7 @@ void addRunCommand(CLI::App& app, int& status) {
                   "(0: only when stopped; results do not depend on it)")
       ->check(CLI::Range(0L, kMaxSteps))
       ->capture_default_str();
-  addScenarioOverrides(*cmd, options->overrides);
+  addScenarioOverrides(*cmd, options->overrides, kEveryOverride | kFormatOption);
   cmd->add_flag("--quiet", options->quiet, "print nothing but errors");
   cmd->footer(R"(Runs the scenario's environments in order (learning carries over), then its held-out test
 environments (measured, never learned from), and writes into DIR:

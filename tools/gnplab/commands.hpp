@@ -33,7 +33,7 @@ void addBenchCommand(CLI::App& app, int& status);
 void addExportFllCommand(CLI::App& app, int& status);
 
 /// The options that override a scenario's keys, declared once for every command that has them.
-enum OverrideOption : unsigned { kSeedOption = 1, kBackendOption = 2, kStepsOption = 4, kThreadsOption = 8, kEveryOverride = 15 };
+enum OverrideOption : unsigned { kSeedOption = 1, kBackendOption = 2, kStepsOption = 4, kThreadsOption = 8, kEveryOverride = 15, kFormatOption = 16 };
 /// Adds the options of `which` (OverrideOption bits) to `cmd`, writing into `overrides`.
 /// `backendHelp` replaces --backend's help (compare: where the controller learns).
 void addScenarioOverrides(CLI::App& cmd, ScenarioOverrides& overrides, unsigned which = kEveryOverride,

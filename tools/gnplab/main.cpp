@@ -61,6 +61,12 @@ void addScenarioOverrides(CLI::App& cmd, ScenarioOverrides& overrides, unsigned 
                                   "override run.steps and every environment's steps")
         ->check(CLI::Range(1L, kMaxSteps));
   }
+  if (which & kFormatOption) {
+    cmd.add_option_function<std::string>(
+           "--format", [&overrides](const std::string& f) { overrides.format = parseEnum(kPictureFormatNames, f); },
+           "override render.format: write every picture as png, svg (vector, for papers) or both (default: the scenario's, both)")
+        ->check(CLI::IsMember({"png", "svg", "both"}));
+  }
   if (which & kThreadsOption) {
     cmd.add_option_function<int>("--threads", [&overrides](int threads) { overrides.threads = threads; },
                                  "override evolution.threads (results do not depend on it)")

@@ -268,6 +268,7 @@ RenderConfig readRender(const ConfigNode& n) {
   t.finalPose = n.flag("final_pose", t.finalPose);
   r.plot.widthPx = static_cast<int>(n.integer("plot_width_px", r.plot.widthPx, 200, kMaxImageSide));
   r.plot.heightPx = static_cast<int>(n.integer("plot_height_px", r.plot.heightPx, 150, kMaxImageSide));
+  r.format = n.choice("format", r.format, kPictureFormatNames);
   n.finish();
   return r;
 }
@@ -405,6 +406,7 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
   if (overrides.seed) run.set("seed", std::to_string(*overrides.seed));
   if (overrides.steps) run.set("steps", std::to_string(*overrides.steps));
   if (overrides.backend) root.map("world").set("backend", std::string(backendName(*overrides.backend)));
+  if (overrides.format) root.map("render").set("format", std::string(enumName(kPictureFormatNames, *overrides.format)));
 
   s.name = root.label("name", messageText(std::filesystem::path(source).stem().string(), 200));
   s.description = root.text("description", "");

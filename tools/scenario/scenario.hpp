@@ -24,6 +24,8 @@ inline constexpr int kScenarioFormatVersion = 2;  ///< the newest format; 1 stil
 
 /// What a run writes into its output folder.
 /// output.fitness_plot: what fitness.png draws.
+inline constexpr std::array<EnumName<PictureFormat>, 3> kPictureFormatNames{
+    {{PictureFormat::Png, "png"}, {PictureFormat::Svg, "svg"}, {PictureFormat::Both, "both"}}};
 inline constexpr std::array<EnumName<bool>, 2> kFitnessPlotNames{{{false, "best_mean_worst"}, {true, "top3"}}};
 
 struct OutputConfig {
@@ -40,6 +42,7 @@ struct OutputConfig {
 struct RenderConfig {
   TraceImageConfig trace;  ///< trace.png (the caption is filled in by the run)
   PlotConfig plot;         ///< every plot's size
+  PictureFormat format = PictureFormat::Both;  ///< every picture as PNG, SVG or both
 };
 
 /// How the individual an evolution run hands out is chosen among its fittest: by a
@@ -98,6 +101,7 @@ struct ScenarioOverrides {
   std::optional<Backend> backend{};     ///< world.backend
   std::optional<long> steps{};          ///< run.steps and every environment's steps
   std::optional<int> threads{};         ///< evolution.threads (scenarios that evolve)
+  std::optional<PictureFormat> format{};  ///< render.format
 };
 
 /// Read and validate a scenario file; throws ConfigError (file:line:column, key, expectation).

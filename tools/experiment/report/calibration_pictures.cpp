@@ -13,19 +13,16 @@ std::vector<std::filesystem::path> writeCalibrationPictures(const CalibrationRep
   const std::vector<CalibrationOutcome>& outcomes = report.outcomes;
   std::vector<std::filesystem::path> pictures;
   OffscreenContext context;
-  std::vector<Image> images;
+  std::vector<Drawing> images;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const TraceLayer layers[2] = {{&outcomes[i].kinematic, "kinematic"}, {&outcomes[i].box2d, "box2d"}};
     TraceImageConfig options = image;
     options.caption = cases[i].name + " | " + cases[i].quantity + " | kinematic " + calibrationNumber(outcomes[i].kinematicValue) + ", box2d " +
                       calibrationNumber(outcomes[i].box2dValue);
-    images.push_back(renderTraceImage(context, report.world.field, layers, options));
-    const std::filesystem::path path = outDir / ("calibration_" + cases[i].name + ".png");
-    writePng(path, images.back());
-    pictures.push_back(path);
+    images.push_back(drawTraceImage(report.world.field, layers, options));
+    writeFigure(context, outDir / ("calibration_" + cases[i].name + ".png"), images.back(), PictureFormat::Both, pictures);
   }
-  writePng(outDir / "calibration_sheet.png", contactSheet(images, 3));
-  pictures.push_back(outDir / "calibration_sheet.png");
+  writeFigure(context, outDir / "calibration_sheet.png", drawingSheet(images, 3), PictureFormat::Both, pictures);
   return pictures;
 }
 

@@ -12,7 +12,8 @@ std::vector<std::filesystem::path> writeComparePictures(const Scenario& scenario
                                                         const std::filesystem::path& outDir) {
   std::vector<std::filesystem::path> written;
   OffscreenContext context;
-  std::vector<Image> overlays;
+  const PictureFormat format = scenario.render.format;
+  std::vector<Drawing> overlays;
   for (std::size_t i = 0; i < result.summaries.size(); ++i) {
     const std::string& env = result.runs[0].episodes[i].environment;
     std::vector<TraceLayer> layers;
@@ -20,15 +21,10 @@ std::vector<std::filesystem::path> writeComparePictures(const Scenario& scenario
     for (std::size_t k = 0; k < 2; ++k) layers.push_back({&result.runs[k].episodes[i].trace, std::string(backendName(kComparedBackends[k]))});
     TraceImageConfig options = scenario.render.trace;
     options.caption = scenario.name + " | " + env + " | kinematic against box2d | robot RMS " + compareCell(result.summaries[i].robotRmsCm) + " cm";
-    overlays.push_back(renderTraceImage(context, scenario.world.field, layers, options));
-    const std::filesystem::path path = outDir / ("overlay_" + env + ".png");
-    writePng(path, overlays.back());
-    written.push_back(path);
+    overlays.push_back(drawTraceImage(scenario.world.field, layers, options));
+    writeFigure(context, outDir / ("overlay_" + env + ".png"), overlays.back(), format, written);
   }
-  if (overlays.size() > 1) {
-    writePng(outDir / "overlay_sheet.png", contactSheet(overlays, 4));
-    written.push_back(outDir / "overlay_sheet.png");
-  }
+  if (overlays.size() > 1) writeFigure(context, outDir / "overlay_sheet.png", drawingSheet(overlays, 4), format, written);
   const auto deviationPlot = [&](const std::string& file, const std::string& what, double StepDeviation::*field) {
     LinePlot plot;
     plot.title = what + ", kinematic against box2d";
@@ -44,8 +40,7 @@ std::vector<std::filesystem::path> writeComparePictures(const Scenario& scenario
       }
       plot.series.push_back(std::move(s));
     }
-    writePng(outDir / file, renderPlot(context, plot, scenario.render.plot));
-    written.push_back(outDir / file);
+    writeFigure(context, outDir / file, drawPlot(plot, scenario.render.plot), format, written);
   };
   deviationPlot("deviation.png", "robot position deviation", &StepDeviation::robotCm);
   deviationPlot("deviation_ball.png", "ball position deviation", &StepDeviation::ballCm);

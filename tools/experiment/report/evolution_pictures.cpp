@@ -50,9 +50,10 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
     plot.xLabel += " (interrupted after " + std::to_string(result.generations.size()) + " of " +
                    std::to_string(scenario.evolution->generation.generations) + ")";
   }
-  writePng(outDir / "fitness.png", renderPlot(context, plot, scenario.render.plot));
+  const PictureFormat format = scenario.render.format;
+  writeFigure(context, outDir / "fitness.png", drawPlot(plot, scenario.render.plot), format, written);
   writeFileAtomically(outDir / "fitness.csv", plotCsv(plot));
-  for (const char* name : {"fitness.png", "fitness.csv"}) written.push_back(outDir / name);
+  written.push_back(outDir / "fitness.csv");
   if (!result.finalSizes.empty()) {
     // Size against fitness, the last population: every individual, and its non-dominated front.
     LinePlot front;
@@ -74,22 +75,17 @@ std::vector<std::filesystem::path> writeEvolutionPictures(const Scenario& scenar
       best.y.push_back(y);
     }
     front.series = {all, best};
-    writePng(outDir / "front.png", renderPlot(context, front, scenario.render.plot));
-    written.push_back(outDir / "front.png");
+    writeFigure(context, outDir / "front.png", drawPlot(front, scenario.render.plot), format, written);
     for (const TestedIndividual& t : result.tested) {
       if (gnp::nodesOf(t.individual, *scenario.controller.gnp->library).connectionCount() > kMaxDrawnEdges) continue;
-      const std::vector<std::uint8_t> png = renderDotPng(gnp::toDot(t.individual, *scenario.controller.gnp->library, frontTitle(scenario, t)));
-      const std::filesystem::path file = outDir / "front" / ("individual_" + std::to_string(t.index) + ".png");
-      writeFileAtomically(file, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-      written.push_back(file);
+      writeGraph(outDir / "front" / ("individual_" + std::to_string(t.index) + ".png"),
+                 gnp::toDot(t.individual, *scenario.controller.gnp->library, frontTitle(scenario, t)), format, written);
     }
   }
   const gnp::NodeLibrary& library = *scenario.controller.gnp->library;
   if (gnp::nodesOf(result.tested.front().individual, library).connectionCount() > kMaxDrawnEdges) return written;  // too large to lay out in bounded time (validate warns)
-  const std::vector<std::uint8_t> graph =
-      renderDotPng(gnp::toDot(result.tested.front().individual, library, individualTitle(scenario, result.tested.front())));
-  writeFileAtomically(outDir / "individual.png", std::string_view(reinterpret_cast<const char*>(graph.data()), graph.size()));
-  written.push_back(outDir / "individual.png");
+  writeGraph(outDir / "individual.png", gnp::toDot(result.tested.front().individual, library, individualTitle(scenario, result.tested.front())),
+             format, written);
   return written;
 }
 

@@ -12,7 +12,7 @@ std::vector<std::filesystem::path> writeMethodsPictures(const MethodsFile& metho
                                                         const std::filesystem::path& outDir) {
   std::vector<std::filesystem::path> written;
   OffscreenContext context;
-  std::vector<Image> charts;
+  std::vector<Drawing> charts;
   std::vector<Backend> backends;
   for (const SweepGroup& g : result.groups) {
     if (std::find(backends.begin(), backends.end(), g.backend) == backends.end()) backends.push_back(g.backend);
@@ -38,13 +38,10 @@ std::vector<std::filesystem::path> writeMethodsPictures(const MethodsFile& metho
       }
       plot.series.push_back(std::move(s));
     }
-    charts.push_back(renderPlot(context, plot, PlotConfig{900, 420}));
-    const std::filesystem::path path = outDir / ("methods_" + std::string(name) + ".png");
-    writePng(path, charts.back());
-    written.push_back(path);
+    charts.push_back(drawPlot(plot, PlotConfig{900, 420}));
+    writeFigure(context, outDir / ("methods_" + std::string(name) + ".png"), charts.back(), PictureFormat::Both, written);
   }
-  writePng(outDir / "methods.png", contactSheet(charts, 1));
-  written.push_back(outDir / "methods.png");
+  writeFigure(context, outDir / "methods.png", drawingSheet(charts, 1), PictureFormat::Both, written);
   return written;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "render/canvas.hpp"
 #include "render/heat_map.hpp"
 #include "render/plot.hpp"
 #include "tools/experiment/report/run_report.hpp"
@@ -37,6 +38,12 @@ LinePlot windowMetricPlot(const std::vector<SpanMetrics>& windows, long windowSt
 HeatMap stateVisitsMap(const Scenario& scenario, const QTableArtefact& table);
 /// Encode an image and write it atomically.
 void writePng(const std::filesystem::path& path, const Image& image);
+/// Write a drawing as `png` (rasterised on the context) and/or beside it as the same name with
+/// .svg, as `format` asks, atomically; appends the files written to `written`.
+void writeFigure(OffscreenContext& context, const std::filesystem::path& png, const Drawing& drawing, PictureFormat format,
+                 std::vector<std::filesystem::path>& written);
+/// The same for a graph in DOT, laid out and drawn by Graphviz (individual.png and .svg).
+void writeGraph(const std::filesystem::path& png, const std::string& dot, PictureFormat format, std::vector<std::filesystem::path>& written);
 
 
 }  // namespace gnplab

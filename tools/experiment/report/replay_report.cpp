@@ -193,7 +193,9 @@ std::vector<ReplayTraceFile> runTraceFiles(const Scenario& scenario, const fs::p
     if (fs::is_regular_file(path, ec)) out.push_back({path, e.name, test ? e.name : "training " + e.name});
   };
   for (const Environment& e : scenario.task.testEnvironments) add(e, true);
-  for (const Environment& e : scenario.task.environments) add(e, false);
+  // A long training (chapter 4's 2000 episodes) shows as the trace pictures do: at most
+  // kMaxTraceLayers episodes, evenly spaced from the first to the last.
+  for (std::size_t i : shownLayers(scenario.task.environments.size())) add(scenario.task.environments[i], false);
   return out;
 }
 

@@ -39,7 +39,7 @@ ReplayInputs replayOfFiles(const std::vector<ReplayTraceFile>& files, const Fiel
                            std::string title);
 
 /// The trace files a run wrote into `folder` (its held-out tests first, then its training
-/// episodes), labelled and grouped for its page.
+/// episodes: at most kMaxTraceLayers of them, evenly spaced), labelled and grouped for its page.
 std::vector<ReplayTraceFile> runTraceFiles(const Scenario& scenario, const std::filesystem::path& folder);
 
 /// A run's page title: scenario, backend, controller and seed.

@@ -1,6 +1,8 @@
 #include "tools/experiment/report/pictures.hpp"
 
 #include "render/contact_sheet.hpp"
+#include "render/graph_image.hpp"
+#include "render/svg.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/png.hpp"
 #include "render/trace_image.hpp"
@@ -47,10 +49,38 @@ void writePng(const std::filesystem::path& path, const Image& image) {
   writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
+void writeFigure(OffscreenContext& context, const std::filesystem::path& png, const Drawing& drawing, PictureFormat format,
+                 std::vector<std::filesystem::path>& written) {
+  if (writesPng(format)) {
+    writePng(png, rasterise(context, drawing));
+    written.push_back(png);
+  }
+  if (writesSvg(format)) {
+    std::filesystem::path svg = png;
+    svg.replace_extension(".svg");
+    writeFileAtomically(svg, toSvg(drawing));
+    written.push_back(svg);
+  }
+}
+
+void writeGraph(const std::filesystem::path& png, const std::string& dot, PictureFormat format, std::vector<std::filesystem::path>& written) {
+  if (writesPng(format)) {
+    const std::vector<std::uint8_t> bytes = renderDotPng(dot);
+    writeFileAtomically(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    written.push_back(png);
+  }
+  if (writesSvg(format)) {
+    std::filesystem::path svg = png;
+    svg.replace_extension(".svg");
+    writeFileAtomically(svg, renderDotSvg(dot));
+    written.push_back(svg);
+  }
+}
+
 namespace {
 
 /// One image of the episodes that are (or are not) tests, a layer each.
-Image episodesImage(OffscreenContext& context, const Scenario& scenario, const RunResult& result, bool test) {
+Drawing episodesImage(const Scenario& scenario, const RunResult& result, bool test) {
   std::vector<const EpisodeResult*> episodes, traced;  // traced: those whose trace was kept
   long steps = 0;
   for (const EpisodeResult& e : result.episodes) {
@@ -65,7 +95,7 @@ Image episodesImage(OffscreenContext& context, const Scenario& scenario, const R
   }
   TraceImageConfig options = scenario.render.trace;
   options.caption = traceCaption(scenario, steps, layers.size(), episodes.size(), test);
-  return renderTraceImage(context, scenario.world.field, layers, options);
+  return drawTraceImage(scenario.world.field, layers, options);
 }
 
 }  // namespace
@@ -77,29 +107,23 @@ std::vector<std::filesystem::path> writeRunPictures(const Scenario& scenario, co
   const bool plot = scenario.output.windowPlot && scenario.metrics.windowSteps > 0 && !first.windows.empty();
   if (!scenario.output.tracePng && !plot) return written;
   OffscreenContext context;
+  const PictureFormat format = scenario.render.format;
   if (scenario.output.tracePng) {
-    writePng(outDir / "trace.png", episodesImage(context, scenario, result, false));
-    written.push_back(outDir / "trace.png");
-    if (!scenario.task.testEnvironments.empty()) {
-      writePng(outDir / "test_traces.png", episodesImage(context, scenario, result, true));
-      written.push_back(outDir / "test_traces.png");
-    }
+    writeFigure(context, outDir / "trace.png", episodesImage(scenario, result, false), format, written);
+    if (!scenario.task.testEnvironments.empty()) writeFigure(context, outDir / "test_traces.png", episodesImage(scenario, result, true), format, written);
     if (scenario.output.testTraceImages && !scenario.task.testEnvironments.empty()) {
       // One image per test (Figures 4.9–4.16, 5.7–5.11) and a contact sheet of them all.
-      std::vector<Image> images;
+      std::vector<Drawing> images;
       for (const EpisodeResult& e : result.episodes) {
         if (!e.test) continue;
         TraceImageConfig options = scenario.render.trace;
         options.caption = e.environment + " | " + std::string(backendName(scenario.world.backend)) + " | " + std::to_string(e.end.steps) +
                           " steps";
         const TraceLayer layer{&e.trace, e.environment};
-        images.push_back(renderTraceImage(context, scenario.world.field, std::span<const TraceLayer>(&layer, 1), options));
-        const std::filesystem::path path = outDir / ("test_trace_" + e.environment + ".png");
-        writePng(path, images.back());
-        written.push_back(path);
+        images.push_back(drawTraceImage(scenario.world.field, std::span<const TraceLayer>(&layer, 1), options));
+        writeFigure(context, outDir / ("test_trace_" + e.environment + ".png"), images.back(), format, written);
       }
-      writePng(outDir / "test_traces_sheet.png", contactSheet(images, 4));
-      written.push_back(outDir / "test_traces_sheet.png");
+      writeFigure(context, outDir / "test_traces_sheet.png", drawingSheet(images, 4), format, written);
     }
   }
   if (plot) {
@@ -108,17 +132,15 @@ std::vector<std::filesystem::path> writeRunPictures(const Scenario& scenario, co
       const LinePlot p = windowMetricPlot(windows, scenario.metrics.windowSteps,
                                           scenario.name + " (" + std::string(backendName(scenario.world.backend)) + ")", kind);
       const std::string stem = "windows_" + std::string(kind.fileStem);
-      writePng(outDir / (stem + ".png"), renderPlot(context, p, scenario.render.plot));
+      writeFigure(context, outDir / (stem + ".png"), drawPlot(p, scenario.render.plot), format, written);
       writeFileAtomically(outDir / (stem + ".csv"), plotCsv(p));
-      written.push_back(outDir / (stem + ".png"));
       written.push_back(outDir / (stem + ".csv"));
     }
   }
   for (const Artefact& a : result.artefacts) {
     const QTableArtefact& table = std::get<QTableArtefact>(a.content);
     if (table.visits.empty()) continue;
-    writePng(outDir / (a.name + "_visits.png"), renderHeatMap(context, stateVisitsMap(scenario, table)));
-    written.push_back(outDir / (a.name + "_visits.png"));
+    writeFigure(context, outDir / (a.name + "_visits.png"), drawHeatMap(stateVisitsMap(scenario, table)), format, written);
   }
   return written;
 }

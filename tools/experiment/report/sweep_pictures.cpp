@@ -58,9 +58,8 @@ std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result,
   std::vector<std::filesystem::path> written;
   OffscreenContext context;
   if (const LinePlot fitness = sweepFitnessPlot(result); !fitness.series.empty()) {
-    writePng(outDir / "fitness.png", renderPlot(context, fitness, PlotConfig{900, 520}));
+    writeFigure(context, outDir / "fitness.png", drawPlot(fitness, PlotConfig{900, 520}), PictureFormat::Both, written);
     writeFileAtomically(outDir / "fitness.csv", plotCsv(fitness));
-    written.push_back(outDir / "fitness.png");
     written.push_back(outDir / "fitness.csv");
   }
   for (const WindowPlotKind& kind : kWindowPlots) {
@@ -88,9 +87,8 @@ std::vector<std::filesystem::path> writeSweepPictures(const SweepResult& result,
     if (plot.series.empty()) continue;
     plot.title = std::string(kind.title) + " per " + std::to_string(windowSteps) + "-step window, mean over seeds";
     const std::string stem = "windows_" + std::string(kind.fileStem);
-    writePng(outDir / (stem + ".png"), renderPlot(context, plot, PlotConfig{900, 520}));
+    writeFigure(context, outDir / (stem + ".png"), drawPlot(plot, PlotConfig{900, 520}), PictureFormat::Both, written);
     writeFileAtomically(outDir / (stem + ".csv"), plotCsv(plot));
-    written.push_back(outDir / (stem + ".png"));
     written.push_back(outDir / (stem + ".csv"));
   }
   return written;
