@@ -2,7 +2,6 @@
 # It reads a Trace or a series; it never touches a world.
 add_library(gnplab_render
   canvas.cpp
-  contact_sheet.cpp
   font.cpp
   graph_image.cpp
   heat_map.cpp

@@ -1,6 +1,8 @@
 #include "render/canvas.hpp"
 
+#define GL_GLEXT_PROTOTYPES 1  // glBlendFuncSeparate (OpenGL 1.4)
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
@@ -156,7 +158,8 @@ Image rasterise(OffscreenContext& context, const Drawing& drawing) {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Colours blend over what is below; coverage adds up, so anti-aliased text leaves an opaque PNG.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glOrtho(0.0, drawing.width, drawing.height, 0.0, -1.0, 1.0);

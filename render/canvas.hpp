@@ -101,7 +101,7 @@ class Canvas {
 Image rasterise(OffscreenContext& context, const Drawing& drawing);
 
 /// Drawings tiled on one page, row by row, each in a cell as large as the largest, `gapPx` apart
-/// (the vector twin of contactSheet). Throws std::invalid_argument without drawings or with columns < 1.
+/// (a contact sheet: Figures 4.9–4.16 at a glance). Throws std::invalid_argument without drawings or with columns < 1.
 Drawing drawingSheet(const std::vector<Drawing>& drawings, int columns, int gapPx = 12, Rgba background = colors::kPaper);
 
 }  // namespace gnplab

@@ -67,6 +67,15 @@ struct Font::Native {
   }
 };
 
+bool figureFontFound() {
+  try {
+    (void)Font::standard();
+    return true;
+  } catch (const RenderError&) {
+    return false;
+  }
+}
+
 Font& Font::standard() {
   static Font font;
   return font;

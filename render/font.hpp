@@ -42,6 +42,9 @@ class Font {
   double m_capRatio = 0.73;
 };
 
+/// Whether the figures' font is there (Font::standard() would not throw).
+bool figureFontFound();
+
 /// The code points of UTF-8 text; a malformed byte is read as U+FFFD.
 std::u32string decodeUtf8(std::string_view text);
 

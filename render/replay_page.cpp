@@ -23,8 +23,11 @@ namespace {
 
 using nlohmann::json;
 
-/// A value rounded to a number of decimals: the page needs no more, and JSON then prints it short.
-double rounded(double v, double unit) { return std::round(v / unit) * unit; }
+/// A value rounded to `decimals` decimals: the page needs no more, and JSON then prints it short.
+double rounded(double v, int decimals) {
+  const double k = std::pow(10.0, decimals);
+  return std::round(v * k) / k;
+}
 
 /// The rows a trace keeps on the page: every k-th and its last.
 std::vector<std::size_t> keptRows(std::size_t rows, std::size_t share) {
@@ -49,26 +52,34 @@ json traceJson(const ReplayTrace& t, const Field& field, std::size_t share) {
     s.ball.position = {r.ballX, r.ballY};
     const Observation o = observe(s, field);
     steps.push_back(r.step);
-    rx.push_back(rounded(r.robotX, 0.01));
-    ry.push_back(rounded(r.robotY, 0.01));
-    heading.push_back(rounded(r.headingDeg, 0.1));
-    speed.push_back(rounded(r.speed, 0.001));
-    bx.push_back(rounded(r.ballX, 0.01));
-    by.push_back(rounded(r.ballY, 0.01));
-    ballAngle.push_back(rounded(o.ballAngleDeg, 0.1));
-    wall.push_back(rounded(o.wallDistanceCm, 0.01));
+    rx.push_back(rounded(r.robotX, 2));
+    ry.push_back(rounded(r.robotY, 2));
+    heading.push_back(rounded(r.headingDeg, 1));
+    speed.push_back(rounded(r.speed, 3));
+    bx.push_back(rounded(r.ballX, 2));
+    by.push_back(rounded(r.ballY, 2));
+    ballAngle.push_back(rounded(o.ballAngleDeg, 1));
+    wall.push_back(rounded(o.wallDistanceCm, 2));
     if (!t.nodes.empty()) {
       while (logRow + 1 < t.nodes.size() && t.nodes[logRow + 1].step <= r.step) ++logRow;
       node.push_back(r.step >= t.nodes[logRow].step ? t.nodes[logRow].node : -1);
     }
   }
-  json names = json::object();
-  for (const ReplayNodeStep& n : t.nodes) {
-    if (n.node >= 0) names[std::to_string(n.node)] = n.name;
+  // Each node's name and the steps it was in charge, counted from the log (exact however the
+  // trace is thinned): a log row holds from its step to the next row's, the last to the trace's end.
+  json names = json::object(), inCharge = json::object();
+  const long lastStep = t.trace.rows.empty() ? 0 : t.trace.rows.back().step;
+  for (std::size_t k = 0; k < t.nodes.size(); ++k) {
+    const ReplayNodeStep& n = t.nodes[k];
+    if (n.node < 0) continue;
+    const std::string id = std::to_string(n.node);
+    names[id] = n.name;
+    const long until = k + 1 < t.nodes.size() ? t.nodes[k + 1].step : lastStep + 1;
+    inCharge[id] = inCharge.value(id, 0L) + std::max(0L, until - n.step);
   }
   json metrics = json::array();
   for (const auto& [k, v] : t.metrics) metrics.push_back({k, v});
-  return {{"label", t.label}, {"set", t.set}, {"stride", t.trace.stride}, {"metrics", metrics}, {"step", steps}, {"rx", rx}, {"ry", ry},
+  return {{"label", t.label}, {"set", t.set}, {"metrics", metrics}, {"nodeSteps", inCharge}, {"step", steps}, {"rx", rx}, {"ry", ry},
           {"heading", heading}, {"speed", speed}, {"bx", bx}, {"by", by}, {"ballAngle", ballAngle}, {"wall", wall},
           {"node", node}, {"nodeNames", names}};
 }
@@ -126,12 +137,16 @@ std::string replayHtml(const ReplayPage& page, std::size_t maxRows) {
   data["metrics"] = json::array();
   for (const auto& [k, v] : page.metrics) data["metrics"].push_back({k, v});
   const std::string dumped = data.dump(-1, ' ', false, json::error_handler_t::replace);
-  // Inside <script>, "</" would end the element early: JSON may write it as "<\/".
+  // Inside <script>, "</script" or "<!--" would change how the element is parsed: every "<"
+  // (only ever inside a JSON string) is written as its escape.
   std::string text;
-  text.reserve(dumped.size() + dumped.size() / 16);
-  for (std::size_t i = 0; i < dumped.size(); ++i) {
-    text += dumped[i];
-    if (dumped[i] == '<' && i + 1 < dumped.size() && dumped[i + 1] == '/') text += '\\';
+  text.reserve(dumped.size() + dumped.size() / 8);
+  for (char c : dumped) {
+    if (c == '<') {
+      text += "\\u003c";
+    } else {
+      text += c;
+    }
   }
   const std::string title = escapeHtml(page.title);
   return filled(replay_assets::kPageHtml,

@@ -187,7 +187,7 @@
     { key: "speed", label: "speed (cm/step)", lo: 0, hi: null },
     { key: "wall", label: "nearest wall (cm)", lo: 0, hi: null },
   ];
-  const STRIP_H = 90, TIMELINE_H = 26, MARGIN_L = 56, MARGIN_R = 12, GAP = 22;
+  const STRIP_H = 70, TIMELINE_H = 26, MARGIN_L = 56, MARGIN_R = 12, GAP = 22;
   const seriesBackground = document.createElement("canvas");
   const focus = () => (shown.length ? traces[shown[0]] : null);
   const hasNodes = (t) => t && t.node.length > 0;
@@ -270,6 +270,25 @@
       g.strokeRect(MARGIN_L + 0.5, top + 0.5, right - MARGIN_L - 1, TIMELINE_H - 1);
     }
   }
+  // The nodes of the timeline, named: each in its colour, with the steps it was in charge.
+  function buildNodeLegend() {
+    const legend = document.getElementById("nodeLegend");
+    legend.textContent = "";
+    const t = focus();
+    if (!hasNodes(t)) return;
+    // In the order the nodes first took charge; their steps counted from the whole log.
+    const order = [...new Set([...t.node.filter((id) => id >= 0), ...Object.keys(t.nodeSteps).map(Number)])];
+    for (const id of order) {
+      const n = t.nodeSteps[String(id)] || 0;
+      const item = document.createElement("span");
+      item.dataset.node = String(id);
+      const swatch = document.createElement("span");
+      swatch.className = "swatch";
+      swatch.style.background = colourOfNode(id);
+      item.append(swatch, (t.nodeNames[String(id)] || "node " + id) + " (" + n + " steps)");
+      legend.append(item);
+    }
+  }
   const niceCeil = (v) => {
     const p = Math.pow(10, Math.floor(Math.log10(v)));
     for (const m of [1, 2, 2.5, 5, 10]) if (m * p >= v) return m * p;
@@ -298,7 +317,14 @@
   const graphBox = document.getElementById("graphBox");
   const graphNodes = new Map();  // node id → its <g> in the graph's SVG
   if (data.graph) {
-    document.getElementById("graph").innerHTML = data.graph;
+    // Parsed as SVG (nothing in it runs) and cleaned of scripts, links and event handlers before
+    // it joins the page: `gnplab replay` draws whatever individual.dot lies beside the traces.
+    const svg = new DOMParser().parseFromString(data.graph, "image/svg+xml").documentElement;
+    for (const el of svg.querySelectorAll("script, foreignObject, a")) el.replaceWith(...el.childNodes);
+    for (const el of [svg, ...svg.querySelectorAll("*")]) {
+      for (const a of [...el.attributes]) if (/^on/i.test(a.name) || /href$/i.test(a.name)) el.removeAttribute(a.name);
+    }
+    if (svg.localName === "svg") document.getElementById("graph").append(document.importNode(svg, true));
     for (const g of document.querySelectorAll("#graph g.node")) {
       const title = g.querySelector("title");
       if (title && /^n\d+$/.test(title.textContent)) graphNodes.set(Number(title.textContent.slice(1)), g);
@@ -308,15 +334,21 @@
   function drawNode() {
     const t = focus();
     graphBox.hidden = !hasNodes(t) && !data.graph;
-    if (!hasNodes(t)) return;
+    const now = document.getElementById("nodeNow");
+    if (!hasNodes(t)) {
+      now.textContent = "";
+      if (highlighted) highlighted.classList.remove("incharge");
+      highlighted = null;
+      return;
+    }
     const id = t.node[rowAt(t, step)];
     const name = id >= 0 ? t.nodeNames[String(id)] || "node " + id : rowAt(t, step) === 0 ? "(start)" : "(no node)";
-    const now = document.getElementById("nodeNow");
     now.textContent = "";
     const swatch = document.createElement("span");
     swatch.className = "swatch";
     swatch.style.background = id >= 0 ? colourOfNode(id) : "transparent";
     now.append(swatch, name);
+    for (const item of document.querySelectorAll("#nodeLegend > span")) item.classList.toggle("now", item.dataset.node === String(id));
     const g = graphNodes.get(id) || null;
     if (g !== highlighted) {
       if (highlighted) highlighted.classList.remove("incharge");
@@ -424,6 +456,7 @@
     buildList();
     showTraceMetrics();
     drawSeriesBackground();
+    buildNodeLegend();
     draw();
   }
   function seek(n) {
@@ -519,7 +552,7 @@
     },
     get traces() { return traces.map((t) => t.label); },
     seek, play, pause,
-    show: (labels) => show(labels.map((l) => traces.findIndex((t) => t.label === l || t.set === l))),
+    show: (labels) => show(traces.map((t, i) => (labels.includes(t.label) || labels.includes(t.set) ? i : -1)).filter((i) => i >= 0)),
   };
 
   // ---- start: the set named in the URL (trace=…), else the first set

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "render/color.hpp"
-#include "render/contact_sheet.hpp"
+#include "render/canvas.hpp"
 
 namespace gnplab {
 
@@ -32,22 +32,21 @@ TEST(HeatMap, CellsShadeWithTheValueAndZeroCellsAreCrossed) {
   EXPECT_THROW(renderHeatMap(context, map), std::invalid_argument);
 }
 
-TEST(ContactSheet, TilesImagesRowByRow) {
+TEST(DrawingSheet, TilesDrawingsRowByRow) {
   const auto solid = [](int w, int h, Rgba c) {
-    Image i;
-    i.width = w;
-    i.height = h;
-    for (int k = 0; k < w * h; ++k) i.rgba.insert(i.rgba.end(), {c.r, c.g, c.b, c.a});
-    return i;
+    Canvas canvas(w, h);
+    canvas.clear(c);
+    return canvas.finish();
   };
-  const Image sheet = contactSheet({solid(10, 8, colors::kRed), solid(6, 6, colors::kBlack), solid(10, 8, colors::kWhite)}, 2, 2);
+  OffscreenContext context;
+  const Image sheet = rasterise(context, drawingSheet({solid(10, 8, colors::kRed), solid(6, 6, colors::kBlack), solid(10, 8, colors::kWhite)}, 2, 2));
   EXPECT_EQ(sheet.width, 2 * 10 + 3 * 2);
   EXPECT_EQ(sheet.height, 2 * 8 + 3 * 2);
   EXPECT_EQ(sheet.at(2, 2), colors::kRed);                 // first cell, top-left
   EXPECT_EQ(sheet.at(2 + 10 + 2, 2), colors::kBlack);      // second cell
-  EXPECT_EQ(sheet.at(2 + 10 + 2 + 7, 2), colors::kPaper);  // beyond the smaller image
+  EXPECT_EQ(sheet.at(2 + 10 + 2 + 7, 2), colors::kPaper);  // beyond the smaller drawing
   EXPECT_EQ(sheet.at(2, 2 + 8 + 2), colors::kWhite);       // second row
-  EXPECT_THROW(contactSheet({}, 2), std::invalid_argument);
+  EXPECT_THROW(drawingSheet({}, 2), std::invalid_argument);
 }
 
 }  // namespace gnplab

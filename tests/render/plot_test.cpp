@@ -112,3 +112,21 @@ TEST(Canvas, LongLabelsKeepTheirLastGlyph) {
 }
 
 }  // namespace gnplab
+
+namespace gnplab {
+
+TEST(Plot, AntiAliasedTextLeavesEveryPixelOpaque) {
+  // Text edges blend their colour over the paper, and their coverage adds up to full alpha.
+  OffscreenContext context;
+  LinePlot plot;
+  plot.title = "an anti-aliased title";
+  plot.series = {PlotSeries{.name = "a", .x = {0, 1}, .y = {0, 1}}};
+  const Image image = renderPlot(context, plot);
+  int translucent = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) translucent += image.at(x, y).a != 255 ? 1 : 0;
+  }
+  EXPECT_EQ(translucent, 0);
+}
+
+}  // namespace gnplab

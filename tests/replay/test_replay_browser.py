@@ -70,6 +70,14 @@ def test_page_loads_and_plays_to_the_end_with_no_request_and_no_message(run, bro
     assert page.evaluate("document.getElementById('nodeNow').textContent").startswith("P")
     assert page.evaluate("document.querySelectorAll('#graph g.node').length") > 3
     assert page.evaluate("document.querySelectorAll('#graph g.incharge').length") == 1
+    # The timeline's nodes are named, each with the steps the node log has it in charge.
+    legend = page.evaluate("[...document.querySelectorAll('#nodeLegend > span')].map((e) => e.textContent)")
+    log = rows_of(run / "test_nodes_near_wall1.csv")
+    expected = {}
+    for row in log:
+        if int(row[1]) >= 0:
+            expected[row[2]] = expected.get(row[2], 0) + 1
+    assert {item.rsplit(" (", 1)[0]: int(item.rsplit(" (", 1)[1].split()[0]) for item in legend} == expected
 
 
 def test_page_keeps_its_contract(run, browser):
@@ -77,7 +85,7 @@ def test_page_keeps_its_contract(run, browser):
     page.wait_for("document.body && document.body.dataset.state === 'ready'")
     r = "window.gnplabReplay"
     labels = page.evaluate(f"{r}.traces")
-    assert labels[:2] == ["near_wall1", "near_wall2"] and "wall1" in labels
+    assert labels[:2] == ["near_wall1", "near_wall2"] and "training wall1" in labels
     assert page.evaluate(f"{r}.seek(120)") == 120
     state = page.evaluate(f"{r}.state")
     assert state["step"] == 120 and not state["playing"]
@@ -89,7 +97,7 @@ def test_page_keeps_its_contract(run, browser):
     log = rows_of(run / "test_nodes_near_wall1.csv")
     assert t["node"] == int(next(x for x in log if int(x[0]) == 120)[1])
     # Keys: a step on, ten back, play and pause.
-    for key, code in (("ArrowRight", 39), ("ArrowLeft", 37)):
+    for key in ("ArrowRight", "ArrowLeft"):
         page.evaluate(f"document.dispatchEvent(new KeyboardEvent('keydown', {{key: '{key}', shiftKey: {str(key == 'ArrowLeft').lower()}}}))")
     assert page.evaluate(f"{r}.state.step") == 111
     page.evaluate(f"{r}.show(['near_wall2'])")
@@ -144,11 +152,16 @@ def test_screenshot_puts_robot_and_ball_where_the_trace_picture_does(run, browse
 
 def test_replay_command_overlays_traces_and_refuses_a_bad_log(run, tmp_path, browser):
     out = tmp_path / "two.html"
+    # Labels and a title that would end the page's script element early stay text.
+    hostile = ["<!--<script>", "</script><b>x</b>"]
     subprocess.run([GNPLAB, "replay", str(run / "test_trace_near_wall1.csv"), str(run / "test_trace_near_wall2.csv"),
-                    "--overlay", "--out", str(out)], check=True, capture_output=True)
+                    "--overlay", "--label", hostile[0], "--label", hostile[1], "--title", "<b>t</b></script>", "--out", str(out)],
+                   check=True, capture_output=True)
     page = browser.open(out.as_uri() + "#autoplay&speed=max")
     page.wait_for("document.body && document.body.dataset.state === 'ended'")
-    assert [t["label"] for t in page.evaluate("window.gnplabReplay.state.traces")] == ["near_wall1", "near_wall2"]
+    assert [t["label"] for t in page.evaluate("window.gnplabReplay.state.traces")] == hostile
+    assert page.evaluate("document.getElementById('title').textContent") == "<b>t</b></script>"
+    assert page.evaluate("document.querySelectorAll('b').length") == 0
     assert page.messages() == []
     # A node log with a broken row: exit 2, the file and line named, nothing written.
     bad = tmp_path / "bad"

@@ -3,6 +3,7 @@
 #include "render/picture_config.hpp"
 #if GNPLAB_WITH_RENDER
 #include "render/offscreen_context.hpp"
+#include "render/font.hpp"
 #include "render/trace_image.hpp"
 #endif
 
@@ -437,7 +438,7 @@ Scenario readScenario(const ConfigNode& root, const std::string& source, const S
     if (overrides.threads) s.evolution->threads = *overrides.threads;
   }
 #if GNPLAB_WITH_RENDER  // a gnplab built without pictures draws none: nothing to warn of
-  if (s.output.tracePng) {
+  if (s.output.tracePng && figureFontFound()) {  // without the font, the run says so when it draws
     // The image as the run draws it, its caption included (it can take a line of its own).
     TraceImageConfig image = s.render.trace;
     const std::size_t layers = shownLayers(s.task.environments.size()).size();

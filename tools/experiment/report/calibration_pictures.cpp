@@ -1,6 +1,5 @@
 #include "tools/experiment/report/calibration_report.hpp"
 
-#include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/trace_image.hpp"
 #include "tools/experiment/report/pictures.hpp"

@@ -1,6 +1,5 @@
 #include "tools/experiment/report/compare_report.hpp"
 
-#include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/trace_image.hpp"
 #include "tools/experiment/report/pictures.hpp"
@@ -44,6 +43,7 @@ std::vector<std::filesystem::path> writeComparePictures(const Scenario& scenario
   };
   deviationPlot("deviation.png", "robot position deviation", &StepDeviation::robotCm);
   deviationPlot("deviation_ball.png", "ball position deviation", &StepDeviation::ballCm);
+  if (!scenario.output.replay || result.summaries.empty()) return written;
   // The page: each episode's runs (and the recording) shown together, the deviation beside.
   ReplayInputs page;
   page.page.title = scenario.name + " | kinematic against box2d | " + result.basis;
@@ -62,7 +62,7 @@ std::vector<std::filesystem::path> writeComparePictures(const Scenario& scenario
     }
   }
   page.page.metrics = {{"scenario", scenario.name}, {"compared", result.basis}, {"episodes", std::to_string(result.summaries.size())}};
-  writeReplayPage(outDir / "replay.html", std::move(page));
+  writeReplayPage(outDir / "replay.html", std::move(page));  // RenderError only: its inputs are in memory
   written.push_back(outDir / "replay.html");
   return written;
 }

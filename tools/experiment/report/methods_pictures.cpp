@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "render/contact_sheet.hpp"
 #include "render/offscreen_context.hpp"
 #include "tools/experiment/report/pictures.hpp"
 

@@ -1,9 +1,11 @@
 #include "tools/experiment/report/replay_report.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "tools/experiment/run.hpp"
@@ -41,10 +43,11 @@ std::string shown(const json& v) {
 void addScalars(std::vector<std::pair<std::string, std::string>>& out, const json& object, const std::string& prefix,
                 std::initializer_list<const char*> skip = {}) {
   if (!object.is_object()) return;
-  for (const auto& [key, value] : object.items()) {
-    if (value.is_object() || value.is_array() || value.is_null()) continue;
+  for (const auto& item : object.items()) {
+    const std::string& key = item.key();
+    if (item.value().is_object() || item.value().is_array() || item.value().is_null()) continue;
     if (std::find_if(skip.begin(), skip.end(), [&](const char* s) { return key == s; }) != skip.end()) continue;
-    out.emplace_back(prefix + key, shown(value));
+    out.emplace_back(prefix + key, shown(item.value()));
   }
 }
 
@@ -54,7 +57,11 @@ json summaryBeside(const fs::path& trace) {
   const fs::path file = trace.parent_path() / "summary.json";
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return nullptr;
-  return json::parse(readInputFile(file.string()), nullptr, false);
+  try {
+    return json::parse(readInputFile(file.string()), nullptr, false);
+  } catch (const std::exception&) {
+    return nullptr;  // too large or unreadable: the page goes without the numbers
+  }
 }
 
 }  // namespace
@@ -133,8 +140,10 @@ ReplayInputs replayOfFiles(const std::vector<ReplayTraceFile>& files, const Fiel
   in.page.field = field;
   in.page.pitch = pitch;
   if (files.empty()) return in;
-  const long rowsEach = static_cast<long>(kReplayMaxRows / files.size()) + 1;
+  // Rows as the page keeps them (a little under its share, so that it thins nothing again).
+  const long rowsEach = std::max(2L, static_cast<long>(kReplayMaxRows / files.size()) - 2);
   bool oneFolder = true;
+  std::map<fs::path, json> summaries;  // summary.json of each folder, read once
   for (const ReplayTraceFile& f : files) {
     ReplayTrace t;
     t.label = f.label.empty() ? traceFileEnvironment(f.path) : f.label;
@@ -143,7 +152,9 @@ ReplayInputs replayOfFiles(const std::vector<ReplayTraceFile>& files, const Fiel
     if (t.trace.rows.empty()) throw ConfigError(f.path.string() + ": error: no steps");
     if (const fs::path log = nodeLogBeside(f.path); !log.empty()) t.nodes = readNodeLog(log);
     // Its episode in the summary.json beside it: the one of its environment, a test if its file is a test's.
-    const json summary = summaryBeside(f.path);
+    const fs::path folder = fs::absolute(f.path).parent_path();
+    if (!summaries.contains(folder)) summaries[folder] = summaryBeside(f.path);
+    const json& summary = summaries[folder];
     if (summary.is_object() && summary.contains("episodes") && summary["episodes"].is_array()) {
       const std::string env = traceFileEnvironment(f.path);
       const bool test = f.path.filename().string().rfind("test_", 0) == 0;
@@ -158,7 +169,7 @@ ReplayInputs replayOfFiles(const std::vector<ReplayTraceFile>& files, const Fiel
     in.page.traces.push_back(std::move(t));
   }
   if (!oneFolder) return in;  // the run's numbers and graph only when every trace is of one run
-  const json summary = summaryBeside(files.front().path);
+  const json& summary = summaries[fs::absolute(files.front().path).parent_path()];
   if (summary.is_object()) {
     for (const char* key : {"scenario", "backend", "controller", "seed"}) {
       if (summary.contains(key)) in.page.metrics.emplace_back(key, shown(summary[key]));
@@ -175,7 +186,13 @@ ReplayInputs replayOfFiles(const std::vector<ReplayTraceFile>& files, const Fiel
   }
   const fs::path dot = files.front().path.parent_path() / "individual.dot";
   std::error_code ec;
-  if (fs::is_regular_file(dot, ec)) in.graphDot = readInputFile(dot.string());
+  if (fs::is_regular_file(dot, ec)) {
+    try {
+      in.graphDot = readInputFile(dot.string());
+    } catch (const std::exception&) {
+      in.graphDot.clear();  // unreadable: the page goes without the graph
+    }
+  }
   return in;
 }
 
@@ -190,7 +207,7 @@ std::vector<ReplayTraceFile> runTraceFiles(const Scenario& scenario, const fs::p
   const auto add = [&](const Environment& e, bool test) {
     const fs::path path = folder / episodeTraceFileName(scenario, e, test);
     std::error_code ec;
-    if (fs::is_regular_file(path, ec)) out.push_back({path, e.name, test ? e.name : "training " + e.name});
+    if (fs::is_regular_file(path, ec)) out.push_back({path, test ? e.name : "training " + e.name, {}});  // a label each, even where a test has a training episode's name
   };
   for (const Environment& e : scenario.task.testEnvironments) add(e, true);
   // A long training (chapter 4's 2000 episodes) shows as the trace pictures do: at most

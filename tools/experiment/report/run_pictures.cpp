@@ -1,6 +1,5 @@
 #include "tools/experiment/report/pictures.hpp"
 
-#include "render/contact_sheet.hpp"
 #include "render/graph_image.hpp"
 #include "render/svg.hpp"
 #include "render/offscreen_context.hpp"
