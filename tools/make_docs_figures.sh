@@ -60,7 +60,7 @@ figure "$W/ch5/fitness.png" docs/ch5_fitness.png
 figure "$W/main/individual.png" docs/main_individual.png
 for k in 1 2 3 4; do figure "$W/main/test_trace_near_wall$k.png" "docs/main_near_wall$k.png"; done
 # The main job's replay page, as the README shows it: near Wall 3 at step 160, in headless chromium.
-chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1500,1150 --virtual-time-budget=3000 \
+chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1500,1300 --virtual-time-budget=3000 \
   --screenshot=docs/replay_page.png "file://$PWD/$W/main/replay.html#trace=near_wall3&step=160" 2>/dev/null
 $G run scenarios/ch5_gnp_fuzzy_rl_no_hill_climbing.yaml --out "$W/ch5_nohc" --quiet
 figure "$W/ch5_nohc/fitness.png" docs/ch5_no_hill_climbing_fitness.png
