@@ -40,9 +40,10 @@ struct ReplayPage {
   std::vector<std::pair<std::string, std::string>> metrics;  ///< shown beside the pitch, in order
 };
 
-/// The most trace rows a page holds, all traces together [ours]: about 100 bytes of page each, so
-/// a page stays under 6 MB (the main job's ten tests are 3000 rows, 0.4 MB). Longer traces keep
-/// every k-th row and their last, with their step numbers.
+/// The most trace rows a page holds, all traces together [ours]: about 50 bytes of page each, so
+/// a page stays at a few MB (measured: a 10^6-step trace's page 2.4 MB; the main job's 18
+/// traces, 4800 rows, 0.3 MB). Longer traces keep every k-th row and their last, with their step
+/// numbers.
 inline constexpr std::size_t kReplayMaxRows = 50'000;
 
 /// The page's HTML. Traces longer than their share of `maxRows` are thinned (every k-th row).
