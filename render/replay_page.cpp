@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "render/svg.hpp"
 #include "render/trace_image.hpp"
 #include "sim/sensors.hpp"
 
@@ -104,20 +105,6 @@ std::string inlineSvg(const std::string& svg) {
   return at == std::string::npos ? std::string() : svg.substr(at);
 }
 
-std::string escapeHtml(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string replayHtml(const ReplayPage& page, std::size_t maxRows) {
@@ -148,7 +135,8 @@ std::string replayHtml(const ReplayPage& page, std::size_t maxRows) {
       text += c;
     }
   }
-  const std::string title = escapeHtml(page.title);
+  std::string title;
+  appendXmlEscaped(title, page.title);
   return filled(replay_assets::kPageHtml,
                 {{"@TITLE@", title}, {"/*@STYLE@*/", replay_assets::kStyle}, {"@DATA@", text}, {"/*@SCRIPT@*/", replay_assets::kScript}});
 }

@@ -28,18 +28,6 @@ std::string hex(Rgba c) {
   return text;
 }
 
-void escaped(std::string& out, std::string_view s) {
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-}
-
 class SvgWriter {
  public:
   explicit SvgWriter(std::string& out) : m_out(out) {}
@@ -136,7 +124,7 @@ class SvgWriter {
     }
     paint("fill", t.color);
     m_out += ">";
-    escaped(m_out, t.text);
+    appendXmlEscaped(m_out, t.text);
     m_out += "</text>\n";
   }
   void operator()(const shape::Group& g) {
@@ -145,7 +133,7 @@ class SvgWriter {
       return;
     }
     m_out += "<g data-group=\"";
-    escaped(m_out, g.name);
+    appendXmlEscaped(m_out, g.name);
     m_out += "\">\n";
   }
 
@@ -182,11 +170,23 @@ class SvgWriter {
 
 }  // namespace
 
+void appendXmlEscaped(std::string& out, std::string_view text) {
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+}
+
 std::string toSvg(const Drawing& drawing) {
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
                     std::to_string(drawing.width) + "\" height=\"" + std::to_string(drawing.height) + "\" viewBox=\"0 0 " +
                     std::to_string(drawing.width) + " " + std::to_string(drawing.height) + "\" font-family=\"";
-  escaped(out, Font::standard().family());
+  appendXmlEscaped(out, Font::standard().family());
   out += ", sans-serif\">\n";
   SvgWriter writer(out);
   writer(shape::Rect{0.0, 0.0, static_cast<double>(drawing.width), static_cast<double>(drawing.height), drawing.background});

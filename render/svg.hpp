@@ -10,4 +10,7 @@ namespace gnplab {
 
 std::string toSvg(const Drawing& drawing);
 
+/// Text as XML (and HTML) character data or an attribute value: & < > " escaped, appended to `out`.
+void appendXmlEscaped(std::string& out, std::string_view text);
+
 }  // namespace gnplab

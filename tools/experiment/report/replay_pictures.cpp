@@ -8,7 +8,7 @@ namespace gnplab {
 
 void writeReplayPage(const std::filesystem::path& path, ReplayInputs inputs) {
   // A graph too large to lay out in bounded time is left out (as individual.png is).
-  if (!inputs.graphDot.empty() && dotEdgeCount(inputs.graphDot) <= kMaxDrawnEdges) inputs.page.graphSvg = renderDotSvg(inputs.graphDot);
+  if (inputs.page.graphSvg.empty() && !inputs.graphDot.empty() && dotEdgeCount(inputs.graphDot) <= kMaxDrawnEdges) inputs.page.graphSvg = renderDotSvg(inputs.graphDot);
   writeFileAtomically(path, replayHtml(inputs.page));
 }
 

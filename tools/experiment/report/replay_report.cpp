@@ -184,15 +184,18 @@ ReplayInputs replayOfFiles(const std::vector<ReplayTraceFile>& files, const Fiel
     addScalars(in.page.metrics, summary.value("test_metrics", json::object()), "tests: ", {"start_step"});
     if (!summary.contains("test_metrics")) addScalars(in.page.metrics, summary.value("metrics", json::object()), "mean: ", {"start_step"});
   }
-  const fs::path dot = files.front().path.parent_path() / "individual.dot";
-  std::error_code ec;
-  if (fs::is_regular_file(dot, ec)) {
+  // The graph: the run's individual.svg if it drew one (Graphviz lays it out once), else its DOT.
+  const auto readBeside = [&](const char* name) {
+    const fs::path file = files.front().path.parent_path() / name;
+    std::error_code ec;
     try {
-      in.graphDot = readInputFile(dot.string());
+      return fs::is_regular_file(file, ec) ? readInputFile(file.string()) : std::string();
     } catch (const std::exception&) {
-      in.graphDot.clear();  // unreadable: the page goes without the graph
+      return std::string();  // unreadable: the page goes without the graph
     }
-  }
+  };
+  in.page.graphSvg = readBeside("individual.svg");
+  if (in.page.graphSvg.empty()) in.graphDot = readBeside("individual.dot");
   return in;
 }
 

@@ -26,7 +26,8 @@ std::filesystem::path nodeLogBeside(const std::filesystem::path& trace);
 /// ConfigError naming the file and line of a malformed row.
 std::vector<ReplayNodeStep> readNodeLog(const std::filesystem::path& path);
 
-/// What a page shows beside its traces: the graph's DOT (individual.dot beside the first trace), if any.
+/// What a page shows beside its traces: its graph as SVG (individual.svg beside the first trace), or
+/// else as DOT (individual.dot) for writeReplayPage to draw.
 struct ReplayInputs {
   ReplayPage page;
   std::string graphDot;

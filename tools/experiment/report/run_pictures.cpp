@@ -1,5 +1,7 @@
 #include "tools/experiment/report/pictures.hpp"
 
+#include <functional>
+
 #include "render/graph_image.hpp"
 #include "render/svg.hpp"
 #include "render/offscreen_context.hpp"
@@ -48,32 +50,33 @@ void writePng(const std::filesystem::path& path, const Image& image) {
   writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
-void writeFigure(OffscreenContext& context, const std::filesystem::path& png, const Drawing& drawing, PictureFormat format,
-                 std::vector<std::filesystem::path>& written) {
-  if (writesPng(format)) {
-    writePng(png, rasterise(context, drawing));
-    written.push_back(png);
-  }
-  if (writesSvg(format)) {
-    std::filesystem::path svg = png;
-    svg.replace_extension(".svg");
-    writeFileAtomically(svg, toSvg(drawing));
-    written.push_back(svg);
-  }
-}
+namespace {
 
-void writeGraph(const std::filesystem::path& png, const std::string& dot, PictureFormat format, std::vector<std::filesystem::path>& written) {
+/// A picture as `png` and/or its .svg twin, as `format` asks: each drawn only if written.
+void writeTwins(const std::filesystem::path& png, PictureFormat format, const std::function<std::vector<std::uint8_t>()>& pngBytes,
+                const std::function<std::string()>& svgText, std::vector<std::filesystem::path>& written) {
   if (writesPng(format)) {
-    const std::vector<std::uint8_t> bytes = renderDotPng(dot);
+    const std::vector<std::uint8_t> bytes = pngBytes();
     writeFileAtomically(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
     written.push_back(png);
   }
   if (writesSvg(format)) {
     std::filesystem::path svg = png;
     svg.replace_extension(".svg");
-    writeFileAtomically(svg, renderDotSvg(dot));
+    writeFileAtomically(svg, svgText());
     written.push_back(svg);
   }
+}
+
+}  // namespace
+
+void writeFigure(OffscreenContext& context, const std::filesystem::path& png, const Drawing& drawing, PictureFormat format,
+                 std::vector<std::filesystem::path>& written) {
+  writeTwins(png, format, [&] { return encodePng(rasterise(context, drawing)); }, [&] { return toSvg(drawing); }, written);
+}
+
+void writeGraph(const std::filesystem::path& png, const std::string& dot, PictureFormat format, std::vector<std::filesystem::path>& written) {
+  writeTwins(png, format, [&] { return renderDotPng(dot); }, [&] { return renderDotSvg(dot); }, written);
 }
 
 namespace {
